@@ -1,0 +1,3 @@
+"""MachaGrasp: morphology-aware cross-embodiment grasp articulation."""
+
+__version__ = "0.1.0"
