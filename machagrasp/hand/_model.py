@@ -1,0 +1,471 @@
+"""Any hand URDF -> an immutable :class:`HandModel`.
+
+Loading parses and validates the URDF, fits a primitive to every link, finds the wrist frame, the
+fingertips, the palm, each DoF's closing direction and role, and the approach axis (DESIGN.md,
+Conventions). Everything the model, the simulator and the viewer need about a hand lives here.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import torch
+
+from ..errors import HandConfigError, HandError, NoMovableJointError, UnknownHandError
+from ._config import HandConfig, config_path_for
+from ._kinematics import HandKinematics
+from ._spatial import axis_angle_to_matrix, make_transform, matrix_to_rpy
+from ._types import BOX, CYLINDER, SPHERE, Joint, Link, Primitive, frozen_array
+from ._urdf import parse_urdf
+
+Role = Literal["flex", "spread", "wrist"]
+PARALLEL_COS = math.cos(math.radians(30.0))  # axes within 30 degrees count as parallel
+
+
+@dataclass(frozen=True, eq=False)
+class HandModel:
+    """A hand, parsed from its URDF. Immutable; arrays are read-only.
+
+    Frames: every pose is in the **wrist frame**, the URDF's root link (a geometry-less ``world``-style root
+    on a fixed joint is skipped). ``q`` is the (D,) vector of independent movable joints in URDF order.
+    """
+
+    name: str
+    source: str
+    """The URDF's path, or ``<string>``."""
+    urdf_hash: str
+    """sha1 of the URDF text: data sets record it so that a grasp is never replayed on another hand."""
+    links: tuple[Link, ...]
+    """Every link below (and including) the wrist link, in file order."""
+    joints: tuple[Joint, ...]
+    """Every joint below the wrist link, in file order (locked joints appear as fixed)."""
+    wrist_link: str
+    T_base_wrist: np.ndarray
+    """(4, 4) the wrist frame in the URDF root's frame (identity unless a world-style root was skipped)."""
+    dof_names: tuple[str, ...]
+    """(D,) the independent movable joints, in URDF order."""
+    lower: np.ndarray
+    """(D,) lower limits (continuous joints: -pi)."""
+    upper: np.ndarray
+    """(D,) upper limits."""
+    movable_names: tuple[str, ...]
+    """(n_movable,) every movable joint (mimic followers included), URDF order."""
+    mimic_A: np.ndarray
+    """(n_movable, D) with ``b``: ``q_movable = mimic_A @ q + mimic_b``."""
+    mimic_b: np.ndarray
+    fingertips: tuple[str, ...]
+    """(n_tips,) the distal link of each finger."""
+    tip_points: np.ndarray
+    """(n_tips, 3) the contact-end point of each fingertip, in its tip link frame."""
+    palm_link: str
+    finger_dofs: tuple[tuple[int, ...], ...]
+    """For each fingertip, the DoF indices on the chain palm -> tip."""
+    closing_direction: np.ndarray
+    """(D,) +1 closes towards the upper limit, -1 towards the lower, 0 for spread and wrist joints."""
+    roles: tuple[Role, ...]
+    """(D,) ``flex`` (closes along ``closing_direction``), ``spread`` (abduction, held) or ``wrist``."""
+    closing_auto: np.ndarray
+    """(D,) the automatic closing rule's result before any config override (the check)."""
+    sign_stability: np.ndarray
+    """(D,) share of random poses at which the closing gradient agrees with the mid-range sign."""
+    palm_centre: np.ndarray
+    """(3,) centre of the palm primitive at the mid-range pose (wrist frame)."""
+    palm_surface: np.ndarray
+    """(3,) where the approach axis leaves the palm primitive."""
+    grasp_centre: np.ndarray
+    """(3,) centre of the fingertips' bounding box at the mid-range pose."""
+    approach_axis: np.ndarray
+    """(3,) unit vector palm centre -> grasp centre (wrist frame)."""
+    standoff_scale: float
+    """D: distance palm surface -> grasp centre (m). Proposals place the palm surface k·D off the object."""
+    config: HandConfig
+
+    # ------------------------------------------------------------------------------------------------
+    @property
+    def dof(self) -> int:
+        return len(self.dof_names)
+
+    @property
+    def link_names(self) -> tuple[str, ...]:
+        return tuple(lk.name for lk in self.links)
+
+    @property
+    def mid_q(self) -> np.ndarray:
+        """(D,) the mid-range pose."""
+        return (self.lower + self.upper) / 2
+
+    @property
+    def spread_mask(self) -> np.ndarray:
+        return np.array([r != "flex" for r in self.roles])
+
+    def link(self, name: str) -> Link:
+        return self._link_map[name]
+
+    def joint(self, name: str) -> Joint:
+        return self._joint_map[name]
+
+    @functools.cached_property
+    def _link_map(self) -> dict[str, Link]:
+        return {lk.name: lk for lk in self.links}
+
+    @functools.cached_property
+    def _joint_map(self) -> dict[str, Joint]:
+        return {j.name: j for j in self.joints}
+
+    def open_q(self, fraction: float = 1.0, q: np.ndarray | None = None) -> np.ndarray:
+        """(D,) ``q`` (default mid-range) moved by ``fraction`` of each flex joint's range along its opening
+        direction, clipped to the limits; spread and wrist joints keep their value."""
+        base = self.mid_q if q is None else np.asarray(q, dtype=np.float64)
+        out = base - fraction * (self.upper - self.lower) * self.closing_direction
+        return np.clip(out, self.lower, self.upper)
+
+    def clip(self, q: np.ndarray) -> np.ndarray:
+        return np.clip(q, self.lower, self.upper)
+
+    def movable_q(self, q: np.ndarray) -> np.ndarray:
+        """(..., D) -> (..., n_movable) values of every movable joint (mimic followers derived)."""
+        return np.asarray(q) @ self.mimic_A.T + self.mimic_b
+
+    def kinematics(self, dtype: torch.dtype = torch.float32) -> HandKinematics:
+        """Batched FK/Jacobians (cached per dtype)."""
+        return self._kinematics_cache(dtype)
+
+    @functools.lru_cache(maxsize=4)  # noqa: B019 - a HandModel is immutable and kept alive by its users
+    def _kinematics_cache(self, dtype: torch.dtype) -> HandKinematics:
+        return HandKinematics(self.joints, self.wrist_link, self.link_names, self.dof_names, self.mimic_A,
+                              self.mimic_b, self.movable_names, self.fingertips, self.tip_points, dtype)
+
+    def kal_weights(self, q: np.ndarray | None = None) -> np.ndarray:
+        """(D,) KAL weights at ``q`` (default: the zero pose clipped to the limits)."""
+        q0 = self.clip(np.zeros(self.dof)) if q is None else q
+        return self.kinematics(torch.float64).kal_weights(torch.as_tensor(q0))[0].numpy()
+
+    def tokens(self):  # -> HandTokens (import cycle avoided)
+        from ._tokens import hand_tokens
+
+        return hand_tokens(self)
+
+
+# -----------------------------------------------------------------------------------------------------
+# Loading
+# -----------------------------------------------------------------------------------------------------
+def _sha1(text: str | bytes) -> str:
+    return hashlib.sha1(text if isinstance(text, bytes) else text.encode()).hexdigest()
+
+
+def _lock_joint(j: Joint, value: float) -> Joint:
+    """A movable joint held at ``value`` becomes a fixed joint with the motion folded into its origin."""
+    if j.type == "prismatic":
+        motion = make_transform(t=j.axis * value)
+    else:
+        motion = make_transform(axis_angle_to_matrix(j.axis, value))
+    T = j.T_parent_joint @ motion
+    return replace(j, type="fixed", axis=frozen_array(np.zeros(3)), lower=0.0, upper=0.0, mimic=None,
+                   origin_xyz=frozen_array(T[:3, 3]), origin_rpy=frozen_array(matrix_to_rpy(T[:3, :3])),
+                   T_parent_joint=frozen_array(T))
+
+
+def _tip_point(link: Link, has_empty_child: np.ndarray | None) -> np.ndarray:
+    """The contact end of a fingertip link, in its frame."""
+    if has_empty_child is not None:
+        return has_empty_child
+    prim = link.primitive
+    c = prim.T_link_prim[:3, 3]
+    n = float(np.linalg.norm(c))
+    if prim.code == 3 or n < 1e-6:
+        return c.copy()
+    d = c / n
+    R = prim.T_link_prim[:3, :3]
+    if prim.code == BOX:
+        half = np.abs(R.T @ d) @ (prim.size / 2)
+    elif prim.code == CYLINDER:
+        dl = R.T @ d
+        half = abs(dl[2]) * prim.size[0] / 2 + math.hypot(dl[0], dl[1]) * prim.size[1]
+    else:
+        half = prim.size[0]
+    return c + d * half
+
+
+def _ray_exit(prim: Primitive, T_wrist_link: np.ndarray, origin: np.ndarray, direction: np.ndarray) -> float:
+    """Distance along ``direction`` from ``origin`` (inside the primitive) to where the ray leaves it."""
+    T = T_wrist_link @ prim.T_link_prim
+    R, t = T[:3, :3], T[:3, 3]
+    o, d = R.T @ (origin - t), R.T @ direction
+    if prim.code == BOX:
+        half = prim.size / 2
+        with np.errstate(divide="ignore"):
+            ts = np.where(np.abs(d) > 1e-12, (np.sign(d) * half - o) / d, np.inf)
+        return float(max(0.0, ts.min()))
+    if prim.code == CYLINDER:
+        length, r = prim.size[0], prim.size[1]
+        t_cap = ((np.sign(d[2]) * length / 2 - o[2]) / d[2]) if abs(d[2]) > 1e-12 else np.inf
+        a = d[0] ** 2 + d[1] ** 2
+        t_side = np.inf
+        if a > 1e-12:
+            bq = 2 * (o[0] * d[0] + o[1] * d[1])
+            cq = o[0] ** 2 + o[1] ** 2 - r * r
+            t_side = (-bq + math.sqrt(max(bq * bq - 4 * a * cq, 0.0))) / (2 * a)
+        return float(max(0.0, min(t_cap, t_side)))
+    if prim.code == SPHERE:
+        r = prim.size[0]
+        bq = float(o @ d)
+        return float(max(0.0, -bq + math.sqrt(max(bq * bq - (o @ o - r * r), 0.0))))
+    return 0.0
+
+
+def load_hand(hand: str | Path, *, config: HandConfig | Path | None = None) -> HandModel:
+    """Load a hand by URDF path or bundled name (``"allegro"``, ``"robotiq3f.urdf"`` ...).
+
+    A config file ``<stem>.hand.toml`` next to the URDF is read when present; ``config`` overrides it.
+    """
+    path = resolve_hand_path(hand)
+    try:
+        text = path.read_bytes()
+    except OSError as e:
+        raise UnknownHandError(f"cannot read the URDF ({e})", source=path) from None
+    if config is None and config_path_for(path).is_file():
+        config = config_path_for(path)
+    cfg = HandConfig.load(config) if isinstance(config, Path) else config
+    return load_hand_from_string(text, source=str(path), urdf_dir=path.parent, config=cfg)
+
+
+def resolve_hand_path(hand: str | Path) -> Path:
+    from ._bundled import bundled_hands
+
+    p = Path(hand)
+    if p.is_file():
+        return p
+    bundled = bundled_hands()
+    key = p.name[: -len(".urdf")] if p.name.endswith(".urdf") else p.name
+    if str(hand) == p.name and key in bundled:
+        return bundled[key]
+    raise UnknownHandError(f"{hand!r} is neither a URDF file nor a bundled hand",
+                           fix=f"give a path to a .urdf file or one of: {', '.join(sorted(bundled))}")
+
+
+def load_hand_from_string(text: str | bytes, *, source: str = "<string>", urdf_dir: Path | None = None,
+                          config: HandConfig | None = None) -> HandModel:
+    cfg = config or HandConfig()
+    parsed = parse_urdf(text, source=source, urdf_dir=urdf_dir)
+    joints = list(parsed.joints)
+    link_by = {lk.name: lk for lk in parsed.links}
+
+    # Wrist frame: skip geometry-less roots that hang on a single fixed joint ('world' -> forearm).
+    wrist = parsed.root
+    T_base_wrist = np.eye(4)
+    while True:
+        out = [j for j in joints if j.parent == wrist]
+        if link_by[wrist].has_geometry or len(out) != 1 or out[0].movable:
+            break
+        T_base_wrist = T_base_wrist @ out[0].T_parent_joint
+        joints.remove(out[0])
+        wrist = out[0].child
+
+    # Locks from the config.
+    jnames = {j.name for j in joints}
+    for name, value in cfg.lock.items():
+        if name not in jnames:
+            raise HandConfigError(f"lock names unknown joint {name!r}", source=cfg.source, element="lock")
+    if cfg.lock:
+        joints = [_lock_joint(j, cfg.lock[j.name]) if j.name in cfg.lock else
+                  (_lock_joint(j, cfg.lock[j.mimic.joint] * j.mimic.multiplier + j.mimic.offset)
+                   if j.mimic and j.mimic.joint in cfg.lock else j) for j in joints]
+
+    children: dict[str, list[Joint]] = {}
+    parent_joint: dict[str, Joint] = {}
+    for j in joints:
+        children.setdefault(j.parent, []).append(j)
+        parent_joint[j.child] = j
+    below = {wrist}
+    stack = [wrist]
+    while stack:
+        for j in children.get(stack.pop(), []):
+            below.add(j.child)
+            stack.append(j.child)
+    links = tuple(lk for lk in parsed.links if lk.name in below)
+    link_by = {lk.name: lk for lk in links}
+
+    movable = [j for j in joints if j.movable]
+    independent = [j for j in movable if j.mimic is None]
+    if not independent:
+        raise NoMovableJointError("the hand has no independent movable joint", source=source, element="robot",
+                                  fix="a hand needs at least one revolute, continuous or prismatic joint")
+    dof_names = tuple(j.name for j in independent)
+    dof_idx = {n: i for i, n in enumerate(dof_names)}
+    A = np.zeros((len(movable), len(dof_names)))
+    b = np.zeros(len(movable))
+    for r, j in enumerate(movable):
+        if j.mimic is None:
+            A[r, dof_idx[j.name]] = 1.0
+        else:
+            A[r, dof_idx[j.mimic.joint]] = j.mimic.multiplier
+            b[r] = j.mimic.offset
+    lower = np.array([j.lower for j in independent])
+    upper = np.array([j.upper for j in independent])
+
+    def ancestors(link: str) -> list[str]:
+        out = []
+        while link in parent_joint:
+            link = parent_joint[link].parent
+            out.append(link)
+        return out
+
+    def moves(link: str) -> bool:
+        return any(parent_joint[x].movable for x in [link, *ancestors(link)[:-1]] if x in parent_joint)
+
+    # Fingertips: from every leaf, walk up past geometry-less links; keep moving, non-ancestor candidates.
+    if cfg.fingertips:
+        for t in cfg.fingertips:
+            if t not in link_by:
+                raise HandConfigError(f"fingertip {t!r} is not a link of the hand", source=cfg.source,
+                                      element="fingertips")
+        tips = list(cfg.fingertips)
+    else:
+        cands: list[str] = []
+        for lk in links:
+            if children.get(lk.name):
+                continue
+            node = lk.name
+            while not link_by[node].has_geometry and node in parent_joint and node != wrist:
+                node = parent_joint[node].parent
+            if link_by[node].has_geometry and node != wrist and moves(node) and node not in cands:
+                cands.append(node)
+        anc_sets = {c: set(ancestors(c)) for c in cands}
+        tips = [c for c in cands if not any(c in anc_sets[o] for o in cands if o != c)]
+        if not tips:
+            raise HandError("no fingertip found: no link with geometry is moved by a joint", source=source,
+                            element="robot", fix="give the finger links collision geometry, or list "
+                            "fingertips in a .hand.toml config")
+    # The tip point: an empty child link on a fixed joint marks the tip (shadowhand's *tip links).
+    tip_points = []
+    for t in tips:
+        empty = [j for j in children.get(t, []) if not j.movable and not link_by[j.child].has_geometry
+                 and not children.get(j.child)]
+        tip_points.append(_tip_point(link_by[t], empty[0].origin_xyz.copy() if len(empty) == 1 else None))
+
+    # Palm: the lowest common ancestor of the fingertips (with geometry).
+    if cfg.palm_link:
+        if cfg.palm_link not in link_by:
+            raise HandConfigError(f"palm_link {cfg.palm_link!r} is not a link of the hand", source=cfg.source,
+                                  element="palm_link")
+        palm = cfg.palm_link
+    else:
+        chains = [[t, *ancestors(t)] for t in tips]
+        common = set(chains[0]).intersection(*chains[1:]) if len(chains) > 1 else set(chains[0][1:])
+        palm = next(x for x in chains[0] if x in common)
+        while not link_by[palm].has_geometry and palm in parent_joint:
+            palm = parent_joint[palm].parent
+
+    def path_joints(tip: str) -> list[Joint]:
+        out, node = [], tip
+        while node != palm and node in parent_joint:
+            out.append(parent_joint[node])
+            node = parent_joint[node].parent
+        return out[::-1]
+
+    mov_row = {j.name: r for r, j in enumerate(movable)}
+    finger_dofs = []
+    for t in tips:
+        idx = sorted({int(d) for j in path_joints(t) if j.movable for d in np.nonzero(A[mov_row[j.name]])[0]})
+        finger_dofs.append(tuple(idx))
+
+    kin = HandKinematics(joints, wrist, [lk.name for lk in links], dof_names, A, b, [j.name for j in movable],
+                         tips, np.array(tip_points), torch.float64)
+    mid = (lower + upper) / 2
+    finger_paths = [[j for j in path_joints(t) if j.movable] for t in tips]
+    analysis = _analyse(kin, links, palm, mid, lower, upper, finger_dofs, finger_paths, joints, dof_names)
+
+    closing = analysis["closing"].copy()
+    roles = list(analysis["roles"])
+    for name, sign in cfg.closing.items():
+        if name not in dof_idx:
+            raise HandConfigError(f"closing names {name!r}, which is not an independent DoF", source=cfg.source,
+                                  element="closing", fix=f"use one of {', '.join(dof_names)}")
+        closing[dof_idx[name]] = sign
+        roles[dof_idx[name]] = "flex" if sign != 0 else ("spread" if roles[dof_idx[name]] == "flex"
+                                                          else roles[dof_idx[name]])
+
+    return HandModel(
+        name=parsed.name, source=source, urdf_hash=_sha1(text), links=links, joints=tuple(joints),
+        wrist_link=wrist, T_base_wrist=frozen_array(T_base_wrist), dof_names=dof_names,
+        lower=frozen_array(lower), upper=frozen_array(upper), movable_names=tuple(j.name for j in movable),
+        mimic_A=frozen_array(A), mimic_b=frozen_array(b), fingertips=tuple(tips),
+        tip_points=frozen_array(np.array(tip_points)), palm_link=palm, finger_dofs=tuple(finger_dofs),
+        closing_direction=frozen_array(closing), roles=tuple(roles),  # type: ignore[arg-type]
+        closing_auto=frozen_array(analysis["closing"]), sign_stability=frozen_array(analysis["stability"]),
+        palm_centre=frozen_array(analysis["palm_centre"]), palm_surface=frozen_array(analysis["palm_surface"]),
+        grasp_centre=frozen_array(analysis["grasp_centre"]), approach_axis=frozen_array(analysis["approach"]),
+        standoff_scale=float(analysis["D"]), config=cfg,
+    )
+
+
+def _analyse(kin: HandKinematics, links: Sequence[Link], palm: str, mid: np.ndarray, lower: np.ndarray,
+             upper: np.ndarray, finger_dofs: Sequence[tuple[int, ...]], finger_paths: Sequence[list[Joint]],
+             joints: Sequence[Joint], dof_names: Sequence[str]) -> dict:
+    """Closing directions, roles and the approach geometry, from kinematics at the mid-range pose."""
+    D = len(dof_names)
+    names = [lk.name for lk in links]
+    poses = kin.link_poses(torch.as_tensor(mid))[0].numpy()
+    T_palm = poses[names.index(palm)]
+    palm_prim = next(lk for lk in links if lk.name == palm).primitive
+    palm_centre = (T_palm @ palm_prim.T_link_prim)[:3, 3]
+    tips = kin.tip_positions(torch.as_tensor(mid))[0].numpy()
+    grasp_centre = (tips.min(axis=0) + tips.max(axis=0)) / 2
+    v = grasp_centre - palm_centre
+    approach = v / max(np.linalg.norm(v), 1e-9)
+    exit_dist = _ray_exit(palm_prim, T_palm, palm_centre, approach)
+    palm_surface = palm_centre + approach * exit_dist
+    standoff = float(np.linalg.norm(grasp_centre - palm_surface))
+
+    def closing_gradient(q: np.ndarray) -> np.ndarray:
+        """d(sum over tips of distance tip -> grasp centre)/dq, (D,)."""
+        qt = torch.as_tensor(q)
+        p = kin.tip_positions(qt)[0].numpy()
+        J = kin.tip_jacobians(qt)[0].numpy()  # (T, 6, D)
+        u = p - grasp_centre
+        u = u / np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-9)
+        return np.einsum("ti,tid->d", u, J[:, :3, :])
+
+    g_mid = closing_gradient(mid)
+    rng = np.random.default_rng(0)
+    signs = np.stack([np.sign(closing_gradient(rng.uniform(lower, upper))) for _ in range(16)])
+    stability = (signs == np.sign(g_mid)[None]).mean(axis=0)
+
+    # Axis of every DoF in the wrist frame at mid-range (a mimic leader: its own joint's axis).
+    by_name = {j.name: j for j in joints}
+    def world_axis(jname: str) -> np.ndarray:
+        j = by_name[jname]
+        T = poses[names.index(j.parent)] @ j.T_parent_joint
+        return T[:3, :3] @ j.axis
+
+    dof_fingers: dict[int, list[int]] = {d: [] for d in range(D)}
+    for f, dofs in enumerate(finger_dofs):
+        for d in dofs:
+            dof_fingers[d].append(f)
+    # The most distal movable joint of each finger (paths run palm -> tip).
+    distal_axis = [world_axis(path[-1].name) if path else None for path in finger_paths]
+
+    closing = np.zeros(D)
+    roles: list[Role] = []
+    for d in range(D):
+        fingers = dof_fingers[d]
+        if not fingers:
+            roles.append("wrist")
+            continue
+        ax = world_axis(dof_names[d])
+        parallel = any(distal_axis[f] is not None and abs(float(ax @ distal_axis[f])) >= PARALLEL_COS
+                       for f in fingers)
+        if not parallel or abs(g_mid[d]) < 1e-9:
+            roles.append("spread")
+            continue
+        roles.append("flex")
+        closing[d] = -np.sign(g_mid[d])
+    return {"closing": closing, "roles": roles, "stability": stability, "palm_centre": palm_centre,
+            "palm_surface": palm_surface, "grasp_centre": grasp_centre, "approach": approach, "D": standoff}
