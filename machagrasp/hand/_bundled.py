@@ -20,5 +20,8 @@ def shared_hands() -> dict[str, Path]:
     root = shared_assets()
     if root is None or not (root / "hands").is_dir():
         return {}
-    return {d.name: d / f"{d.name}.urdf" for d in sorted((root / "hands").iterdir())
-            if (d / f"{d.name}.urdf").is_file()}
+    return {
+        d.name: d / f"{d.name}.urdf"
+        for d in sorted((root / "hands").iterdir())
+        if (d / f"{d.name}.urdf").is_file()
+    }

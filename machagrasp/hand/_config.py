@@ -34,23 +34,34 @@ class HandConfig:
         known = {"palm_link", "fingertips", "lock", "closing"}
         unknown = set(data) - known
         if unknown:
-            raise HandConfigError(f"unknown keys {sorted(unknown)}", source=source,
-                                  fix=f"use only {sorted(known)}")
+            raise HandConfigError(
+                f"unknown keys {sorted(unknown)}", source=source, fix=f"use only {sorted(known)}"
+            )
         palm = data.get("palm_link")
         if palm is not None and not isinstance(palm, str):
             raise HandConfigError("palm_link must be a link name", source=source, element="palm_link")
         tips = data.get("fingertips")
-        if tips is not None and (not isinstance(tips, list) or not all(isinstance(t, str) for t in tips) or not tips):
-            raise HandConfigError("fingertips must be a non-empty list of link names", source=source,
-                                  element="fingertips")
+        if tips is not None and (
+            not isinstance(tips, list) or not all(isinstance(t, str) for t in tips) or not tips
+        ):
+            raise HandConfigError(
+                "fingertips must be a non-empty list of link names", source=source, element="fingertips"
+            )
         lock = data.get("lock", {})
         if not isinstance(lock, dict) or not all(isinstance(v, int | float) for v in lock.values()):
             raise HandConfigError("lock must map joint names to numbers", source=source, element="lock")
         closing = data.get("closing", {})
         if not isinstance(closing, dict) or not all(v in (-1, 0, 1) for v in closing.values()):
-            raise HandConfigError("closing must map joint names to -1, 0 or +1", source=source, element="closing")
-        return HandConfig(palm, tuple(tips) if tips else None, {k: float(v) for k, v in lock.items()},
-                          {k: int(v) for k, v in closing.items()}, source)
+            raise HandConfigError(
+                "closing must map joint names to -1, 0 or +1", source=source, element="closing"
+            )
+        return HandConfig(
+            palm,
+            tuple(tips) if tips else None,
+            {k: float(v) for k, v in lock.items()},
+            {k: int(v) for k, v in closing.items()},
+            source,
+        )
 
     @staticmethod
     def load(path: Path) -> HandConfig:

@@ -31,13 +31,21 @@ def _build_chain(joints: Sequence[Joint], root_link: str) -> pk.Chain:
         if joint is None:
             pj = pk_frame.Joint(name=f"{link}__root", dtype=torch.float64)
         else:
-            offset = pk_tf.Transform3d(matrix=torch.tensor(joint.T_parent_joint, dtype=torch.float64),
-                                       dtype=torch.float64)
-            jtype = {"revolute": "revolute", "continuous": "revolute", "prismatic": "prismatic"}.get(joint.type,
-                                                                                                   "fixed")
+            offset = pk_tf.Transform3d(
+                matrix=torch.tensor(joint.T_parent_joint, dtype=torch.float64), dtype=torch.float64
+            )
+            jtype = {"revolute": "revolute", "continuous": "revolute", "prismatic": "prismatic"}.get(
+                joint.type, "fixed"
+            )
             axis = tuple(float(a) for a in joint.axis) if joint.movable else (0.0, 0.0, 1.0)
-            pj = pk_frame.Joint(name=joint.name, offset=offset, joint_type=jtype, axis=axis, dtype=torch.float64,
-                                limits=(joint.lower, joint.upper) if joint.movable else None)
+            pj = pk_frame.Joint(
+                name=joint.name,
+                offset=offset,
+                joint_type=jtype,
+                axis=axis,
+                dtype=torch.float64,
+                limits=(joint.lower, joint.upper) if joint.movable else None,
+            )
         fr = pk_frame.Frame(name=link, link=pk_frame.Link(name=link), joint=pj)
         fr.children = [make(c.child, c) for c in children.get(link, [])]
         return fr
@@ -59,9 +67,19 @@ class HandKinematics:
         dtype: torch.float32 or torch.float64.
     """
 
-    def __init__(self, joints: Sequence[Joint], wrist_link: str, link_names: Sequence[str],
-                 dof_names: Sequence[str], A: np.ndarray, b: np.ndarray, movable_names: Sequence[str],
-                 tip_links: Sequence[str], tip_points: np.ndarray, dtype: torch.dtype = torch.float32) -> None:
+    def __init__(
+        self,
+        joints: Sequence[Joint],
+        wrist_link: str,
+        link_names: Sequence[str],
+        dof_names: Sequence[str],
+        A: np.ndarray,
+        b: np.ndarray,
+        movable_names: Sequence[str],
+        tip_links: Sequence[str],
+        tip_points: np.ndarray,
+        dtype: torch.dtype = torch.float32,
+    ) -> None:
         self.dtype = dtype
         self.dof = len(dof_names)
         self.link_names = tuple(link_names)
@@ -71,18 +89,27 @@ class HandKinematics:
         pk_names = self.chain.get_joint_parameter_names()
         mov_index = {n: i for i, n in enumerate(movable_names)}
         # (n_pk, D) map from q to pytorch-kinematics' joint order.
-        self._A = torch.tensor(np.stack([A[mov_index[n]] for n in pk_names]) if pk_names else np.zeros((0, self.dof)),
-                               dtype=dtype)
+        self._A = torch.tensor(
+            np.stack([A[mov_index[n]] for n in pk_names]) if pk_names else np.zeros((0, self.dof)),
+            dtype=dtype,
+        )
         self._b = torch.tensor(np.array([b[mov_index[n]] for n in pk_names]), dtype=dtype)
         self._frame_idx = self.chain.get_frame_indices(*self.link_names)
         # Per pytorch-kinematics joint: the frame whose pose is the joint frame after its motion (its child
         # link), its type and axis; per tip: which joints lie on the path wrist -> tip.
         by_name = {j.name: j for j in joints}
         parent_joint = {j.child: j for j in joints}
-        self._joint_frame_idx = self.chain.get_frame_indices(*[by_name[n].child for n in pk_names]) if pk_names \
+        self._joint_frame_idx = (
+            self.chain.get_frame_indices(*[by_name[n].child for n in pk_names])
+            if pk_names
             else torch.zeros(0, dtype=torch.long)
-        self._joint_axis = torch.tensor(np.array([by_name[n].axis for n in pk_names]).reshape(-1, 3), dtype=dtype)
-        self._joint_revolute = torch.tensor([by_name[n].type != "prismatic" for n in pk_names], dtype=torch.bool)
+        )
+        self._joint_axis = torch.tensor(
+            np.array([by_name[n].axis for n in pk_names]).reshape(-1, 3), dtype=dtype
+        )
+        self._joint_revolute = torch.tensor(
+            [by_name[n].type != "prismatic" for n in pk_names], dtype=torch.bool
+        )
         on_path = np.zeros((len(self.tip_links), len(pk_names)))
         for t, tip in enumerate(self.tip_links):
             node = tip

@@ -35,15 +35,26 @@ def load_mesh_arrays(path: Path, source: str = "", element: str = "") -> tuple[n
     try:
         stat = path.stat()
     except OSError:
-        raise MissingMeshError(f"mesh file {path} not found", source=source or None, element=element or None,
-                               fix="put the mesh there or correct the filename") from None
+        raise MissingMeshError(
+            f"mesh file {path} not found",
+            source=source or None,
+            element=element or None,
+            fix="put the mesh there or correct the filename",
+        ) from None
     try:
         v, f = _load_cached(str(path), stat.st_mtime_ns)
     except Exception as e:  # trimesh raises many kinds of errors on corrupt files
-        raise MissingMeshError(f"cannot read mesh {path.name} ({type(e).__name__}: {e})", source=source or None,
-                               element=element or None,
-                               fix="convert it to a valid .stl/.obj/.ply (trimesh must be able to load it)") from None
+        raise MissingMeshError(
+            f"cannot read mesh {path.name} ({type(e).__name__}: {e})",
+            source=source or None,
+            element=element or None,
+            fix="convert it to a valid .stl/.obj/.ply (trimesh must be able to load it)",
+        ) from None
     if len(f) == 0 or len(v) == 0 or not np.all(np.isfinite(v)):
-        raise MissingMeshError(f"mesh {path.name} is empty or has non-finite vertices", source=source or None,
-                               element=element or None, fix="export the mesh again")
+        raise MissingMeshError(
+            f"mesh {path.name} is empty or has non-finite vertices",
+            source=source or None,
+            element=element or None,
+            fix="export the mesh again",
+        )
     return v, f

@@ -38,6 +38,9 @@ class HandModel:
     """
 
     name: str
+    """The URDF file's stem (``robot_name`` when loaded from a string)."""
+    robot_name: str
+    """The ``<robot name=...>`` attribute."""
     source: str
     """The URDF's path, or ``<string>``."""
     urdf_hash: str
@@ -139,8 +142,18 @@ class HandModel:
 
     @functools.lru_cache(maxsize=4)  # noqa: B019 - a HandModel is immutable and kept alive by its users
     def _kinematics_cache(self, dtype: torch.dtype) -> HandKinematics:
-        return HandKinematics(self.joints, self.wrist_link, self.link_names, self.dof_names, self.mimic_A,
-                              self.mimic_b, self.movable_names, self.fingertips, self.tip_points, dtype)
+        return HandKinematics(
+            self.joints,
+            self.wrist_link,
+            self.link_names,
+            self.dof_names,
+            self.mimic_A,
+            self.mimic_b,
+            self.movable_names,
+            self.fingertips,
+            self.tip_points,
+            dtype,
+        )
 
     def kal_weights(self, q: np.ndarray | None = None) -> np.ndarray:
         """(D,) KAL weights at ``q`` (default: the zero pose clipped to the limits)."""
@@ -167,9 +180,17 @@ def _lock_joint(j: Joint, value: float) -> Joint:
     else:
         motion = make_transform(axis_angle_to_matrix(j.axis, value))
     T = j.T_parent_joint @ motion
-    return replace(j, type="fixed", axis=frozen_array(np.zeros(3)), lower=0.0, upper=0.0, mimic=None,
-                   origin_xyz=frozen_array(T[:3, 3]), origin_rpy=frozen_array(matrix_to_rpy(T[:3, :3])),
-                   T_parent_joint=frozen_array(T))
+    return replace(
+        j,
+        type="fixed",
+        axis=frozen_array(np.zeros(3)),
+        lower=0.0,
+        upper=0.0,
+        mimic=None,
+        origin_xyz=frozen_array(T[:3, 3]),
+        origin_rpy=frozen_array(matrix_to_rpy(T[:3, :3])),
+        T_parent_joint=frozen_array(T),
+    )
 
 
 def _tip_point(link: Link, has_empty_child: np.ndarray | None) -> np.ndarray:
@@ -200,8 +221,9 @@ def _ray_exit(prim: Primitive, T_wrist_link: np.ndarray, origin: np.ndarray, dir
     o, d = R.T @ (origin - t), R.T @ direction
     if prim.code == BOX:
         half = prim.size / 2
-        with np.errstate(divide="ignore"):
-            ts = np.where(np.abs(d) > 1e-12, (np.sign(d) * half - o) / d, np.inf)
+        ok = np.abs(d) > 1e-12
+        ts = np.full(3, np.inf)
+        ts[ok] = (np.sign(d[ok]) * half[ok] - o[ok]) / d[ok]
         return float(max(0.0, ts.min()))
     if prim.code == CYLINDER:
         length, r = prim.size[0], prim.size[1]
@@ -246,12 +268,19 @@ def resolve_hand_path(hand: str | Path) -> Path:
     key = p.name[: -len(".urdf")] if p.name.endswith(".urdf") else p.name
     if str(hand) == p.name and key in bundled:
         return bundled[key]
-    raise UnknownHandError(f"{hand!r} is neither a URDF file nor a bundled hand",
-                           fix=f"give a path to a .urdf file or one of: {', '.join(sorted(bundled))}")
+    raise UnknownHandError(
+        f"{hand!r} is neither a URDF file nor a bundled hand",
+        fix=f"give a path to a .urdf file or one of: {', '.join(sorted(bundled))}",
+    )
 
 
-def load_hand_from_string(text: str | bytes, *, source: str = "<string>", urdf_dir: Path | None = None,
-                          config: HandConfig | None = None) -> HandModel:
+def load_hand_from_string(
+    text: str | bytes,
+    *,
+    source: str = "<string>",
+    urdf_dir: Path | None = None,
+    config: HandConfig | None = None,
+) -> HandModel:
     cfg = config or HandConfig()
     parsed = parse_urdf(text, source=source, urdf_dir=urdf_dir)
     joints = list(parsed.joints)
@@ -270,13 +299,20 @@ def load_hand_from_string(text: str | bytes, *, source: str = "<string>", urdf_d
 
     # Locks from the config.
     jnames = {j.name for j in joints}
-    for name, value in cfg.lock.items():
+    for name in cfg.lock:
         if name not in jnames:
             raise HandConfigError(f"lock names unknown joint {name!r}", source=cfg.source, element="lock")
     if cfg.lock:
-        joints = [_lock_joint(j, cfg.lock[j.name]) if j.name in cfg.lock else
-                  (_lock_joint(j, cfg.lock[j.mimic.joint] * j.mimic.multiplier + j.mimic.offset)
-                   if j.mimic and j.mimic.joint in cfg.lock else j) for j in joints]
+        joints = [
+            _lock_joint(j, cfg.lock[j.name])
+            if j.name in cfg.lock
+            else (
+                _lock_joint(j, cfg.lock[j.mimic.joint] * j.mimic.multiplier + j.mimic.offset)
+                if j.mimic and j.mimic.joint in cfg.lock
+                else j
+            )
+            for j in joints
+        ]
 
     children: dict[str, list[Joint]] = {}
     parent_joint: dict[str, Joint] = {}
@@ -295,8 +331,12 @@ def load_hand_from_string(text: str | bytes, *, source: str = "<string>", urdf_d
     movable = [j for j in joints if j.movable]
     independent = [j for j in movable if j.mimic is None]
     if not independent:
-        raise NoMovableJointError("the hand has no independent movable joint", source=source, element="robot",
-                                  fix="a hand needs at least one revolute, continuous or prismatic joint")
+        raise NoMovableJointError(
+            "the hand has no independent movable joint",
+            source=source,
+            element="robot",
+            fix="a hand needs at least one revolute, continuous or prismatic joint",
+        )
     dof_names = tuple(j.name for j in independent)
     dof_idx = {n: i for i, n in enumerate(dof_names)}
     A = np.zeros((len(movable), len(dof_names)))
@@ -324,8 +364,9 @@ def load_hand_from_string(text: str | bytes, *, source: str = "<string>", urdf_d
     if cfg.fingertips:
         for t in cfg.fingertips:
             if t not in link_by:
-                raise HandConfigError(f"fingertip {t!r} is not a link of the hand", source=cfg.source,
-                                      element="fingertips")
+                raise HandConfigError(
+                    f"fingertip {t!r} is not a link of the hand", source=cfg.source, element="fingertips"
+                )
         tips = list(cfg.fingertips)
     else:
         cands: list[str] = []
@@ -340,21 +381,30 @@ def load_hand_from_string(text: str | bytes, *, source: str = "<string>", urdf_d
         anc_sets = {c: set(ancestors(c)) for c in cands}
         tips = [c for c in cands if not any(c in anc_sets[o] for o in cands if o != c)]
         if not tips:
-            raise HandError("no fingertip found: no link with geometry is moved by a joint", source=source,
-                            element="robot", fix="give the finger links collision geometry, or list "
-                            "fingertips in a .hand.toml config")
+            raise HandError(
+                "no fingertip found: no link with geometry is moved by a joint",
+                source=source,
+                element="robot",
+                fix="give the finger links collision geometry, or list fingertips in a .hand.toml config",
+            )
     # The tip point: an empty child link on a fixed joint marks the tip (shadowhand's *tip links).
     tip_points = []
     for t in tips:
-        empty = [j for j in children.get(t, []) if not j.movable and not link_by[j.child].has_geometry
-                 and not children.get(j.child)]
+        empty = [
+            j
+            for j in children.get(t, [])
+            if not j.movable and not link_by[j.child].has_geometry and not children.get(j.child)
+        ]
         tip_points.append(_tip_point(link_by[t], empty[0].origin_xyz.copy() if len(empty) == 1 else None))
 
     # Palm: the lowest common ancestor of the fingertips (with geometry).
     if cfg.palm_link:
         if cfg.palm_link not in link_by:
-            raise HandConfigError(f"palm_link {cfg.palm_link!r} is not a link of the hand", source=cfg.source,
-                                  element="palm_link")
+            raise HandConfigError(
+                f"palm_link {cfg.palm_link!r} is not a link of the hand",
+                source=cfg.source,
+                element="palm_link",
+            )
         palm = cfg.palm_link
     else:
         chains = [[t, *ancestors(t)] for t in tips]
@@ -376,8 +426,18 @@ def load_hand_from_string(text: str | bytes, *, source: str = "<string>", urdf_d
         idx = sorted({int(d) for j in path_joints(t) if j.movable for d in np.nonzero(A[mov_row[j.name]])[0]})
         finger_dofs.append(tuple(idx))
 
-    kin = HandKinematics(joints, wrist, [lk.name for lk in links], dof_names, A, b, [j.name for j in movable],
-                         tips, np.array(tip_points), torch.float64)
+    kin = HandKinematics(
+        joints,
+        wrist,
+        [lk.name for lk in links],
+        dof_names,
+        A,
+        b,
+        [j.name for j in movable],
+        tips,
+        np.array(tip_points),
+        torch.float64,
+    )
     mid = (lower + upper) / 2
     finger_paths = [[j for j in path_joints(t) if j.movable] for t in tips]
     analysis = _analyse(kin, links, palm, mid, lower, upper, finger_dofs, finger_paths, joints, dof_names)
@@ -386,29 +446,61 @@ def load_hand_from_string(text: str | bytes, *, source: str = "<string>", urdf_d
     roles = list(analysis["roles"])
     for name, sign in cfg.closing.items():
         if name not in dof_idx:
-            raise HandConfigError(f"closing names {name!r}, which is not an independent DoF", source=cfg.source,
-                                  element="closing", fix=f"use one of {', '.join(dof_names)}")
+            raise HandConfigError(
+                f"closing names {name!r}, which is not an independent DoF",
+                source=cfg.source,
+                element="closing",
+                fix=f"use one of {', '.join(dof_names)}",
+            )
         closing[dof_idx[name]] = sign
-        roles[dof_idx[name]] = "flex" if sign != 0 else ("spread" if roles[dof_idx[name]] == "flex"
-                                                          else roles[dof_idx[name]])
+        roles[dof_idx[name]] = (
+            "flex" if sign != 0 else ("spread" if roles[dof_idx[name]] == "flex" else roles[dof_idx[name]])
+        )
 
     return HandModel(
-        name=parsed.name, source=source, urdf_hash=_sha1(text), links=links, joints=tuple(joints),
-        wrist_link=wrist, T_base_wrist=frozen_array(T_base_wrist), dof_names=dof_names,
-        lower=frozen_array(lower), upper=frozen_array(upper), movable_names=tuple(j.name for j in movable),
-        mimic_A=frozen_array(A), mimic_b=frozen_array(b), fingertips=tuple(tips),
-        tip_points=frozen_array(np.array(tip_points)), palm_link=palm, finger_dofs=tuple(finger_dofs),
-        closing_direction=frozen_array(closing), roles=tuple(roles),  # type: ignore[arg-type]
-        closing_auto=frozen_array(analysis["closing"]), sign_stability=frozen_array(analysis["stability"]),
-        palm_centre=frozen_array(analysis["palm_centre"]), palm_surface=frozen_array(analysis["palm_surface"]),
-        grasp_centre=frozen_array(analysis["grasp_centre"]), approach_axis=frozen_array(analysis["approach"]),
-        standoff_scale=float(analysis["D"]), config=cfg,
+        name=Path(source).stem if source != "<string>" else parsed.name,
+        robot_name=parsed.name,
+        source=source,
+        urdf_hash=_sha1(text),
+        links=links,
+        joints=tuple(joints),
+        wrist_link=wrist,
+        T_base_wrist=frozen_array(T_base_wrist),
+        dof_names=dof_names,
+        lower=frozen_array(lower),
+        upper=frozen_array(upper),
+        movable_names=tuple(j.name for j in movable),
+        mimic_A=frozen_array(A),
+        mimic_b=frozen_array(b),
+        fingertips=tuple(tips),
+        tip_points=frozen_array(np.array(tip_points)),
+        palm_link=palm,
+        finger_dofs=tuple(finger_dofs),
+        closing_direction=frozen_array(closing),
+        roles=tuple(roles),
+        closing_auto=frozen_array(analysis["closing"]),
+        sign_stability=frozen_array(analysis["stability"]),
+        palm_centre=frozen_array(analysis["palm_centre"]),
+        palm_surface=frozen_array(analysis["palm_surface"]),
+        grasp_centre=frozen_array(analysis["grasp_centre"]),
+        approach_axis=frozen_array(analysis["approach"]),
+        standoff_scale=float(analysis["D"]),
+        config=cfg,
     )
 
 
-def _analyse(kin: HandKinematics, links: Sequence[Link], palm: str, mid: np.ndarray, lower: np.ndarray,
-             upper: np.ndarray, finger_dofs: Sequence[tuple[int, ...]], finger_paths: Sequence[list[Joint]],
-             joints: Sequence[Joint], dof_names: Sequence[str]) -> dict:
+def _analyse(
+    kin: HandKinematics,
+    links: Sequence[Link],
+    palm: str,
+    mid: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    finger_dofs: Sequence[tuple[int, ...]],
+    finger_paths: Sequence[list[Joint]],
+    joints: Sequence[Joint],
+    dof_names: Sequence[str],
+) -> dict:
     """Closing directions, roles and the approach geometry, from kinematics at the mid-range pose."""
     D = len(dof_names)
     names = [lk.name for lk in links]
@@ -440,6 +532,7 @@ def _analyse(kin: HandKinematics, links: Sequence[Link], palm: str, mid: np.ndar
 
     # Axis of every DoF in the wrist frame at mid-range (a mimic leader: its own joint's axis).
     by_name = {j.name: j for j in joints}
+
     def world_axis(jname: str) -> np.ndarray:
         j = by_name[jname]
         T = poses[names.index(j.parent)] @ j.T_parent_joint
@@ -460,12 +553,21 @@ def _analyse(kin: HandKinematics, links: Sequence[Link], palm: str, mid: np.ndar
             roles.append("wrist")
             continue
         ax = world_axis(dof_names[d])
-        parallel = any(distal_axis[f] is not None and abs(float(ax @ distal_axis[f])) >= PARALLEL_COS
-                       for f in fingers)
+        parallel = any(
+            distal_axis[f] is not None and abs(float(ax @ distal_axis[f])) >= PARALLEL_COS for f in fingers
+        )
         if not parallel or abs(g_mid[d]) < 1e-9:
             roles.append("spread")
             continue
         roles.append("flex")
         closing[d] = -np.sign(g_mid[d])
-    return {"closing": closing, "roles": roles, "stability": stability, "palm_centre": palm_centre,
-            "palm_surface": palm_surface, "grasp_centre": grasp_centre, "approach": approach, "D": standoff}
+    return {
+        "closing": closing,
+        "roles": roles,
+        "stability": stability,
+        "palm_centre": palm_centre,
+        "palm_surface": palm_surface,
+        "grasp_centre": grasp_centre,
+        "approach": approach,
+        "D": standoff,
+    }

@@ -60,16 +60,29 @@ def _candidates(points: np.ndarray) -> list[Primitive]:
     assert best is not None
     _, R, lo, hi = best
     centre_local = (lo + hi) / 2
-    out = [Primitive(BOX, frozen_array(make_transform(R, R @ centre_local)), frozen_array(np.maximum(hi - lo, 1e-6)))]
+    out = [
+        Primitive(
+            BOX, frozen_array(make_transform(R, R @ centre_local)), frozen_array(np.maximum(hi - lo, 1e-6))
+        )
+    ]
     local = points @ R - centre_local
     for k in range(3):
         a, b = (k + 1) % 3, (k + 2) % 3
         radius = float(np.sqrt((local[:, a] ** 2 + local[:, b] ** 2).max()))
         Rc = np.stack([R[:, a], R[:, b], R[:, k]], axis=1)  # cylinder axis = local z
-        out.append(Primitive(CYLINDER, frozen_array(make_transform(Rc, R @ centre_local)),
-                             frozen_array([max(hi[k] - lo[k], 1e-6), max(radius, 1e-6), 0.0])))
+        out.append(
+            Primitive(
+                CYLINDER,
+                frozen_array(make_transform(Rc, R @ centre_local)),
+                frozen_array([max(hi[k] - lo[k], 1e-6), max(radius, 1e-6), 0.0]),
+            )
+        )
     radius = float(np.sqrt((local**2).sum(axis=1).max()))
-    out.append(Primitive(SPHERE, frozen_array(make_transform(t=R @ centre_local)), frozen_array([max(radius, 1e-6), 0, 0])))
+    out.append(
+        Primitive(
+            SPHERE, frozen_array(make_transform(t=R @ centre_local)), frozen_array([max(radius, 1e-6), 0, 0])
+        )
+    )
     return out
 
 

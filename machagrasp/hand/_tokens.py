@@ -29,7 +29,9 @@ def primitive_code(p: Primitive) -> np.ndarray:
     """(10,) ``[code, r, p, y, x, y, z, s0, s1, s2]``; the dummy is ``[3, 0, ..., 0]``."""
     if p.code == 3:
         return np.array([3.0] + [0.0] * 9)
-    return np.concatenate([[float(p.code)], matrix_to_rpy(p.T_link_prim[:3, :3]), p.T_link_prim[:3, 3], p.size])
+    return np.concatenate(
+        [[float(p.code)], matrix_to_rpy(p.T_link_prim[:3, :3]), p.T_link_prim[:3, 3], p.size]
+    )
 
 
 @dataclass(frozen=True, eq=False)
@@ -61,9 +63,18 @@ def hand_tokens(hand) -> HandTokens:  # hand: HandModel
     dof_idx = {n: i for i, n in enumerate(hand.dof_names)}
     rows = []
     for j in joints:
-        rows.append(np.concatenate([[j.lower, j.upper], j.origin_rpy, j.origin_xyz, j.axis,
-                                    primitive_code(links[j.parent].primitive),
-                                    primitive_code(links[j.child].primitive)]))
+        rows.append(
+            np.concatenate(
+                [
+                    [j.lower, j.upper],
+                    j.origin_rpy,
+                    j.origin_xyz,
+                    j.axis,
+                    primitive_code(links[j.parent].primitive),
+                    primitive_code(links[j.child].primitive),
+                ]
+            )
+        )
     tokens = np.array(rows, dtype=np.float32).reshape(len(joints), TOKEN_DIM)
     # Each joint <-> its child link; graph distances are link-tree distances between child links.
     parent_of = {j.child: j.parent for j in joints}
@@ -120,7 +131,9 @@ class HandBatch:
         return HandBatch(*(getattr(self, f)[idx] for f in self.__dataclass_fields__))
 
 
-def collate_hands(items: Sequence[tuple[HandTokens, np.ndarray, np.ndarray]], d_max: int = D_MAX) -> HandBatch:
+def collate_hands(
+    items: Sequence[tuple[HandTokens, np.ndarray, np.ndarray]], d_max: int = D_MAX
+) -> HandBatch:
     """Pad ``(tokens, lower, upper)`` of several hands into one :class:`HandBatch`."""
     B = len(items)
     M = max(t.tokens.shape[0] for t, _, _ in items)
@@ -135,8 +148,9 @@ def collate_hands(items: Sequence[tuple[HandTokens, np.ndarray, np.ndarray]], d_
     for b, (t, lo, hi) in enumerate(items):
         m = t.tokens.shape[0]
         if t.dof > d_max:
-            raise ConfigError(f"a hand with {t.dof} DoF does not fit d_max={d_max}",
-                              fix="train a model with a larger d_max")
+            raise ConfigError(
+                f"a hand with {t.dof} DoF does not fit d_max={d_max}", fix="train a model with a larger d_max"
+            )
         tokens[b, :m] = torch.from_numpy(t.tokens)
         pad[b, :m] = False
         spd[b, :m, :m] = torch.from_numpy(t.spd)

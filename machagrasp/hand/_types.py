@@ -22,7 +22,7 @@ PRIMITIVE_NAMES = {BOX: "box", CYLINDER: "cylinder", SPHERE: "sphere", DUMMY: "d
 
 
 def frozen_array(a: np.ndarray | list | tuple, dtype: type = np.float64) -> np.ndarray:
-    out = np.array(a, dtype=dtype)
+    out: np.ndarray = np.array(a, dtype=dtype)
     out.setflags(write=False)
     return out
 
@@ -50,12 +50,14 @@ class Geometry:
         """(P, 3) points on/inside the geometry, in the *link* frame, spanning its extent (for fitting)."""
         if self.kind == "box":
             hx, hy, hz = self.size / 2
-            local = np.array([[sx * hx, sy * hy, sz * hz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+            local = np.array(
+                [[sx * hx, sy * hy, sz * hz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+            )
         elif self.kind == "cylinder":
             r, length = self.size
             ang = np.linspace(0, 2 * np.pi, 24, endpoint=False)
             ring = np.stack([r * np.cos(ang), r * np.sin(ang), np.zeros_like(ang)], axis=1)
-            local = np.concatenate([ring + [0, 0, -length / 2], ring + [0, 0, length / 2]])
+            local = np.concatenate([ring + np.array([0, 0, -length / 2]), ring + np.array([0, 0, length / 2])])
         elif self.kind == "sphere":
             (r,) = self.size
             golden = np.pi * (3.0 - np.sqrt(5.0))

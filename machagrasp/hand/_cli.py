@@ -1,0 +1,120 @@
+"""``machagrasp hand inspect HAND [--json]`` and ``machagrasp hand list``."""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from typing import Annotated
+
+import numpy as np
+import tyro
+
+from ._bundled import bundled_hands
+from ._model import HandModel, load_hand
+
+
+@dataclass(frozen=True)
+class InspectArgs:
+    hand: tyro.conf.Positional[str]
+    """A URDF path or a bundled hand name (see ``machagrasp hand list``)."""
+    json: Annotated[bool, tyro.conf.arg(name="json")] = False
+    """Print one JSON object instead of the table."""
+
+
+def hand_summary(hand: HandModel, load_seconds: float | None = None) -> dict:
+    """The JSON object of ``hand inspect --json``."""
+    toks = hand.tokens()
+    kal = hand.kal_weights()
+    out = {
+        "name": hand.name,
+        "source": hand.source,
+        "urdf_hash": hand.urdf_hash,
+        "dof": hand.dof,
+        "joint_names": list(hand.dof_names),
+        "lower": hand.lower.tolist(),
+        "upper": hand.upper.tolist(),
+        "mimic": {
+            j.name: {"leader": j.mimic.joint, "multiplier": j.mimic.multiplier, "offset": j.mimic.offset}
+            for j in hand.joints
+            if j.mimic is not None
+        },
+        "wrist_link": hand.wrist_link,
+        "palm_link": hand.palm_link,
+        "fingertips": list(hand.fingertips),
+        "token_joints": list(toks.joint_names),
+        "tokens_shape": list(toks.tokens.shape),
+        "movable_mask": toks.movable_mask.astype(int).tolist(),
+        "kal_weights": [round(float(w), 6) for w in kal],
+        "closing_direction": hand.closing_direction.astype(int).tolist(),
+        "closing_auto": hand.closing_auto.astype(int).tolist(),
+        "roles": list(hand.roles),
+        "sign_stability": [round(float(s), 3) for s in hand.sign_stability],
+        "approach_axis": hand.approach_axis.round(6).tolist(),
+        "standoff_scale": round(hand.standoff_scale, 6),
+        "config": hand.config.source,
+    }
+    if load_seconds is not None:
+        out["load_seconds"] = round(load_seconds, 4)
+    return out
+
+
+def _table(hand: HandModel, s: dict) -> str:
+    lines = [
+        f"{hand.name}  ({hand.source})",
+        f"  DoF {hand.dof}   tokens {tuple(s['tokens_shape'])}   wrist {hand.wrist_link}   palm {hand.palm_link}",
+        f"  fingertips: {', '.join(hand.fingertips)}",
+        f"  approach axis {np.round(hand.approach_axis, 3).tolist()}   standoff scale D = "
+        f"{hand.standoff_scale * 100:.1f} cm   loaded in {s.get('load_seconds', 0):.2f} s",
+        "",
+    ]
+    head = f"  {'#':>2}  {'joint':<28} {'type':<10} {'lower':>7} {'upper':>7}  {'role':<6} {'close':>5} {'KAL w':>6}"
+    lines += [head, "  " + "-" * (len(head) - 2)]
+    types = {j.name: j.type for j in hand.joints}
+    for i, n in enumerate(hand.dof_names):
+        c = int(hand.closing_direction[i])
+        mark = "*" if c != int(hand.closing_auto[i]) else " "
+        close = {1: "+", -1: "-", 0: "."}[c] + mark
+        lines.append(
+            f"  {i:>2}  {n:<28} {types[n]:<10} {hand.lower[i]:>7.3f} {hand.upper[i]:>7.3f}  "
+            f"{hand.roles[i]:<6} {close:>5} {s['kal_weights'][i]:>6.2f}"
+        )
+    if s["mimic"]:
+        lines.append("")
+        lines += [
+            f"  mimic: {k} = {v['multiplier']:g} * {v['leader']} + {v['offset']:g}"
+            for k, v in s["mimic"].items()
+        ]
+    lines.append("")
+    lines.append(
+        "  close: + towards the upper limit, - towards the lower, . held (spread/wrist); "
+        "* = set by the hand config (automatic rule differs)"
+    )
+    return "\n".join(lines)
+
+
+def inspect_main(argv: list[str]) -> int:
+    args = tyro.cli(InspectArgs, args=argv, prog="machagrasp hand inspect")
+    t0 = time.perf_counter()
+    hand = load_hand(args.hand)
+    dt = time.perf_counter() - t0
+    s = hand_summary(hand, dt)
+    print(json.dumps(s) if args.json else _table(hand, s))
+    return 0
+
+
+@dataclass(frozen=True)
+class ListArgs:
+    json: Annotated[bool, tyro.conf.arg(name="json")] = False
+
+
+def list_main(argv: list[str]) -> int:
+    args = tyro.cli(ListArgs, args=argv, prog="machagrasp hand list")
+    hands = bundled_hands()
+    if args.json:
+        print(json.dumps({k: str(v) for k, v in hands.items()}))
+        return 0
+    for name, path in hands.items():
+        hand = load_hand(path)
+        print(f"{name:<12} {hand.dof:>3} DoF  {len(hand.fingertips)} fingers  {path}")
+    return 0

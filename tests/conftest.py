@@ -1,0 +1,31 @@
+"""Shared fixtures. Hands: ``bundled:<name>`` (static_assets) and ``shared:<name>`` (../shared/assets)."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+os.environ.setdefault(
+    "MACHAGRASP_CACHE", str(Path(__file__).resolve().parent.parent / ".pytest_cache" / "machagrasp")
+)
+
+from _support import ALL_HANDS, get_hand
+
+from machagrasp._paths import shared_assets
+
+
+@pytest.fixture(params=ALL_HANDS or ["none:none"])
+def any_hand(request):
+    if request.param == "none:none":
+        pytest.skip("no hands available")
+    return get_hand(request.param)
+
+
+@pytest.fixture
+def shared_dir() -> Path:
+    root = shared_assets()
+    if root is None:
+        pytest.skip("../shared/assets is absent")
+    return root

@@ -1,0 +1,212 @@
+"""Bad hand input gives typed MachaGraspError subclasses naming the file, the element and the fix."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+import trimesh
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from machagrasp.errors import (
+    DuplicateNameError,
+    MachaGraspError,
+    MeshUnitsError,
+    MissingMeshError,
+    MultipleRootsError,
+    NoMovableJointError,
+    NonFiniteValueError,
+    URDFParseError,
+    URDFStructureError,
+)
+from machagrasp.hand import load_hand, load_hand_from_string
+
+GOOD = """<robot name="tiny">
+  <link name="palm"><collision><geometry><box size="0.08 0.08 0.02"/></geometry></collision></link>
+  <link name="prox"><collision><origin xyz="0 0 0.02"/><geometry><cylinder radius="0.008" length="0.04"/></geometry></collision></link>
+  <link name="dist"><collision><origin xyz="0 0 0.015"/><geometry><sphere radius="0.009"/></geometry></collision></link>
+  <link name="tip"/>
+  <joint name="j1" type="revolute"><parent link="palm"/><child link="prox"/><origin xyz="0 0 0.01" rpy="0 0 0"/>
+    <axis xyz="1 0 0"/><limit lower="0" upper="1.5" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="prox"/><child link="dist"/><origin xyz="0 0 0.04"/>
+    <axis xyz="1 0 0"/><limit lower="0" upper="1.5" effort="1" velocity="1"/><mimic joint="j1" multiplier="0.5"/></joint>
+  <joint name="jt" type="fixed"><parent link="dist"/><child link="tip"/><origin xyz="0 0 0.03"/></joint>
+</robot>"""
+
+
+def test_good_tiny_hand_loads():
+    hand = load_hand_from_string(GOOD, source="tiny.urdf")
+    assert hand.dof == 1 and hand.fingertips == ("dist",)
+    assert np.allclose(hand.tip_points[0], [0, 0, 0.03])
+
+
+@pytest.mark.parametrize(
+    ("mutate", "error", "words"),
+    [
+        (lambda s: s.replace("</robot>", ""), URDFParseError, "not well-formed"),
+        (lambda s: s.replace("<robot", "<rabbit").replace("</robot>", "</rabbit>"), URDFParseError, "<robot"),
+        (lambda s: s.replace('name="prox"', 'name="palm"', 1), DuplicateNameError, "unique"),
+        (lambda s: s.replace('name="j2"', 'name="j1"'), DuplicateNameError, "unique"),
+        (
+            lambda s: s.replace('<link name="tip"/>', '<link name="tip"/><link name="stray"/>'),
+            MultipleRootsError,
+            "no parent joint",
+        ),
+        (
+            lambda s: s.replace(
+                'upper="1.5" effort="1" velocity="1"/></joint>\n  <joint name="j2"',
+                'upper="nan" effort="1" velocity="1"/></joint>\n  <joint name="j2"',
+            ),
+            NonFiniteValueError,
+            "NaN",
+        ),
+        (lambda s: s.replace('xyz="0 0 0.04"', 'xyz="0 inf 0.04"'), NonFiniteValueError, "infinite"),
+        (lambda s: s.replace('type="revolute"', 'type="fixed"'), NoMovableJointError, "movable"),
+        (lambda s: s.replace('type="revolute"', 'type="floating"', 1), URDFParseError, "not supported"),
+        (
+            lambda s: s.replace('<child link="dist"/>', '<child link="nowhere"/>'),
+            URDFStructureError,
+            "not defined",
+        ),
+        (lambda s: s.replace('<mimic joint="j1"', '<mimic joint="ghost"'), URDFStructureError, "mimic"),
+        (lambda s: s.replace('lower="0" upper="1.5"', 'lower="2" upper="1.5"', 1), URDFParseError, "above"),
+        (lambda s: s.replace('<axis xyz="1 0 0"/>', '<axis xyz="0 0 0"/>', 1), URDFParseError, "zero"),
+        (lambda s: s.replace('xyz="0 0 0.04"', 'xyz="0 0"'), URDFParseError, "3 numbers"),
+    ],
+)
+def test_bad_urdfs(mutate, error, words):
+    with pytest.raises(error) as info:
+        load_hand_from_string(mutate(GOOD), source="tiny.urdf")
+    msg = str(info.value)
+    assert "tiny.urdf" in msg and words in msg and "->" in msg  # file, what, and a fix
+
+
+def test_missing_mesh(tmp_path):
+    text = GOOD.replace(
+        '<geometry><sphere radius="0.009"/></geometry>',
+        '<geometry><mesh filename="meshes/tip.stl"/></geometry>',
+    )
+    (tmp_path / "h.urdf").write_text(text)
+    with pytest.raises(MissingMeshError) as info:
+        load_hand(tmp_path / "h.urdf")
+    assert "meshes/tip.stl" in str(info.value) and "link 'dist'" in str(info.value)
+
+
+def test_corrupt_mesh(tmp_path):
+    text = GOOD.replace(
+        '<geometry><sphere radius="0.009"/></geometry>', '<geometry><mesh filename="tip.stl"/></geometry>'
+    )
+    (tmp_path / "h.urdf").write_text(text)
+    (tmp_path / "tip.stl").write_bytes(b"solid x\n garbage \x00\x01")
+    with pytest.raises(MissingMeshError):
+        load_hand(tmp_path / "h.urdf")
+
+
+def test_millimetre_mesh(tmp_path):
+    trimesh.creation.box(extents=(18.0, 18.0, 30.0)).export(tmp_path / "tip.stl")  # 18 x 30 mm, in mm
+    text = GOOD.replace(
+        '<geometry><sphere radius="0.009"/></geometry>', '<geometry><mesh filename="tip.stl"/></geometry>'
+    )
+    (tmp_path / "h.urdf").write_text(text)
+    with pytest.raises(MeshUnitsError) as info:
+        load_hand(tmp_path / "h.urdf")
+    assert 'scale="0.001 0.001 0.001"' in str(info.value)
+    (tmp_path / "h.urdf").write_text(
+        text.replace('filename="tip.stl"', 'filename="tip.stl" scale="0.001 0.001 0.001"')
+    )
+    hand = load_hand(tmp_path / "h.urdf")
+    assert hand.link("dist").primitive.name in ("box", "cylinder")
+    assert (
+        np.allclose(sorted(hand.link("dist").primitive.size)[-1], 0.03, atol=1e-6)
+        or hand.link("dist").primitive.name == "cylinder"
+    )
+
+
+def test_package_uri_resolves(tmp_path):
+    pkg = tmp_path / "my_hand_description"
+    (pkg / "meshes").mkdir(parents=True)
+    (pkg / "urdf").mkdir()
+    trimesh.creation.icosphere(radius=0.009).export(pkg / "meshes" / "tip.stl")
+    text = GOOD.replace(
+        '<geometry><sphere radius="0.009"/></geometry>',
+        '<geometry><mesh filename="package://my_hand_description/meshes/tip.stl"/></geometry>',
+    )
+    (pkg / "urdf" / "h.urdf").write_text(text)
+    hand = load_hand(pkg / "urdf" / "h.urdf")
+    assert hand.link("dist").collisions[0].mesh_path == (pkg / "meshes" / "tip.stl").resolve()
+
+
+# --- fuzzing: nothing but MachaGraspError escapes ---------------------------------------------------
+_TOKENS = [
+    "nan",
+    "inf",
+    "-1",
+    "0",
+    "1e9",
+    "",
+    '"',
+    "<",
+    ">",
+    "/>",
+    "</link>",
+    "<joint",
+    "xyz",
+    "=",
+    " ",
+    "abc",
+    "revolute",
+    "fixed",
+    "continuous",
+    "prismatic",
+    "palm",
+    "prox",
+    "mimic",
+    "0 0",
+    "1 0 0 0",
+]
+
+
+@st.composite
+def mutated(draw):
+    text = GOOD
+    for _ in range(draw(st.integers(1, 4))):
+        kind = draw(st.sampled_from(["delete", "insert", "replace_number", "swap_attr"]))
+        if kind == "delete":
+            i = draw(st.integers(0, len(text) - 1))
+            n = draw(st.integers(1, 20))
+            text = text[:i] + text[i + n :]
+        elif kind == "insert":
+            i = draw(st.integers(0, len(text)))
+            text = text[:i] + draw(st.sampled_from(_TOKENS)) + text[i:]
+        elif kind == "replace_number":
+            nums = list(re.finditer(r"-?\d+(\.\d+)?", text))
+            if nums:
+                m = nums[draw(st.integers(0, len(nums) - 1))]
+                text = text[: m.start()] + draw(st.sampled_from(_TOKENS)) + text[m.end() :]
+        else:
+            names = list(re.finditer(r'"(palm|prox|dist|tip|j1|j2|jt)"', text))
+            if names:
+                m = names[draw(st.integers(0, len(names) - 1))]
+                text = (
+                    text[: m.start()]
+                    + '"'
+                    + draw(st.sampled_from(["palm", "prox", "dist", "tip", "j1", "x"]))
+                    + '"'
+                    + text[m.end() :]
+                )
+    return text
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(mutated())
+def test_fuzz_only_typed_errors_escape(text):
+    try:
+        hand = load_hand_from_string(text, source="fuzz.urdf")
+    except MachaGraspError:
+        return
+    # whatever loads is usable
+    assert hand.dof >= 1
+    assert np.all(np.isfinite(hand.tokens().tokens))
+    hand.kal_weights(hand.mid_q)
