@@ -1,0 +1,70 @@
+"""Training losses: eigengrasp regression, the Kinematic-Aware Articulation Loss (KAL), plain MSE.
+
+All take ``dof_mask (B, D)`` (True at valid DoF ``j < dof``) and ignore padded entries completely: their
+values, even NaN or inf, change neither the loss nor the gradients.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import Tensor
+
+from ..errors import ConfigError
+from ._checks import check_tensor
+
+
+def _masked(x: Tensor, mask: Tensor) -> Tensor:
+    return torch.where(mask, x, torch.zeros((), dtype=x.dtype, device=x.device))
+
+
+def eigengrasp_loss(E_pred: Tensor, E_true: Tensor, dof_mask: Tensor) -> Tensor:
+    """``(1/K_b) Σ_{k<K_b} ||e_k − e*_k||²`` over valid DoF, averaged over the batch; ``K_b = min(K, dof_b)``.
+
+    Args:
+        E_pred: ``(B, K, D)`` predicted eigengrasps.
+        E_true: ``(B, K, D)`` PCA eigengrasps; rows ``k >= dof`` (a hand with fewer DoF than K) and columns
+            ``j >= dof`` are ignored.
+        dof_mask: ``(B, D)`` bool, True at valid DoF.
+
+    Returns a scalar. For hands with ``dof >= K`` this is the paper's ``(1/K) Σ_k ||e_k − e*_k||²``.
+    """
+    check_tensor("E_pred", E_pred, (None, None, None), spec="(B, K, D)", kind="float")
+    B, K, D = E_pred.shape
+    check_tensor("E_true", E_true, (B, K, D), spec="(B, K, D)", kind="float")
+    check_tensor("dof_mask", dof_mask, (B, D), spec="(B, D)", kind="bool")
+    dof = dof_mask.sum(dim=-1)  # (B,)
+    if bool((dof < 1).any()):
+        raise ConfigError("eigengrasp_loss: every sample needs dof >= 1")
+    k_mask = torch.arange(K, device=dof.device)[None, :] < dof[:, None]  # (B, K)
+    valid = k_mask[:, :, None] & dof_mask[:, None, :]  # (B, K, D)
+    sq = _masked(E_pred - E_true, valid) ** 2  # (B, K, D)
+    per_sample = sq.sum(dim=(1, 2)) / dof.clamp(max=K).to(sq.dtype)  # (B,)
+    return per_sample.mean()
+
+
+def kal_loss(q_pred: Tensor, q_true: Tensor, weights: Tensor, dof_mask: Tensor) -> Tensor:
+    """KAL: per sample ``(1/d) Σ_{j<d} w_j (q_j − q*_j)²`` (d = the hand's dof), averaged over the batch.
+
+    Args:
+        q_pred: ``(B, D)`` predicted articulation.
+        q_true: ``(B, D)`` ground-truth articulation.
+        weights: ``(B, D)`` Jacobian-derived joint weights at ``q_true`` (mean ≈ 1 over valid DoF).
+        dof_mask: ``(B, D)`` bool, True at valid DoF.
+    """
+    check_tensor("q_pred", q_pred, (None, None), spec="(B, D)", kind="float")
+    shape = tuple(q_pred.shape)
+    check_tensor("q_true", q_true, shape, spec="(B, D)", kind="float")
+    check_tensor("weights", weights, shape, spec="(B, D)", kind="float")
+    check_tensor("dof_mask", dof_mask, shape, spec="(B, D)", kind="bool")
+    dof = dof_mask.sum(dim=-1)  # (B,)
+    if bool((dof < 1).any()):
+        raise ConfigError("kal_loss: every sample needs dof >= 1")
+    sq = _masked(q_pred - q_true, dof_mask) ** 2  # (B, D)
+    per_sample = (_masked(weights, dof_mask) * sq).sum(dim=-1) / dof.to(sq.dtype)  # (B,)
+    return per_sample.mean()
+
+
+def mse_loss(q_pred: Tensor, q_true: Tensor, dof_mask: Tensor) -> Tensor:
+    """Per-sample mean squared joint error over valid DoF, averaged over the batch (KAL with w = 1)."""
+    check_tensor("q_pred", q_pred, (None, None), spec="(B, D)", kind="float")
+    return kal_loss(q_pred, q_true, torch.ones_like(q_pred), dof_mask)
