@@ -1,0 +1,232 @@
+"""Convex collision geometry: the hull, or a CoACD decomposition cached on disk."""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import logging
+import os
+import subprocess
+import sys
+import tempfile
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+import trimesh
+
+from .._paths import cache_dir
+from ..errors import ObjectError
+
+_LOG = logging.getLogger(__name__)
+_CACHE_VERSION = "1"
+_WORKER = Path(__file__).with_name("_coacd_worker.py")
+
+
+@dataclasses.dataclass(frozen=True)
+class ConvexDecompositionConfig:
+    """CoACD settings, chosen so that one object takes seconds, not minutes, on a shared laptop core.
+
+    CoACD's run time depends less on its search budget than on how many parts the search produces before
+    merging (a poor search can yield 100+ parts and take minutes), so the search budget is kept moderate and
+    the wall time is bounded by running CoACD in a child process with ``timeout_s``.
+    """
+
+    threshold: float = 0.08
+    """Concavity threshold (CoACD's default 0.05 is finer and slower; 0.1 is coarse)."""
+    preprocess_resolution: int = 30
+    """Voxel resolution of CoACD's manifold pre-processing (only used for non-manifold input)."""
+    resolution: int = 500
+    """Surface samples per cut evaluation (CoACD default 2000)."""
+    mcts_iterations: int = 30
+    """Monte-Carlo tree search iterations per cut (CoACD default 150)."""
+    mcts_nodes: int = 10
+    """Child nodes per search node (CoACD default 20)."""
+    mcts_max_depth: int = 2
+    """Search depth (CoACD default 3)."""
+    max_hull_vertices: int = 64
+    """Vertices per convex part (MuJoCo builds one convex mesh per part)."""
+    seed: int = 0
+    """CoACD's random seed: the decomposition is reproducible."""
+    timeout_s: float = 120.0
+    """Wall-clock limit of one CoACD run; past it the convex hull is used (with a warning, not cached)."""
+    convex_tol: float = 0.02
+    """Tolerance of :meth:`ObjectModel.is_convex`: a mesh this close to its hull is used as one hull."""
+
+    def coacd_params(self, max_parts: int) -> dict[str, object]:
+        """Keyword arguments of ``coacd.run_coacd`` (everything that changes the result)."""
+        return {
+            "threshold": float(self.threshold),
+            "max_convex_hull": int(max_parts),
+            "preprocess_mode": "auto",
+            "preprocess_resolution": int(self.preprocess_resolution),
+            "resolution": int(self.resolution),
+            "mcts_nodes": int(self.mcts_nodes),
+            "mcts_iterations": int(self.mcts_iterations),
+            "mcts_max_depth": int(self.mcts_max_depth),
+            "max_ch_vertex": int(self.max_hull_vertices),
+            "seed": int(self.seed),
+        }
+
+
+def convex_cache_path(mesh: trimesh.Trimesh, max_parts: int, config: ConvexDecompositionConfig) -> Path:
+    """Cache file ``cache_dir()/convex/<sha1>.npz``, keyed by the mesh's bytes and CoACD's parameters."""
+    digest = hashlib.sha1()
+    digest.update(np.ascontiguousarray(mesh.vertices, dtype="<f8").tobytes())
+    digest.update(np.ascontiguousarray(mesh.faces, dtype="<i8").tobytes())
+    params = json.dumps(config.coacd_params(max_parts), sort_keys=True)
+    digest.update(f"{_CACHE_VERSION}|{params}".encode())
+    return cache_dir() / "convex" / f"{digest.hexdigest()}.npz"
+
+
+def cached_convex_parts(
+    mesh: trimesh.Trimesh, max_parts: int, config: ConvexDecompositionConfig
+) -> list[trimesh.Trimesh] | None:
+    """The cached decomposition of ``mesh``, or ``None`` when there is none (or it is unreadable)."""
+    return _read_parts(convex_cache_path(mesh, max_parts, config))
+
+
+def convex_parts(
+    mesh: trimesh.Trimesh,
+    *,
+    max_parts: int = 16,
+    config: ConvexDecompositionConfig | None = None,
+    convex: bool | None = None,
+    source: str | None = None,
+) -> list[trimesh.Trimesh]:
+    """Convex parts of ``mesh`` (same frame), at most ``max_parts``.
+
+    Args:
+        mesh: triangle mesh, (V, 3) vertices and (F, 3) faces.
+        convex: whether the mesh is (nearly) convex, if already known; a convex mesh gives ``[hull]``.
+            ``None`` tests it with the volume ratio (watertight meshes only; open ones are decomposed).
+        source: name used in warnings and errors.
+
+    Returns:
+        List of watertight convex meshes with outward winding. Decompositions are read from / written to the
+        disk cache; a failed or timed-out CoACD run gives ``[hull]`` with a warning and is not cached.
+    """
+    if max_parts < 1:
+        raise ObjectError(f"max_parts must be >= 1, got {max_parts}", source=source)
+    cfg = config or ConvexDecompositionConfig()
+    if convex is None:
+        convex = bool(mesh.is_volume and mesh.volume >= (1.0 - cfg.convex_tol) * mesh.convex_hull.volume)
+    if convex or max_parts == 1:
+        return [_hull(mesh, source)]
+
+    path = convex_cache_path(mesh, max_parts, cfg)
+    cached = _read_parts(path)
+    if cached is not None:
+        return cached
+    start = time.perf_counter()
+    try:
+        parts = _run_coacd(mesh, cfg.coacd_params(max_parts), cfg.timeout_s)
+    except Exception as exc:  # CoACD missing, crashing, timing out or failing on odd input
+        warnings.warn(
+            f"{source or 'mesh'}: convex decomposition failed ({type(exc).__name__}: {exc}); "
+            "using the convex hull as collision geometry",
+            stacklevel=2,
+        )
+        return [_hull(mesh, source)]
+    _LOG.info("CoACD: %d parts in %.1f s (%s)", len(parts), time.perf_counter() - start, source)
+    _write_parts(path, parts)
+    return parts
+
+
+def _hull(mesh: trimesh.Trimesh, source: str | None) -> trimesh.Trimesh:
+    try:
+        hull = mesh.convex_hull
+    except Exception as exc:  # qhull fails on flat input
+        raise ObjectError(
+            f"mesh has no 3D convex hull ({type(exc).__name__}); is it flat?",
+            source=source,
+            fix="use a mesh that encloses a volume",
+        ) from exc
+    return trimesh.Trimesh(vertices=np.asarray(hull.vertices), faces=np.asarray(hull.faces), process=False)
+
+
+def _run_coacd(mesh: trimesh.Trimesh, params: dict[str, object], timeout_s: float) -> list[trimesh.Trimesh]:
+    """CoACD in a child process (``_coacd_worker.py``), killed after ``timeout_s`` seconds."""
+    with tempfile.TemporaryDirectory(prefix="machagrasp_coacd_") as tmp:
+        in_path, out_path = Path(tmp) / "in.npz", Path(tmp) / "out.npz"
+        np.savez(
+            in_path,
+            vertices=np.asarray(mesh.vertices, dtype=np.float64),
+            faces=np.asarray(mesh.faces, dtype=np.int32),
+        )
+        try:
+            done = subprocess.run(
+                [sys.executable, str(_WORKER), str(in_path), str(out_path), json.dumps(params)],
+                capture_output=True,
+                text=True,
+                timeout=timeout_s,
+                check=False,
+            )
+        except subprocess.TimeoutExpired:
+            raise TimeoutError(f"CoACD took longer than {timeout_s:g} s") from None
+        if done.returncode != 0:
+            tail = (done.stderr or "").strip().splitlines()[-1:] or [f"exit status {done.returncode}"]
+            raise RuntimeError(f"CoACD worker failed: {tail[0][:200]}")
+        raw = _read_parts(out_path, warn=False)
+    if raw is None:
+        raise RuntimeError("CoACD worker wrote no result")
+    parts = []
+    for part in raw:
+        if len(part.faces) < 4:
+            continue
+        if part.volume < 0:  # make the winding outward
+            part.invert()
+        if part.volume > 0:
+            parts.append(part)
+    if not parts:
+        raise RuntimeError("CoACD returned no part with positive volume")
+    return parts
+
+
+def _read_parts(path: Path, warn: bool = True) -> list[trimesh.Trimesh] | None:
+    """Parts stored by :func:`_write_parts` (or the worker); ``None`` if absent or unreadable."""
+    if not path.is_file():
+        return None
+    try:
+        with np.load(path) as data:
+            vertices, faces = data["vertices"], data["faces"]
+            vertex_counts, face_counts = data["vertex_counts"], data["face_counts"]
+        parts = []
+        v_ends, f_ends = np.cumsum(vertex_counts), np.cumsum(face_counts)
+        for v1, nv, f1, nf in zip(v_ends, vertex_counts, f_ends, face_counts):
+            parts.append(
+                trimesh.Trimesh(vertices=vertices[v1 - nv : v1], faces=faces[f1 - nf : f1], process=False)
+            )
+        if not parts:
+            raise ValueError("no parts")
+        return parts
+    except Exception as exc:  # a truncated or foreign file: recompute
+        if warn:
+            warnings.warn(f"ignoring unreadable convex-decomposition cache {path} ({exc})", stacklevel=3)
+        return None
+
+
+def _write_parts(path: Path, parts: list[trimesh.Trimesh]) -> None:
+    """Write atomically (temporary file + rename) so that concurrent workers never read half a file."""
+    # same layout as the worker's output: parts concatenated, faces index within their own part
+    vertices = np.concatenate([p.vertices for p in parts]).astype(np.float64)  # (sum V_i, 3)
+    faces = np.concatenate([p.faces for p in parts]).astype(np.int64)  # (sum F_i, 3)
+    vertex_counts = np.array([len(p.vertices) for p in parts], dtype=np.int64)  # (P,)
+    face_counts = np.array([len(p.faces) for p in parts], dtype=np.int64)  # (P,)
+    tmp: str | None = None
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp.npz")
+        with os.fdopen(fd, "wb") as handle:
+            np.savez(
+                handle, vertices=vertices, faces=faces, vertex_counts=vertex_counts, face_counts=face_counts
+            )
+        os.replace(tmp, path)
+        tmp = None
+    except OSError as exc:
+        warnings.warn(f"could not write convex-decomposition cache {path} ({exc})", stacklevel=3)
+    finally:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)

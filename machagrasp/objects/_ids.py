@@ -1,0 +1,89 @@
+"""Object ids: short strings from which an object is rebuilt (the data engine stores only these).
+
+- ``procedural:<family>:<seed>``: :func:`machagrasp.objects.procedural.generate` (``seed`` a non-negative int).
+- ``mesh:<path>[@<scale>]``: :func:`machagrasp.objects.load_object`; ``path`` as given (POSIX separators,
+  relative paths are resolved against a root when rebuilding, a bare name may be a demo object), ``scale``
+  written with ``repr`` so that it round-trips exactly, omitted when 1.
+- ``upload:<sha1>``: bytes parsed in memory; it names the data but cannot be rebuilt.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path, PurePath
+
+from ..errors import ObjectError
+
+PROCEDURAL_PREFIX = "procedural:"
+MESH_PREFIX = "mesh:"
+UPLOAD_PREFIX = "upload:"
+
+
+@dataclasses.dataclass(frozen=True)
+class ProceduralId:
+    """A parsed ``procedural:<family>:<seed>`` id."""
+
+    family: str
+    seed: int
+
+
+@dataclasses.dataclass(frozen=True)
+class MeshId:
+    """A parsed ``mesh:<path>[@<scale>]`` id."""
+
+    path: str
+    scale: float
+
+
+@dataclasses.dataclass(frozen=True)
+class UploadId:
+    """A parsed ``upload:<sha1>`` id."""
+
+    digest: str
+
+
+def procedural_id(family: str, seed: int) -> str:
+    """``procedural:<family>:<seed>``."""
+    return f"{PROCEDURAL_PREFIX}{family}:{int(seed)}"
+
+
+def mesh_id(path: str | PurePath, scale: float = 1.0) -> str:
+    """``mesh:<path>`` or ``mesh:<path>@<scale>`` (POSIX separators; scale omitted when exactly 1)."""
+    text = PurePath(path).as_posix() if isinstance(path, PurePath) else str(path).replace("\\", "/")
+    return f"{MESH_PREFIX}{text}" if float(scale) == 1.0 else f"{MESH_PREFIX}{text}@{float(scale)!r}"
+
+
+def parse_object_id(object_id: str) -> ProceduralId | MeshId | UploadId:
+    """Parse an object id; raises :class:`ObjectError` naming the expected forms when it is malformed."""
+    forms = "expected 'procedural:<family>:<seed>' or 'mesh:<path>[@<scale>]'"
+    if object_id.startswith(PROCEDURAL_PREFIX):
+        family, sep, seed_text = object_id[len(PROCEDURAL_PREFIX) :].rpartition(":")
+        if not sep or not family or not seed_text.isdigit():
+            raise ObjectError(f"malformed object id {object_id!r}", fix=forms)
+        return ProceduralId(family=family, seed=int(seed_text))
+    if object_id.startswith(MESH_PREFIX):
+        body = object_id[len(MESH_PREFIX) :]
+        path, scale = body, 1.0
+        head, sep, tail = body.rpartition("@")
+        if sep and head:
+            try:
+                value = float(tail)
+            except ValueError:
+                value = math.nan  # an '@' that is part of the file name
+            if math.isfinite(value) and value > 0:
+                path, scale = head, value
+        if not path:
+            raise ObjectError(f"malformed object id {object_id!r}: empty path", fix=forms)
+        return MeshId(path=path, scale=scale)
+    if object_id.startswith(UPLOAD_PREFIX):
+        return UploadId(digest=object_id[len(UPLOAD_PREFIX) :])
+    raise ObjectError(f"unknown object id {object_id!r}", fix=forms)
+
+
+def resolve_mesh_path(path: str, root: Path | None) -> Path:
+    """A mesh id's path as a file path: relative paths are taken relative to ``root`` (default: as given)."""
+    candidate = Path(path)
+    if root is not None and not candidate.is_absolute():
+        candidate = Path(root) / candidate
+    return candidate
