@@ -12,8 +12,14 @@ from pathlib import Path
 class MachaGraspError(Exception):
     """Base class of every error MachaGrasp raises on bad input or bad state."""
 
-    def __init__(self, message: str, *, source: str | Path | None = None, element: str | None = None,
-                 fix: str | None = None) -> None:
+    def __init__(
+        self,
+        message: str,
+        *,
+        source: str | Path | None = None,
+        element: str | None = None,
+        fix: str | None = None,
+    ) -> None:
         self.source = str(source) if source is not None else None
         self.element = element
         self.fix = fix
