@@ -1,0 +1,11 @@
+"""Data sets: schema, the synthesis driver, loading, PCA eigengrasps and augmentation."""
+
+from ._objects import object_ids_for as object_ids_for
+from ._objects import resolve_object as resolve_object
+from ._schema import REASONS as REASONS
+from ._schema import list_shards as list_shards
+from ._schema import read_manifest as read_manifest
+from ._schema import read_shard as read_shard
+from ._synth import SynthConfig as SynthConfig
+from ._synth import perturb as perturb
+from ._synth import summarise as summarise

@@ -1,0 +1,129 @@
+"""The on-disk data set: a folder with a manifest and atomic, compressed shards.
+
+::
+
+    DATA_DIR/
+      manifest.json          config, package versions, seeds, hands (name, URDF hash, DoF, joints), counts
+      shards/shard-00007.npz one block of objects, all hands: every attempted grasp with its hold result
+
+A shard holds, for its ``n`` objects and ``G`` grasp attempts:
+
+=================  ==============  ==============================================================
+key                shape, dtype    meaning
+=================  ==============  ==============================================================
+object_ids         (n,) str        ids from which the objects are rebuilt (``procedural:mug:17``)
+object_scales      (n,) float32
+points             (n, P, 3) f16   the object's surface point cloud (object frame), stored once
+hand_index         (G,) int8       index into ``manifest["hands"]``
+object_index       (G,) int16      index into this shard's objects
+wrist_pos          (G, 3) float32  T_object_wrist translation
+wrist_quat         (G, 4) float32  T_object_wrist rotation, wxyz
+q                  (G, 24) float32 independent DoF, zero-padded beyond the hand's DoF
+success            (G,) bool       strict (or the run's protocol) hold test passed
+reason             (G,) uint8      index into ``REASONS``
+translation        (G, 6) float16  max object translation per pull direction (m), NaN if not run
+rotation           (G, 6) float16  max rotation per direction (deg)
+penetration        (G,) float16    m, at the placed pose
+robust             (G,) int8       perturbed replay: 1 passed, 0 failed, -1 not run
+=================  ==============  ==============================================================
+
+Shards are written to a temporary name and renamed, so a crash never leaves half a shard; a resumed run
+skips the shards that exist.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import DataError
+
+SCHEMA_VERSION = 1
+Q_PAD = 24
+REASONS = ("ok", "penetration", "self_collision", "no_contact", "slip", "dropped", "unstable")
+REASON_CODE = {r: i for i, r in enumerate(REASONS)}
+SHARED_TOKEN = "$SHARED"
+"""Object ids of meshes in the shared test data store their path relative to it, behind this token."""
+
+GRASP_KEYS = (
+    "hand_index",
+    "object_index",
+    "wrist_pos",
+    "wrist_quat",
+    "q",
+    "success",
+    "reason",
+    "translation",
+    "rotation",
+    "penetration",
+    "robust",
+)
+
+
+def shard_name(index: int) -> str:
+    return f"shard-{index:05d}.npz"
+
+
+def atomic_write_bytes(path: Path, write) -> None:
+    """Write through ``write(file)`` to a temporary file beside ``path``, then rename it into place."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_shard(path: Path, arrays: dict[str, np.ndarray]) -> None:
+    atomic_write_bytes(path, lambda f: np.savez_compressed(f, **arrays))
+
+
+def read_shard(path: Path) -> dict[str, np.ndarray]:
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return {k: z[k] for k in z.files}
+    except Exception as e:
+        raise DataError(
+            f"cannot read shard ({e})", source=path, fix="delete it and resume the synthesis"
+        ) from None
+
+
+def write_manifest(data_dir: Path, manifest: dict[str, Any]) -> None:
+    text = json.dumps(manifest, indent=2, sort_keys=False)
+    atomic_write_bytes(data_dir / "manifest.json", lambda f: f.write(text.encode()))
+
+
+def read_manifest(data_dir: Path) -> dict[str, Any]:
+    path = Path(data_dir) / "manifest.json"
+    if not path.is_file():
+        raise DataError(
+            "no manifest.json: not a MachaGrasp data set",
+            source=data_dir,
+            fix="point --data at a folder written by `machagrasp synth`",
+        )
+    try:
+        manifest = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as e:
+        raise DataError(f"unreadable manifest ({e})", source=path) from None
+    if manifest.get("schema_version") != SCHEMA_VERSION:
+        raise DataError(
+            f"schema version {manifest.get('schema_version')}, this MachaGrasp reads {SCHEMA_VERSION}",
+            source=path,
+            fix="regenerate the data set with this version",
+        )
+    return manifest
+
+
+def list_shards(data_dir: Path) -> list[Path]:
+    return sorted((Path(data_dir) / "shards").glob("shard-*.npz"))

@@ -1,0 +1,356 @@
+"""The data engine: objects x hands x wrist proposals -> closing oracle -> hold test -> shards.
+
+Work is split into shards of a few objects (all hands each). Shards are independent: worker processes (or
+machines, with ``shard=(I, N)``) take them in any order, write them atomically, and a resumed run skips
+the finished ones, so an interrupted synthesis loses at most the shards in flight.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import platform
+import time
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import DataError
+from ..sim import Protocol
+from ._objects import object_ids_for, resolve_object
+from ._schema import (
+    Q_PAD,
+    REASON_CODE,
+    SCHEMA_VERSION,
+    list_shards,
+    read_manifest,
+    read_shard,
+    shard_name,
+    write_manifest,
+    write_shard,
+)
+
+
+@dataclass(frozen=True)
+class SynthConfig:
+    hands: tuple[str, ...]
+    """Bundled hand names or URDF paths."""
+    objects: str
+    """``procedural:N[,SEED]`` or a folder of meshes."""
+    families: tuple[str, ...] | None = None
+    """Procedural families to draw from (default: all)."""
+    proposals_per_object: int = 16
+    """Wrist proposals tried per (hand, object)."""
+    max_stable_per_object: int | None = None
+    """Stop proposing for a (hand, object) once this many stable grasps are found."""
+    objects_per_shard: int = 4
+    n_points: int = 1024
+    """Points of each object's stored point cloud."""
+    protocol: Protocol = "strict"
+    robust: bool = False
+    """Keep only grasps that also survive one perturbed replay (1 mm / 1 deg wrist, 0.01 rad joints)."""
+    seed: int = 0
+    scale: float = 1.0
+    """Scale applied to mesh files."""
+
+    def to_json(self) -> dict[str, Any]:
+        d = dataclasses.asdict(self)
+        d["hands"] = list(self.hands)
+        d["families"] = list(self.families) if self.families else None
+        return d
+
+
+def _versions() -> dict[str, str]:
+    import mujoco
+    import torch
+    import trimesh
+
+    from .. import __version__
+
+    return {
+        "machagrasp": __version__,
+        "mujoco": mujoco.__version__,
+        "torch": torch.__version__,
+        "trimesh": trimesh.__version__,
+        "numpy": np.__version__,
+        "python": platform.python_version(),
+    }
+
+
+def _hand_entry(spec: str) -> dict[str, Any]:
+    from ..hand import load_hand, resolve_hand_path
+
+    hand = load_hand(spec)
+    path = resolve_hand_path(spec)
+    return {
+        "name": hand.name,
+        "spec": spec,
+        "source": str(path),
+        "urdf_hash": hand.urdf_hash,
+        "dof": hand.dof,
+        "joint_names": list(hand.dof_names),
+    }
+
+
+def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
+    """Create or check the data set's manifest; returns it. A resumed run must use the same options."""
+    out.mkdir(parents=True, exist_ok=True)
+    hands = [_hand_entry(h) for h in cfg.hands]
+    object_ids = object_ids_for(cfg.objects, cfg.families, cfg.scale)
+    n_shards = (len(object_ids) + cfg.objects_per_shard - 1) // cfg.objects_per_shard
+    if (out / "manifest.json").is_file():
+        manifest = read_manifest(out)
+        if manifest["config"] != cfg.to_json() or [h["urdf_hash"] for h in manifest["hands"]] != [
+            h["urdf_hash"] for h in hands
+        ]:
+            raise DataError(
+                "the folder holds a synthesis with other options or hands",
+                source=out,
+                fix="resume with the same options, or write to a new --out folder",
+            )
+        return manifest
+    manifest = {
+        "schema_version": SCHEMA_VERSION,
+        "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
+        "config": cfg.to_json(),
+        "versions": _versions(),
+        "hands": hands,
+        "object_ids": object_ids,
+        "n_shards": n_shards,
+        "counts": {},
+    }
+    write_manifest(out, manifest)
+    return manifest
+
+
+def shard_objects(manifest: dict[str, Any], index: int) -> list[str]:
+    k = manifest["config"]["objects_per_shard"]
+    return manifest["object_ids"][index * k : (index + 1) * k]
+
+
+# ---------------------------------------------------------------------------------------------------
+# One shard (runs in a worker process)
+# ---------------------------------------------------------------------------------------------------
+def perturb(
+    T: np.ndarray,
+    q: np.ndarray,
+    rng: np.random.Generator,
+    trans: float = 0.001,
+    rot_deg: float = 1.0,
+    joint: float = 0.01,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The robustness perturbation (DESIGN.md): Gaussian 1 mm / 1 deg on the wrist, 0.01 rad per joint."""
+    from ..hand._spatial import axis_angle_to_matrix
+
+    axis = rng.normal(size=3)
+    axis /= np.linalg.norm(axis)
+    Tp = T.copy()
+    Tp[:3, :3] = axis_angle_to_matrix(axis, np.radians(rot_deg) * rng.normal()) @ T[:3, :3]
+    Tp[:3, 3] = T[:3, 3] + rng.normal(scale=trans, size=3)
+    return Tp, q + rng.normal(scale=joint, size=q.shape)
+
+
+def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]:
+    """Synthesise one shard and write it; returns its counts."""
+    from ..hand import load_hand
+    from ..hand._spatial import matrix_to_quat_wxyz
+    from ..sim import HoldTester, SimConfig, oracle_grasp, propose_wrist_poses
+
+    cfg = manifest["config"]
+    t_wall, t_cpu = time.perf_counter(), time.process_time()
+    ids = shard_objects(manifest, index)
+    hands = [load_hand(h["source"]) for h in manifest["hands"]]
+    for h, entry in zip(hands, manifest["hands"]):
+        if h.urdf_hash != entry["urdf_hash"]:
+            raise DataError(
+                f"hand {entry['name']} changed since the synthesis started",
+                source=entry["source"],
+                fix="finish with the original URDF or start a new data set",
+            )
+    sim_cfg = SimConfig(protocol=cfg["protocol"])
+    rows: dict[str, list] = {
+        k: []
+        for k in (
+            "hand_index",
+            "object_index",
+            "wrist_pos",
+            "wrist_quat",
+            "q",
+            "success",
+            "reason",
+            "translation",
+            "rotation",
+            "penetration",
+            "robust",
+        )
+    }
+    points_all = []
+    for oi, oid in enumerate(ids):
+        obj = resolve_object(oid)
+        pts, nrm = obj.sample_surface(max(cfg["n_points"], 2048), seed=0)
+        points_all.append(pts[: cfg["n_points"]].astype(np.float16))
+        for hi, hand in enumerate(hands):
+            tester = HoldTester(hand, obj, sim_cfg)
+            rng = np.random.default_rng([cfg["seed"], index, oi, hi])
+            stable = 0
+            tried = 0
+            while tried < cfg["proposals_per_object"]:
+                batch = min(8, cfg["proposals_per_object"] - tried)
+                props = propose_wrist_poses(tester.scene, pts, nrm, batch, rng)
+                if len(props.T_object_wrist) == 0:
+                    break
+                for T, q_open in zip(props.T_object_wrist, props.q_open):
+                    tried += 1
+                    g = oracle_grasp(tester, T, q_open)
+                    robust = -1
+                    if g.hold.success and cfg["robust"]:
+                        Tp, qp = perturb(g.T_object_wrist, g.q, rng)
+                        robust = int(tester.run(Tp, np.clip(qp, hand.lower, hand.upper)).success)
+                    qpad = np.zeros(Q_PAD, dtype=np.float32)
+                    qpad[: hand.dof] = g.q
+                    rows["hand_index"].append(hi)
+                    rows["object_index"].append(oi)
+                    rows["wrist_pos"].append(g.T_object_wrist[:3, 3])
+                    rows["wrist_quat"].append(matrix_to_quat_wxyz(g.T_object_wrist[:3, :3]))
+                    rows["q"].append(qpad)
+                    ok = g.hold.success and (robust != 0)
+                    rows["success"].append(ok)
+                    rows["reason"].append(REASON_CODE[g.hold.reason])  # "ok" + robust 0: failed replay
+                    rows["translation"].append(g.hold.translation)
+                    rows["rotation"].append(g.hold.rotation_deg)
+                    rows["penetration"].append(g.hold.penetration)
+                    rows["robust"].append(robust)
+                    stable += int(ok)
+                    if cfg["max_stable_per_object"] and stable >= cfg["max_stable_per_object"]:
+                        break
+                if cfg["max_stable_per_object"] and stable >= cfg["max_stable_per_object"]:
+                    break
+    G = len(rows["success"])
+    arrays = {
+        "object_ids": np.array(ids, dtype=str),
+        "object_scales": np.array([resolve_scale(o) for o in ids], dtype=np.float32),
+        "points": np.stack(points_all) if points_all else np.zeros((0, cfg["n_points"], 3), np.float16),
+        "hand_index": np.array(rows["hand_index"], dtype=np.int8),
+        "object_index": np.array(rows["object_index"], dtype=np.int16),
+        "wrist_pos": np.array(rows["wrist_pos"], dtype=np.float32).reshape(G, 3),
+        "wrist_quat": np.array(rows["wrist_quat"], dtype=np.float32).reshape(G, 4),
+        "q": np.array(rows["q"], dtype=np.float32).reshape(G, Q_PAD),
+        "success": np.array(rows["success"], dtype=bool),
+        "reason": np.array(rows["reason"], dtype=np.uint8),
+        "translation": np.array(rows["translation"], dtype=np.float16).reshape(G, -1),
+        "rotation": np.array(rows["rotation"], dtype=np.float16).reshape(G, -1),
+        "penetration": np.array(rows["penetration"], dtype=np.float16),
+        "robust": np.array(rows["robust"], dtype=np.int8),
+        "seconds": np.array([time.perf_counter() - t_wall, time.process_time() - t_cpu]),
+    }
+    write_shard(out / "shards" / shard_name(index), arrays)
+    return {
+        "index": index,
+        "attempts": G,
+        "stable": int(arrays["success"].sum()),
+        "per_hand": [int(arrays["success"][arrays["hand_index"] == h].sum()) for h in range(len(hands))],
+        "cpu_seconds": float(arrays["seconds"][1]),
+    }
+
+
+def resolve_scale(object_id: str) -> float:
+    if "@" in object_id and object_id.startswith("mesh:"):
+        try:
+            return float(object_id.rsplit("@", 1)[1])
+        except ValueError:
+            return 1.0
+    return 1.0
+
+
+# ---------------------------------------------------------------------------------------------------
+# Driver
+# ---------------------------------------------------------------------------------------------------
+def pending_shards(out: Path, manifest: dict[str, Any], shard: tuple[int, int] | None) -> list[int]:
+    done = {p.name for p in list_shards(out)}
+    todo = [i for i in range(manifest["n_shards"]) if shard_name(i) not in done]
+    if shard is not None:
+        i, n = shard
+        todo = [k for k in todo if k % n == i]
+    return todo
+
+
+def _worker_init() -> None:
+    import torch
+
+    torch.set_num_threads(1)
+
+
+def _run(args: tuple[str, dict[str, Any], int]) -> dict[str, Any]:
+    out, manifest, index = args
+    return run_shard(Path(out), manifest, index)
+
+
+def iter_synthesis(
+    out: Path, manifest: dict[str, Any], todo: Sequence[int], workers: int
+) -> Iterator[dict[str, Any]]:
+    """Run the pending shards, yielding each one's counts as it finishes."""
+    if workers <= 1:
+        for i in todo:
+            yield run_shard(out, manifest, i)
+        return
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+    with ctx.Pool(workers, initializer=_worker_init, maxtasksperchild=50) as pool:
+        yield from pool.imap_unordered(_run, [(str(out), manifest, i) for i in todo])
+
+
+def summarise(out: Path) -> dict[str, Any]:
+    """Counts per hand and per object family, from the shards on disk."""
+    manifest = read_manifest(out)
+    names = [h["name"] for h in manifest["hands"]]
+    per_hand = {n: {"attempts": 0, "stable": 0} for n in names}
+    per_family: dict[str, dict[str, dict[str, int]]] = {}
+    reasons: dict[str, int] = {}
+    cpu = wall = 0.0
+    shards = list_shards(out)
+    n_objects = 0
+    from ._schema import REASONS
+
+    for path in shards:
+        s = read_shard(path)
+        n_objects += len(s["object_ids"])
+        cpu += float(s["seconds"][1])
+        wall += float(s["seconds"][0])
+        fam = np.array([_family(o) for o in s["object_ids"]])
+        for h, n in enumerate(names):
+            sel = s["hand_index"] == h
+            per_hand[n]["attempts"] += int(sel.sum())
+            per_hand[n]["stable"] += int(s["success"][sel].sum())
+            for f in np.unique(fam):
+                fsel = sel & (fam[s["object_index"]] == f)
+                entry = per_family.setdefault(n, {}).setdefault(str(f), {"attempts": 0, "stable": 0})
+                entry["attempts"] += int(fsel.sum())
+                entry["stable"] += int(s["success"][fsel].sum())
+        for code, count in zip(*np.unique(s["reason"], return_counts=True)):
+            reasons[REASONS[code]] = reasons.get(REASONS[code], 0) + int(count)
+        if (s["robust"] >= 0).any():
+            reasons["robust_replay_failed"] = reasons.get("robust_replay_failed", 0) + int(
+                (s["robust"] == 0).sum()
+            )
+    total = sum(v["stable"] for v in per_hand.values())
+    return {
+        "shards_done": len(shards),
+        "shards_total": manifest["n_shards"],
+        "objects": n_objects,
+        "stable": total,
+        "attempts": sum(v["attempts"] for v in per_hand.values()),
+        "per_hand": per_hand,
+        "per_family": per_family,
+        "reasons": reasons,
+        "cpu_seconds": round(cpu, 1),
+        "worker_wall_seconds": round(wall, 1),
+        "stable_per_cpu_hour": round(total / cpu * 3600, 1) if cpu > 0 else None,
+    }
+
+
+def _family(object_id: str) -> str:
+    parts = object_id.split(":")
+    return parts[1] if parts[0] == "procedural" and len(parts) == 3 else "mesh"

@@ -1,0 +1,259 @@
+"""Inference: ``MachaGrasp.from_checkpoint(path).predict(hand, object, T_object_wrist)``, and the
+``machagrasp predict`` command.
+
+Per-hand results (morphology embedding ``m`` and eigengrasps ``E``) and per-object features ``f_obj`` are
+cached, so repeated predictions for new wrist poses run only the amplitude predictor.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import time
+from collections import OrderedDict
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Any
+
+import numpy as np
+import torch
+import tyro
+
+from ._paths import static_assets
+from .checkpoint import load_checkpoint
+from .errors import CheckpointError, ConfigError, ObjectError
+from .hand import HandModel, hand_batch, load_hand
+from .model import MachaGraspNet, ModelConfig, MorphologyOutput, decode
+from .objects import ObjectModel, load_object
+
+
+@dataclass(frozen=True)
+class Prediction:
+    q: np.ndarray
+    """(B, D) articulation (independent DoF, URDF order), clipped to the joint limits."""
+    amplitudes: np.ndarray
+    """(B, K) eigengrasp amplitudes (zero for k >= DoF)."""
+    joint_names: tuple[str, ...]
+    T_object_wrist: np.ndarray
+    """(B, 4, 4) the wrist poses predicted for."""
+
+
+def checkpoints_dir() -> Path:
+    return static_assets() / "checkpoints"
+
+
+def default_checkpoints(hand_name: str) -> tuple[Path, Path, str]:
+    """(KAL checkpoint, MSE checkpoint, label) for a hand: its own fine-tuned pair where one ships, else the
+    base pair trained on shadowhand, allegro and barrett (used zero-shot on an unseen hand)."""
+    d = checkpoints_dir()
+    own = (d / f"{hand_name}_kal.safetensors", d / f"{hand_name}_mse.safetensors")
+    if own[0].is_file() and own[1].is_file():
+        return own[0], own[1], f"fine-tuned on {hand_name}"
+    kal, mse = d / "kal.safetensors", d / "mse.safetensors"
+    trained_on = ("shadowhand", "allegro", "barrett")
+    return (
+        kal,
+        mse,
+        "trained on this hand" if hand_name in trained_on else "zero-shot (not trained on this hand)",
+    )
+
+
+class MachaGrasp:
+    """A trained MachaGrasp model with per-hand and per-object caches. Not thread-safe (use one per thread
+    or guard calls with a lock)."""
+
+    def __init__(self, net: MachaGraspNet, meta: dict[str, Any], name: str | None = None) -> None:
+        self.net = net.eval()
+        self.meta = meta
+        self.name = name or meta.get("name", "model")
+        self.n_points = int(meta.get("n_points", 1024))
+        self.decode_margin = float(meta.get("decode_margin", 0.0))
+        """Fraction of each flex joint's range the decoded q is opened by (calibrated on validation data)."""
+        self._hands: OrderedDict[str, tuple[MorphologyOutput, torch.Tensor, torch.Tensor]] = OrderedDict()
+        self._objects: OrderedDict[str, torch.Tensor] = OrderedDict()
+
+    @classmethod
+    def from_checkpoint(cls, path: Path | str, name: str | None = None) -> MachaGrasp:
+        net, meta = load_checkpoint(path)
+        return cls(net, meta, name)
+
+    @classmethod
+    def untrained(
+        cls, config: ModelConfig | None = None, name: str = "untrained", seed: int = 0
+    ) -> MachaGrasp:
+        """A randomly initialised model (for tests of wiring, not for grasps)."""
+        torch.manual_seed(seed)
+        return cls(MachaGraspNet(config or ModelConfig.cpu()), {"name": name, "n_points": 1024}, name)
+
+    # ------------------------------------------------------------------------------------------------
+    @torch.no_grad()
+    def encode_hand(self, hand: HandModel) -> tuple[MorphologyOutput, torch.Tensor, torch.Tensor]:
+        """(morphology output, lower (1, D_max), upper (1, D_max)); cached per URDF hash."""
+        key = hand.urdf_hash + repr(sorted(hand.config.lock.items()))
+        if key not in self._hands:
+            d_max = self.net.cfg.morphology.d_max
+            if hand.dof > d_max:
+                raise ConfigError(
+                    f"{hand.name} has {hand.dof} DoF; this model handles at most {d_max}",
+                    fix="lock joints in a .hand.toml config or use a model with a larger d_max",
+                )
+            b = hand_batch([hand], d_max)
+            morph = self.net.encode_hand(b.tokens, b.pad_mask, b.spd, b.anc, b.dof_index, b.dof)
+            self._hands[key] = (morph, b.lower, b.upper)
+            if len(self._hands) > 16:
+                self._hands.popitem(last=False)
+        return self._hands[key]
+
+    def object_points(self, obj: ObjectModel | np.ndarray) -> tuple[str, np.ndarray]:
+        if isinstance(obj, ObjectModel):
+            pts, _ = obj.sample_surface(self.n_points, seed=0)
+            return obj.object_id, pts
+        pts = np.asarray(obj, dtype=np.float32)
+        if pts.ndim != 2 or pts.shape[1] != 3 or len(pts) < 128:
+            raise ObjectError(
+                f"a point cloud must be (N >= 128, 3), got {pts.shape}",
+                fix="pass an ObjectModel or an (N, 3) array in metres",
+            )
+        if not np.all(np.isfinite(pts)):
+            raise ObjectError("the point cloud holds NaN or inf", fix="drop invalid points")
+        centre = pts.mean(axis=0)
+        if np.linalg.norm(centre) > 0.005:
+            raise ObjectError(
+                f"the point cloud's centroid is {np.linalg.norm(centre) * 100:.1f} cm from the "
+                "origin; the object frame has its origin at the centroid",
+                fix="subtract the centroid from the points and express the wrist pose in that frame",
+            )
+        if np.max(np.ptp(pts, axis=0)) > 1.0:
+            raise ObjectError(
+                "the point cloud is over 1 m across: probably millimetres", fix="scale it by 0.001"
+            )
+        rng = np.random.default_rng(0)
+        if len(pts) != self.n_points:
+            pts = pts[rng.choice(len(pts), self.n_points, replace=len(pts) < self.n_points)]
+        return hashlib.sha1(pts.tobytes()).hexdigest(), pts
+
+    @torch.no_grad()
+    def encode_object(self, obj: ObjectModel | np.ndarray) -> torch.Tensor:
+        """f_obj (1, F); cached per object id (or point-cloud hash)."""
+        key, pts = self.object_points(obj)
+        if key not in self._objects:
+            self._objects[key] = self.net.encode_object(
+                torch.from_numpy(np.ascontiguousarray(pts))[None].float()
+            )
+            if len(self._objects) > 64:
+                self._objects.popitem(last=False)
+        return self._objects[key]
+
+    def eigengrasps(self, hand: HandModel) -> np.ndarray:
+        """(K, D) the hand's predicted eigengrasps."""
+        morph, _, _ = self.encode_hand(hand)
+        return morph.E[0, :, : hand.dof].numpy().copy()
+
+    def _finish(self, hand: HandModel, q: torch.Tensor) -> np.ndarray:
+        qn = q[:, : hand.dof].double().numpy()
+        if self.decode_margin:
+            qn = qn - self.decode_margin * (hand.upper - hand.lower) * hand.closing_direction
+        return np.clip(qn, hand.lower, hand.upper)
+
+    @torch.no_grad()
+    def decode(self, hand: HandModel, amplitudes: np.ndarray) -> np.ndarray:
+        """(B, K) amplitudes -> (B, D) q = sum_k a_k e_k (with the calibrated opening), clipped to limits."""
+        morph, _, _ = self.encode_hand(hand)
+        a = torch.as_tensor(np.atleast_2d(amplitudes), dtype=torch.float32)
+        a = a * morph.eigengrasp_mask.float()
+        return self._finish(hand, decode(a, morph.E))
+
+    @torch.no_grad()
+    def predict(
+        self, hand: HandModel, obj: ObjectModel | np.ndarray, T_object_wrist: np.ndarray
+    ) -> Prediction:
+        """Articulations for wrist poses ``T_object_wrist`` (4, 4) or (B, 4, 4) in the object frame."""
+        T = np.asarray(T_object_wrist, dtype=np.float64)
+        if T.shape == (4, 4):
+            T = T[None]
+        if T.ndim != 3 or T.shape[1:] != (4, 4) or not np.all(np.isfinite(T)):
+            raise ConfigError(f"T_object_wrist must be finite (4, 4) or (B, 4, 4), got {T.shape}")
+        morph, _, _ = self.encode_hand(hand)
+        f_obj = self.encode_object(obj)
+        t = torch.from_numpy(T[:, :3, 3]).float()
+        R = torch.from_numpy(T[:, :3, :3]).float()
+        a = self.net.predict_amplitudes(morph, f_obj, t, R)
+        q = decode(a, morph.E)
+        return Prediction(self._finish(hand, q), a.numpy().copy(), hand.dof_names, T)
+
+
+# -----------------------------------------------------------------------------------------------------
+# CLI
+# -----------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PredictArgs:
+    hand: str
+    """URDF path or bundled hand name."""
+    object: str
+    """Mesh file or demo object name (mug, bottle, box, torus, lshape)."""
+    wrist: tuple[float, float, float, float, float, float, float] | None = None
+    """x y z qw qx qy qz: T_object_wrist (metres, wxyz). Default: --proposals 1."""
+    proposals: int | None = None
+    """Predict at N wrist poses from the proposal sampler instead."""
+    checkpoint: Path | None = None
+    """Default: the bundled KAL checkpoint for the hand."""
+    scale: float = 1.0
+    seed: int = 0
+    json: Annotated[bool, tyro.conf.arg(name="json")] = False
+
+
+def predict_main(argv: list[str]) -> int:
+    from .hand._spatial import matrix_to_quat_wxyz, quat_wxyz_to_matrix
+
+    args = tyro.cli(PredictArgs, args=argv, prog="machagrasp predict")
+    hand = load_hand(args.hand)
+    obj = load_object(args.object, scale=args.scale)
+    ckpt = args.checkpoint or default_checkpoints(hand.name)[0]
+    if not Path(ckpt).is_file():
+        raise CheckpointError("no checkpoint", source=ckpt, fix="pass --checkpoint path/to/model.safetensors")
+    model = MachaGrasp.from_checkpoint(ckpt)
+    if args.wrist is not None:
+        T = np.eye(4)
+        T[:3, 3] = args.wrist[:3]
+        T[:3, :3] = quat_wxyz_to_matrix(np.array(args.wrist[3:]))
+        Ts = T[None]
+    else:
+        from .sim import HoldTester, propose_wrist_poses
+
+        scene = HoldTester(hand, obj).scene
+        pts, nrm = obj.sample_surface(2048, 0)
+        Ts = propose_wrist_poses(
+            scene, pts, nrm, args.proposals or 1, np.random.default_rng(args.seed)
+        ).T_object_wrist
+    t0 = time.perf_counter()
+    pred = model.predict(hand, obj, Ts)
+    dt = time.perf_counter() - t0
+    rows = [
+        {
+            "q": pred.q[i].round(6).tolist(),
+            "amplitudes": pred.amplitudes[i].round(6).tolist(),
+            "T_object_wrist": {
+                "position": Ts[i][:3, 3].round(6).tolist(),
+                "quat_wxyz": matrix_to_quat_wxyz(Ts[i][:3, :3]).round(6).tolist(),
+            },
+        }
+        for i in range(len(Ts))
+    ]
+    out = {
+        "hand": hand.name,
+        "object": obj.object_id,
+        "checkpoint": str(ckpt),
+        "model": model.name,
+        "joint_names": list(pred.joint_names),
+        "seconds": round(dt, 5),
+        **rows[0],
+        "predictions": rows if len(rows) > 1 else None,
+    }
+    if args.json:
+        print(json.dumps(out))
+    else:
+        print(f"{hand.name} on {obj.name} with {model.name} ({ckpt}), {dt * 1000:.1f} ms")
+        for r in rows:
+            print(f"  wrist {r['T_object_wrist']}")
+            print("  " + "  ".join(f"{n}={v:+.3f}" for n, v in zip(pred.joint_names, r["q"])))
+    return 0
