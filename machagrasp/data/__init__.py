@@ -1,5 +1,14 @@
 """Data sets: schema, the synthesis driver, loading, PCA eigengrasps and augmentation."""
 
+from ._augment import AugmentConfig as AugmentConfig
+from ._augment import augment_points as augment_points
+from ._augment import augment_pose as augment_pose
+from ._augment import rotation_bank as rotation_bank
+from ._dataset import GraspSet as GraspSet
+from ._dataset import load_grasps as load_grasps
+from ._dataset import object_split as object_split
+from ._eigengrasps import eigengrasps as eigengrasps
+from ._eigengrasps import project as project
 from ._objects import object_ids_for as object_ids_for
 from ._objects import resolve_object as resolve_object
 from ._schema import REASONS as REASONS

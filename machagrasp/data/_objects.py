@@ -55,11 +55,8 @@ def mesh_object_id(path: Path, scale: float = 1.0) -> str:
     path = path.resolve()
     shared = shared_assets()
     text = str(path)
-    if shared is not None:
-        try:
-            text = f"{SHARED_TOKEN}/{path.relative_to(shared.resolve())}"
-        except ValueError:
-            pass
+    if shared is not None and path.is_relative_to(shared.resolve()):
+        text = f"{SHARED_TOKEN}/{path.relative_to(shared.resolve())}"
     return mesh_id(text, scale)
 
 

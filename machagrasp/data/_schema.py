@@ -86,7 +86,7 @@ def atomic_write_bytes(path: Path, write) -> None:
 
 
 def write_shard(path: Path, arrays: dict[str, np.ndarray]) -> None:
-    atomic_write_bytes(path, lambda f: np.savez_compressed(f, **arrays))
+    atomic_write_bytes(path, lambda f: np.savez_compressed(f, allow_pickle=False, **arrays))
 
 
 def read_shard(path: Path) -> dict[str, np.ndarray]:

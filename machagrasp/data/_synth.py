@@ -152,11 +152,31 @@ def perturb(
     return Tp, q + rng.normal(scale=joint, size=q.shape)
 
 
+def quantize_grasp(T: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The grasp exactly as a shard stores it (float32 position, wxyz quaternion and joints), so that a
+    replay reproduces the stored verdict bit for bit."""
+    from ..hand._spatial import matrix_to_quat_wxyz, quat_wxyz_to_matrix
+
+    Tq = np.eye(4)
+    Tq[:3, :3] = quat_wxyz_to_matrix(matrix_to_quat_wxyz(T[:3, :3]).astype(np.float32).astype(np.float64))
+    Tq[:3, 3] = T[:3, 3].astype(np.float32)
+    return Tq, q.astype(np.float32).astype(np.float64)
+
+
+def stored_oracle_grasp(tester, T: np.ndarray, q_open: np.ndarray):  # -> OracleGrasp
+    """The closing oracle, hold-testing the grasp as it will be stored."""
+    from ..sim import OracleGrasp, close_hand
+
+    q, T_sim, t = close_hand(tester, T, q_open)
+    T_sim, q = quantize_grasp(T_sim, np.clip(q, tester.hand.lower, tester.hand.upper))
+    return OracleGrasp(T_sim, q, t, tester.run(T_sim, q))
+
+
 def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]:
     """Synthesise one shard and write it; returns its counts."""
     from ..hand import load_hand
     from ..hand._spatial import matrix_to_quat_wxyz
-    from ..sim import HoldTester, SimConfig, oracle_grasp, propose_wrist_poses
+    from ..sim import HoldTester, SimConfig, propose_wrist_poses
 
     cfg = manifest["config"]
     t_wall, t_cpu = time.perf_counter(), time.process_time()
@@ -203,7 +223,7 @@ def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]
                     break
                 for T, q_open in zip(props.T_object_wrist, props.q_open):
                     tried += 1
-                    g = oracle_grasp(tester, T, q_open)
+                    g = stored_oracle_grasp(tester, T, q_open)
                     robust = -1
                     if g.hold.success and cfg["robust"]:
                         Tp, qp = perturb(g.T_object_wrist, g.q, rng)

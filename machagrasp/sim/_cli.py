@@ -1,0 +1,111 @@
+"""``machagrasp holdtest --data DATA_DIR``: replay stored grasps in a fresh process."""
+
+from __future__ import annotations
+
+import json
+import time
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Literal
+
+import numpy as np
+import tyro
+
+
+@dataclass(frozen=True)
+class HoldtestArgs:
+    data: Path
+    """Data set folder written by ``machagrasp synth``."""
+    limit: int | None = None
+    """Replay at most this many stable grasps per hand (evenly spread over the data set)."""
+    protocol: Literal["strict", "paper"] = "strict"
+    perturb: bool = False
+    """Also replay with 1 mm / 1 deg wrist and 0.01 rad joint noise and report that rate."""
+    seed: int = 0
+    json: Annotated[bool, tyro.conf.arg(name="json")] = False
+
+
+def replay(
+    data: Path,
+    *,
+    limit: int | None = None,
+    protocol: str = "strict",
+    perturb: bool = False,
+    seed: int = 0,
+    progress: bool = True,
+) -> dict:
+    """Re-run the hold test on a data set's stored stable grasps; per-hand success rates and reasons."""
+    from tqdm import tqdm
+
+    from ..data import load_grasps, resolve_object
+    from ..data import perturb as perturb_grasp
+    from ..hand import load_hand
+    from ._config import SimConfig
+    from ._hold import HoldTester
+
+    grasps = load_grasps(data)
+    cfg = SimConfig(protocol=protocol)  # type: ignore[arg-type]
+    rng = np.random.default_rng(seed)
+    out: dict = {"data": str(data), "protocol": protocol, "per_hand": {}}
+    total = ok_total = 0
+    for h, entry in enumerate(grasps.hands):
+        idx = np.nonzero(grasps.hand_index == h)[0]
+        if limit is not None and len(idx) > limit:
+            idx = idx[np.linspace(0, len(idx) - 1, limit).round().astype(int)]
+        hand = load_hand(entry["source"])
+        reasons: Counter[str] = Counter()
+        ok = ok_p = 0
+        testers: dict[int, HoldTester] = {}
+        t0 = time.perf_counter()
+        for i in tqdm(idx, desc=entry["name"], disable=not progress, unit="grasp"):
+            o = int(grasps.object_index[i])
+            if o not in testers:
+                testers = {o: HoldTester(hand, resolve_object(str(grasps.object_ids[o])), cfg)}
+            tester = testers[o]
+            T, q = grasps.T_object_wrist[i], grasps.q[i, : hand.dof]
+            res = tester.run(T, q)
+            ok += res.success
+            reasons[res.reason] += 1
+            if perturb:
+                Tp, qp = perturb_grasp(T, q, rng)
+                ok_p += tester.run(Tp, np.clip(qp, hand.lower, hand.upper)).success
+        n = len(idx)
+        entry_out = {
+            "replayed": n,
+            "success_rate": ok / n if n else None,
+            "reasons": dict(reasons),
+            "seconds": round(time.perf_counter() - t0, 2),
+        }
+        if perturb:
+            entry_out["perturbed_success_rate"] = ok_p / n if n else None
+        out["per_hand"][entry["name"]] = entry_out
+        total += n
+        ok_total += ok
+    out["replayed"] = total
+    out["success_rate"] = ok_total / total if total else None
+    return out
+
+
+def holdtest_main(argv: list[str]) -> int:
+    args = tyro.cli(HoldtestArgs, args=argv, prog="machagrasp holdtest")
+    res = replay(
+        args.data,
+        limit=args.limit,
+        protocol=args.protocol,
+        perturb=args.perturb,
+        seed=args.seed,
+        progress=not args.json,
+    )
+    if args.json:
+        print(json.dumps(res))
+        return 0
+    print(
+        f"{args.data} ({args.protocol}): {res['replayed']} stable grasps replayed, success "
+        f"{(res['success_rate'] or 0):.1%}"
+    )
+    for name, r in res["per_hand"].items():
+        extra = f", perturbed {r['perturbed_success_rate']:.1%}" if args.perturb and r["replayed"] else ""
+        rate = f"{r['success_rate']:.1%}" if r["replayed"] else "-"
+        print(f"  {name:<14} {r['replayed']:>6} replayed  success {rate}{extra}  {r['reasons']}")
+    return 0
