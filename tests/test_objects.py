@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import time
 import warnings
 from pathlib import Path
@@ -31,6 +32,7 @@ from machagrasp.objects import (
     surface_centroid,
 )
 from machagrasp.objects import _convex as convex_module
+from machagrasp.objects import _model as model_module
 from machagrasp.objects._make_demo_objects import DEMO_OBJECTS
 from machagrasp.objects._make_demo_objects import main as make_demo_objects
 
@@ -434,10 +436,15 @@ def test_convex_shape_is_its_hull(tmp_path: Path, monkeypatch: pytest.MonkeyPatc
     assert not (tmp_path / "convex").exists()
 
 
+def _as_mesh_object(obj: ObjectModel) -> ObjectModel:
+    """The same mesh without the procedural decomposition, as if loaded from a file (CoACD decomposes it)."""
+    return ObjectModel.from_mesh(obj.mesh, object_id=f"mesh:{obj.name}.obj", name=obj.name)
+
+
 @pytest.mark.slow
 def test_convex_decomposition_is_cached(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("MACHAGRASP_CACHE", str(tmp_path))
-    obj = procedural.generate("mug", 0)
+    obj = _as_mesh_object(procedural.generate("mug", 0))
     start = time.perf_counter()
     parts = obj.convex_parts(max_parts=16)
     first = time.perf_counter() - start
@@ -451,7 +458,7 @@ def test_convex_decomposition_is_cached(tmp_path: Path, monkeypatch: pytest.Monk
     path = convex_cache_path(obj.mesh, 16, convex_module.ConvexDecompositionConfig())
     assert path.is_file() and path.parent == tmp_path / "convex"
 
-    fresh = procedural.generate("mug", 0)  # a new instance: no in-memory cache
+    fresh = _as_mesh_object(procedural.generate("mug", 0))  # a new instance: no in-memory cache
     start = time.perf_counter()
     again = fresh.convex_parts(max_parts=16)
     second = time.perf_counter() - start
@@ -468,10 +475,189 @@ def test_convex_decomposition_falls_back_to_hull(tmp_path: Path, monkeypatch: py
         raise RuntimeError("simulated CoACD failure")
 
     monkeypatch.setattr(convex_module, "_run_coacd", broken)
-    obj = procedural.generate("lshape", 1)
+    obj = _as_mesh_object(procedural.generate("lshape", 1))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         parts = obj.convex_parts()
     assert any("convex hull" in str(w.message) for w in caught)
     assert len(parts) == 1 and np.isclose(parts[0].volume, obj.mesh.convex_hull.volume)
     assert not any((tmp_path / "convex").glob("*.npz"))
+
+
+# --- procedural convex pieces --------------------------------------------------------------------------------
+NON_CONVEX_FAMILIES = ("torus", "mug", "bottle", "lshape", "tshape")
+CONVEX_FAMILIES = tuple(f for f in procedural.FAMILIES if f not in NON_CONVEX_FAMILIES)
+
+
+def _inside_any(parts: list[trimesh.Trimesh], points: np.ndarray, tol: float = 1e-9) -> np.ndarray:
+    """(N,) bool: the point lies inside (or on) at least one convex part (all its face planes)."""
+    inside = np.zeros(len(points), dtype=bool)
+    for part in parts:
+        normals = part.face_normals  # (F, 3) outward
+        offsets = np.einsum("fd,fd->f", normals, part.vertices[part.faces[:, 0]])  # (F,)
+        inside |= (points @ normals.T - offsets <= tol).all(axis=1)
+    return inside
+
+
+def _sample_in_mesh(mesh: trimesh.Trimesh, n: int, rng: np.random.Generator) -> np.ndarray:
+    """(n, 3) points uniform in a watertight mesh (rejection sampling in its bounding box)."""
+    found: list[np.ndarray] = []
+    while sum(map(len, found)) < n:
+        candidates = rng.uniform(*mesh.bounds, size=(2 * n, 3))
+        found.append(candidates[mesh.contains(candidates)])
+    return np.concatenate(found)[:n]
+
+
+def _sample_in_parts(parts: list[trimesh.Trimesh], n: int, rng: np.random.Generator) -> np.ndarray:
+    """(n, 3) points inside the parts, each part getting a share proportional to its volume."""
+    volumes = np.array([part.volume for part in parts])
+    samples = []
+    for part, count in zip(parts, rng.multinomial(n, volumes / volumes.sum())):
+        found: list[np.ndarray] = []
+        while sum(map(len, found)) < count:
+            candidates = rng.uniform(*part.bounds, size=(4 * count + 8, 3))
+            found.append(candidates[_inside_any([part], candidates)])
+        samples.append(np.concatenate(found)[:count] if found else np.zeros((0, 3)))
+    return np.concatenate(samples)
+
+
+def _assert_convex_pieces(parts: list[trimesh.Trimesh], max_vertices: int = 64) -> None:
+    for part in parts:
+        assert part.is_volume and part.volume > 0
+        assert len(part.vertices) <= max_vertices
+        assert part.volume == pytest.approx(part.convex_hull.volume, rel=1e-6)  # convex
+
+
+@pytest.mark.parametrize("seed", [0, 1, 7])
+@pytest.mark.parametrize("family", NON_CONVEX_FAMILIES)
+def test_procedural_pieces_are_convex_and_cover_the_mesh(family: str, seed: int) -> None:
+    obj = procedural.generate(family, seed)
+    parts = obj.convex_parts()
+    assert 2 <= len(parts) <= 16
+    _assert_convex_pieces(parts)
+    rng = np.random.default_rng(seed)
+    # the union covers the solid ...
+    inside_mesh = _sample_in_mesh(obj.mesh, 2000, rng)
+    covered = _inside_any(parts, inside_mesh).mean()
+    assert covered >= 0.97, covered
+    # ... and stays close to it: points in the union are in the mesh or within 2 mm of its surface
+    in_union = _sample_in_parts(parts, 2000, rng)
+    outside = in_union[~obj.mesh.contains(in_union)]
+    near = 0
+    if len(outside):
+        _, distance, _ = trimesh.proximity.closest_point(obj.mesh, outside)
+        near = int((distance <= 0.002).sum())
+    close = (len(in_union) - len(outside) + near) / len(in_union)
+    assert close >= 0.97, close
+
+
+@pytest.mark.parametrize("family", CONVEX_FAMILIES)
+def test_convex_families_are_one_small_hull(family: str) -> None:
+    for seed in range(3):
+        obj = procedural.generate(family, seed)
+        (part,) = obj.convex_parts()
+        _assert_convex_pieces([part])
+        # an inscribed hull of (a subset of) the mesh's vertices: never larger, not much smaller
+        assert obj.mesh.volume * 0.85 <= part.volume <= obj.mesh.volume * (1 + 1e-6)
+        assert obj.mesh.contains(part.vertices * (1 - 1e-6)).all()
+
+
+def test_procedural_convex_parts_are_fast_and_never_run_coacd(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("MACHAGRASP_CACHE", str(tmp_path))
+
+    def no_coacd(*args: object, **kwargs: object) -> None:
+        raise AssertionError("CoACD must not run for procedural objects")
+
+    monkeypatch.setattr(convex_module, "_run_coacd", no_coacd)
+    monkeypatch.setattr(model_module, "convex_parts", no_coacd)
+    monkeypatch.setattr(model_module, "cached_convex_parts", no_coacd)
+    for family in procedural.FAMILIES:
+        for seed in (3, 4):
+            obj = procedural.generate(family, seed)
+            start = time.perf_counter()
+            parts = obj.convex_parts()
+            elapsed = time.perf_counter() - start
+            assert elapsed < 0.05, (family, elapsed)
+            assert 1 <= len(parts) <= 16
+            assert (len(parts) == 1) == (family in CONVEX_FAMILIES)
+    assert not (tmp_path / "convex").exists()
+
+
+def test_procedural_pieces_are_deterministic_and_rebuilt_from_ids() -> None:
+    for family in (*NON_CONVEX_FAMILIES, "sphere"):
+        obj = procedural.generate(family, 5)
+        for other in (procedural.generate(family, 5), object_from_id(obj.object_id)):
+            parts, again = obj.convex_parts(), other.convex_parts()
+            assert len(parts) == len(again)
+            for a, b in zip(parts, again):
+                assert np.array_equal(a.vertices, b.vertices) and np.array_equal(a.faces, b.faces)
+    # the returned parts are copies: editing them does not change the object's
+    mug = procedural.generate("mug", 5)
+    mug.convex_parts()[0].vertices += 1.0
+    assert np.abs(mug.convex_parts()[0].vertices).max() < 0.2
+
+
+def test_procedural_pieces_follow_max_parts_and_vertex_limit() -> None:
+    obj = procedural.generate("mug", 2)
+    full = obj.convex_parts()
+    assert len(full) == 16
+    points = np.concatenate([p.vertices for p in full])
+    unlimited = convex_module.ConvexDecompositionConfig(max_hull_vertices=10**6)
+    inside = _sample_in_mesh(obj.mesh, 1000, np.random.default_rng(0))
+    for max_parts in (1, 4, 15):
+        merged = obj.convex_parts(max_parts=max_parts)
+        assert len(merged) == max_parts
+        _assert_convex_pieces(merged)
+        assert _inside_any(merged, inside).mean() >= 0.9
+        # merging pieces into their hulls only grows the union (before the vertex limit)
+        grown = obj.convex_parts(max_parts=max_parts, config=unlimited)
+        assert _inside_any(grown, points, tol=1e-7).all()
+    config = convex_module.ConvexDecompositionConfig(max_hull_vertices=16)
+    small = obj.convex_parts(config=config)
+    assert len(small) == 16
+    _assert_convex_pieces(small, max_vertices=16)
+    with pytest.raises(ObjectError, match="max_parts"):
+        obj.convex_parts(max_parts=0)
+
+
+def test_from_mesh_carries_convex_parts_in_the_object_frame() -> None:
+    box = trimesh.creation.box(extents=(0.04, 0.03, 0.02))
+    box.apply_translation((0.5, -0.2, 0.1))
+    halves = [
+        trimesh.creation.box(bounds=[(0.48, -0.215, 0.09), (0.5, -0.185, 0.11)]),
+        trimesh.creation.box(bounds=[(0.5, -0.215, 0.09), (0.52, -0.185, 0.11)]),
+    ]
+    obj = ObjectModel.from_mesh(box, object_id="mesh:box.obj", name="box", convex_parts=halves)
+    parts = obj.convex_parts()
+    assert len(parts) == 2
+    assert np.allclose(np.min([p.bounds[0] for p in parts], axis=0), obj.mesh.bounds[0])
+    assert np.allclose(np.max([p.bounds[1] for p in parts], axis=0), obj.mesh.bounds[1])
+    assert np.allclose(parts[0].bounds, halves[0].bounds + obj.offset)  # moved with the mesh
+    assert np.allclose(halves[0].bounds, [(0.48, -0.215, 0.09), (0.5, -0.185, 0.11)])  # inputs untouched
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        obj.name = "other"  # type: ignore[misc]
+    flat = trimesh.Trimesh(vertices=[[0, 0, 0], [1, 0, 0], [0, 1, 0]], faces=[[0, 1, 2]], process=False)
+    with pytest.raises(ObjectError, match="convex parts"):
+        ObjectModel.from_mesh(box, object_id="mesh:box.obj", name="box", convex_parts=[flat])
+    with pytest.raises(ObjectError, match="convex parts"):
+        ObjectModel.from_mesh(box, object_id="mesh:box.obj", name="box", convex_parts=[])
+
+
+def test_hull_of_a_mesh_file_is_reduced_to_the_vertex_limit(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("MACHAGRASP_CACHE", str(tmp_path))
+    sphere = trimesh.creation.icosphere(subdivisions=3, radius=0.04)
+    obj = ObjectModel.from_mesh(sphere, object_id="mesh:sphere.obj", name="sphere")
+    (hull,) = obj.convex_parts()
+    _assert_convex_pieces([hull])
+    assert 0.85 * obj.mesh.volume <= hull.volume <= obj.mesh.volume
+    (tiny,) = obj.convex_parts(config=convex_module.ConvexDecompositionConfig(max_hull_vertices=12))
+    _assert_convex_pieces([tiny], max_vertices=12)
+    # the reduced hull is spanned by the mesh's own vertices
+    distance = np.linalg.norm(tiny.vertices[:, None] - obj.mesh.vertices[None], axis=2).min(axis=1)
+    assert distance.max() < 1e-12
+    with pytest.raises(ObjectError, match="flat"):
+        convex_module.convex_hull_mesh(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.0]]))

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import trimesh
+from scipy.spatial import ConvexHull, QhullError
 
 from .._paths import cache_dir
 from ..errors import ObjectError
@@ -47,7 +48,8 @@ class ConvexDecompositionConfig:
     mcts_max_depth: int = 2
     """Search depth (CoACD default 3)."""
     max_hull_vertices: int = 64
-    """Vertices per convex part (MuJoCo builds one convex mesh per part)."""
+    """Most vertices of one convex part (MuJoCo builds one convex mesh per part): CoACD's limit, and every part
+    :meth:`ObjectModel.convex_parts` returns is reduced to it (see :func:`convex_hull_mesh`)."""
     seed: int = 0
     """CoACD's random seed: the decomposition is reproducible."""
     timeout_s: float = 120.0
@@ -81,6 +83,89 @@ def convex_cache_path(mesh: trimesh.Trimesh, max_parts: int, config: ConvexDecom
     return cache_dir() / "convex" / f"{digest.hexdigest()}.npz"
 
 
+def convex_hull_mesh(
+    points: np.ndarray, max_vertices: int | None = None, *, source: str | None = None
+) -> trimesh.Trimesh:
+    """Convex hull of ``points`` as a watertight triangle mesh with outward winding.
+
+    With ``max_vertices``, a hull with more vertices is replaced by the hull of a subset of them, chosen
+    greedily (the points farthest outside the current hull, several per round): an inscribed polytope, as
+    MuJoCo's own ``maxhullvert`` would build. It takes a few milliseconds for a few hundred points.
+
+    Args:
+        points: (N, 3) float, N >= 4, not all in one plane.
+        max_vertices: most vertices of the result (>= 4), or ``None`` for no limit.
+
+    Returns:
+        Trimesh with (V, 3) float64 vertices (V <= max_vertices) and (F, 3) int64 faces.
+    """
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    try:
+        hull = ConvexHull(pts)
+        if max_vertices is not None and len(hull.vertices) > max_vertices:
+            extreme = pts[np.sort(hull.vertices)]  # (V, 3)
+            pts = extreme[_greedy_hull_subset(extreme, max(4, int(max_vertices)))]
+            hull = ConvexHull(pts)
+        return _qhull_mesh(pts, hull)
+    except (QhullError, ValueError, IndexError) as exc:
+        raise ObjectError(
+            f"points have no 3D convex hull ({type(exc).__name__}); are they flat?",
+            source=source,
+            fix="use a mesh that encloses a volume",
+        ) from exc
+
+
+def limit_hull_vertices(parts: list[trimesh.Trimesh], max_vertices: int) -> list[trimesh.Trimesh]:
+    """``parts`` with every part of more than ``max_vertices`` vertices replaced by a reduced hull."""
+    return [
+        p if len(p.vertices) <= max_vertices else convex_hull_mesh(p.vertices, max_vertices) for p in parts
+    ]
+
+
+def _qhull_mesh(points: np.ndarray, hull: ConvexHull) -> trimesh.Trimesh:
+    """The ``hull`` of (N, 3) ``points`` as a mesh: qhull's triangles, each wound so its normal points out."""
+    used = np.sort(hull.vertices)
+    remap = np.full(len(points), -1, dtype=np.int64)
+    remap[used] = np.arange(len(used))
+    faces = np.asarray(hull.simplices, dtype=np.int64)  # (F, 3) indices into points
+    tri = points[faces]  # (F, 3, 3)
+    # the sign of det[b - a, c - a, n] = (b - a) x (c - a) . n: negative when the triangle faces inward
+    flip = (
+        np.linalg.det(np.stack([tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0], hull.equations[:, :3]], 1)) < 0
+    )
+    faces[flip] = faces[flip][:, ::-1]
+    return trimesh.Trimesh(vertices=points[used].copy(), faces=remap[faces], process=False)
+
+
+def _greedy_hull_subset(points: np.ndarray, k: int) -> np.ndarray:
+    """Indices of at most ``k`` of the (N, 3) hull vertices ``points`` whose hull approximates theirs.
+
+    Starts from 8 farthest-point samples; each round adds, for up to half the remaining budget of hull faces,
+    the point farthest outside that face (the points farthest outside first).
+    """
+    centre = points.mean(axis=0)
+    chosen = [int(np.argmax(np.linalg.norm(points - centre, axis=1)))]
+    nearest = np.linalg.norm(points - points[chosen[0]], axis=1)  # (N,) distance to the chosen set
+    while len(chosen) < min(8, k):
+        chosen.append(int(np.argmax(nearest)))
+        nearest = np.minimum(nearest, np.linalg.norm(points - points[chosen[-1]], axis=1))
+    tol = 1e-9 * float(np.ptp(points, axis=0).max())
+    while len(chosen) < k:
+        eq = ConvexHull(points[chosen]).equations  # (F, 4): n . x + d <= 0 inside
+        dist = points @ eq[:, :3].T + eq[:, 3]  # (N, F)
+        far = dist.max(axis=1)  # (N,) distance outside the current hull (<= 0: inside)
+        far[chosen] = -np.inf
+        outside = np.flatnonzero(far > tol)
+        if len(outside) == 0:
+            break
+        by_distance = outside[np.argsort(-far[outside], kind="stable")]
+        owner = dist[by_distance].argmax(axis=1)  # (M,) the face each point lies farthest outside
+        _, first = np.unique(owner, return_index=True)
+        candidates = by_distance[np.sort(first)]  # one point per face, farthest first
+        chosen.extend(int(i) for i in candidates[: max(1, (k - len(chosen)) // 2)])
+    return np.asarray(chosen, dtype=np.int64)
+
+
 def cached_convex_parts(
     mesh: trimesh.Trimesh, max_parts: int, config: ConvexDecompositionConfig
 ) -> list[trimesh.Trimesh] | None:
@@ -105,8 +190,9 @@ def convex_parts(
         source: name used in warnings and errors.
 
     Returns:
-        List of watertight convex meshes with outward winding. Decompositions are read from / written to the
-        disk cache; a failed or timed-out CoACD run gives ``[hull]`` with a warning and is not cached.
+        List of watertight convex meshes with outward winding, each with at most ``config.max_hull_vertices``
+        vertices. Decompositions are read from / written to the disk cache; a failed or timed-out CoACD run
+        gives ``[hull]`` with a warning and is not cached.
     """
     if max_parts < 1:
         raise ObjectError(f"max_parts must be >= 1, got {max_parts}", source=source)
@@ -114,12 +200,12 @@ def convex_parts(
     if convex is None:
         convex = bool(mesh.is_volume and mesh.volume >= (1.0 - cfg.convex_tol) * mesh.convex_hull.volume)
     if convex or max_parts == 1:
-        return [_hull(mesh, source)]
+        return [_hull(mesh, cfg.max_hull_vertices, source)]
 
     path = convex_cache_path(mesh, max_parts, cfg)
     cached = _read_parts(path)
     if cached is not None:
-        return cached
+        return limit_hull_vertices(cached, cfg.max_hull_vertices)
     start = time.perf_counter()
     try:
         parts = _run_coacd(mesh, cfg.coacd_params(max_parts), cfg.timeout_s)
@@ -129,22 +215,14 @@ def convex_parts(
             "using the convex hull as collision geometry",
             stacklevel=2,
         )
-        return [_hull(mesh, source)]
+        return [_hull(mesh, cfg.max_hull_vertices, source)]
     _LOG.info("CoACD: %d parts in %.1f s (%s)", len(parts), time.perf_counter() - start, source)
     _write_parts(path, parts)
-    return parts
+    return limit_hull_vertices(parts, cfg.max_hull_vertices)
 
 
-def _hull(mesh: trimesh.Trimesh, source: str | None) -> trimesh.Trimesh:
-    try:
-        hull = mesh.convex_hull
-    except Exception as exc:  # qhull fails on flat input
-        raise ObjectError(
-            f"mesh has no 3D convex hull ({type(exc).__name__}); is it flat?",
-            source=source,
-            fix="use a mesh that encloses a volume",
-        ) from exc
-    return trimesh.Trimesh(vertices=np.asarray(hull.vertices), faces=np.asarray(hull.faces), process=False)
+def _hull(mesh: trimesh.Trimesh, max_vertices: int, source: str | None) -> trimesh.Trimesh:
+    return convex_hull_mesh(np.asarray(mesh.vertices), max_vertices, source=source)
 
 
 def _run_coacd(mesh: trimesh.Trimesh, params: dict[str, object], timeout_s: float) -> list[trimesh.Trimesh]:

@@ -3,13 +3,20 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 import trimesh
 
 from ..errors import ObjectError
-from ._convex import ConvexDecompositionConfig, cached_convex_parts, convex_parts
+from ._convex import (
+    ConvexDecompositionConfig,
+    cached_convex_parts,
+    convex_hull_mesh,
+    convex_parts,
+    limit_hull_vertices,
+)
 from ._sampling import sample_surface
 
 
@@ -41,7 +48,9 @@ class ObjectModel:
     :func:`machagrasp.objects.load_object`, :func:`machagrasp.objects.procedural.generate` or
     :func:`machagrasp.objects.object_from_id`; :meth:`from_mesh` does the centring.
 
-    Treat ``mesh`` as read-only: samples and convex parts are cached per instance.
+    Treat ``mesh`` as read-only: samples and convex parts are cached per instance. Objects built with a convex
+    decomposition (procedural ones: ``from_mesh(..., convex_parts=...)``) return it from :meth:`convex_parts`
+    instead of running CoACD.
     """
 
     object_id: str
@@ -60,6 +69,10 @@ class ObjectModel:
     """(3,) float64 translation applied after scaling: ``mesh.vertices = source_vertices * scale + offset``,
     so ``source_vertices = (mesh.vertices - offset) / scale``."""
     _cache: dict[Any, Any] = dataclasses.field(default_factory=dict, repr=False, compare=False)
+    _prebuilt_parts: tuple[trimesh.Trimesh, ...] | None = dataclasses.field(
+        default=None, repr=False, compare=False
+    )
+    """Convex pieces known from construction (object frame), or ``None``: see :meth:`convex_parts`."""
 
     def __post_init__(self) -> None:
         offset = np.asarray(self.offset, dtype=np.float64)
@@ -70,6 +83,11 @@ class ObjectModel:
             raise ObjectError(f"scale must be a positive number, got {self.scale}", source=self.object_id)
         if len(self.mesh.faces) == 0:
             raise ObjectError("mesh has no faces", source=self.object_id)
+        if self._prebuilt_parts is not None:
+            parts = tuple(self._prebuilt_parts)
+            if not parts or any(len(p.faces) < 4 or len(p.vertices) < 4 for p in parts):
+                raise ObjectError("convex parts must be a non-empty list of 3D hulls", source=self.object_id)
+            object.__setattr__(self, "_prebuilt_parts", parts)
 
     @classmethod
     def from_mesh(
@@ -81,6 +99,7 @@ class ObjectModel:
         scale: float = 1.0,
         family: str | None = None,
         offset: np.ndarray | None = None,
+        convex_parts: Sequence[trimesh.Trimesh] | None = None,
     ) -> ObjectModel:
         """Centre ``mesh`` (already in metres) on its surface centroid and wrap it.
 
@@ -88,12 +107,26 @@ class ObjectModel:
             mesh: the scaled source mesh; it is not modified (a translated copy is stored).
             offset: (3,) translation applied *before* this call (default zeros); the centring translation is
                 added to it so that :attr:`offset` maps all the way back to the source.
+            convex_parts: the object's convex decomposition, if known (procedural objects build it with the
+                mesh): convex meshes, watertight with outward winding, in the frame of ``mesh``, whose union
+                approximates its volume. They are translated with the mesh and returned by
+                :meth:`convex_parts`, which then never runs CoACD. ``None`` (the default): decompose on demand.
         """
         vertices = np.asarray(mesh.vertices, dtype=np.float64)
         faces = np.asarray(mesh.faces, dtype=np.int64)
         shift = -surface_centroid(vertices, faces)
         centred = trimesh.Trimesh(vertices=vertices + shift, faces=faces.copy(), process=False)
         prior = np.zeros(3) if offset is None else np.asarray(offset, dtype=np.float64)
+        parts = None
+        if convex_parts is not None:
+            parts = tuple(
+                trimesh.Trimesh(
+                    vertices=np.asarray(p.vertices, dtype=np.float64) + shift,
+                    faces=np.asarray(p.faces, dtype=np.int64).copy(),
+                    process=False,
+                )
+                for p in convex_parts
+            )
         return cls(
             object_id=object_id,
             name=name,
@@ -101,6 +134,7 @@ class ObjectModel:
             scale=float(scale),
             family=family,
             offset=prior + shift,
+            _prebuilt_parts=parts,
         )
 
     @property
@@ -157,15 +191,21 @@ class ObjectModel:
     ) -> list[trimesh.Trimesh]:
         """Convex collision geometry in the object frame.
 
-        The convex hull (one part) when :meth:`is_convex`; otherwise a CoACD decomposition into at most
-        ``max_parts`` hulls, cached on disk under ``cache_dir()/convex/``. Falls back to the hull, with a
-        warning, when CoACD fails or exceeds ``config.timeout_s``.
+        Objects built with a decomposition (every procedural object) return it: at most ``max_parts`` pieces
+        (when it has more, consecutive pieces are merged into their hull). Otherwise: the convex hull (one
+        part) when :meth:`is_convex`, else a CoACD decomposition into at most ``max_parts`` hulls, cached on
+        disk under ``cache_dir()/convex/``, falling back to the hull, with a warning, when CoACD fails or
+        exceeds ``config.timeout_s``. Every part has at most ``config.max_hull_vertices`` vertices (larger
+        hulls are replaced by the hull of a greedy subset of their vertices, see
+        :func:`~machagrasp.objects._convex.convex_hull_mesh`).
 
         Returns:
             list of P convex meshes (watertight, outward winding), object frame.
         """
         cfg = config or ConvexDecompositionConfig()
         key = ("convex", int(max_parts), cfg)
+        if key not in self._cache and self._prebuilt_parts is not None:
+            self._cache[key] = self._fit_prebuilt(max_parts, cfg.max_hull_vertices)
         if key not in self._cache:
             # a decomposition on disk means the mesh was found non-convex before: skip the convexity test
             cached = cached_convex_parts(self.mesh, max_parts, cfg) if max_parts > 1 else None
@@ -177,5 +217,19 @@ class ObjectModel:
                     convex=self.is_convex(cfg.convex_tol),
                     source=self.object_id,
                 )
-            self._cache[key] = cached
+            self._cache[key] = limit_hull_vertices(cached, cfg.max_hull_vertices)
         return [part.copy() for part in self._cache[key]]
+
+    def _fit_prebuilt(self, max_parts: int, max_vertices: int) -> list[trimesh.Trimesh]:
+        """The construction-time pieces, merged into ``max_parts`` groups and reduced to ``max_vertices``."""
+        if max_parts < 1:
+            raise ObjectError(f"max_parts must be >= 1, got {max_parts}", source=self.object_id)
+        assert self._prebuilt_parts is not None
+        parts = list(self._prebuilt_parts)
+        if len(parts) > max_parts:  # consecutive pieces are neighbours (ring segments, slabs)
+            groups = np.array_split(np.arange(len(parts)), max_parts)
+            parts = [
+                convex_hull_mesh(np.concatenate([parts[i].vertices for i in group]), source=self.object_id)
+                for group in groups
+            ]
+        return limit_hull_vertices(parts, max_vertices)
