@@ -296,8 +296,7 @@ def train(cfg: TrainConfig, progress: bool = True) -> dict[str, Any]:
     # --- data ----------------------------------------------------------------------------------------
     grasps = load_grasps(list(cfg.data), robust_only=cfg.robust_only)
     if cfg.hands:
-        keep = np.isin(grasps.hand_index, [grasps.hand_id(h) for h in cfg.hands])
-        grasps = grasps.select(keep)
+        grasps = grasps.only_hands(cfg.hands)
     train_set = grasps.split("train", cfg.split_seed)
     val_set = grasps.split("val", cfg.split_seed)
     if len(train_set) == 0 or len(val_set) == 0:
@@ -479,7 +478,7 @@ def train(cfg: TrainConfig, progress: bool = True) -> dict[str, Any]:
             agg["art"] += float(parts[cfg.loss])
             agg["mae"] += float(parts["mae"])
             if i % cfg.log_every == 0:
-                bar.set_postfix(loss=f"{float(loss):.4f}", mae=f"{float(parts['mae']):.3f}")
+                bar.set_postfix(loss=f"{float(loss.detach()):.4f}", mae=f"{float(parts['mae']):.3f}")
         n_steps = max(1, steps_per_epoch)
         tr_stats = {k: v / n_steps for k, v in agg.items()}
         val = evaluate_val()

@@ -78,6 +78,14 @@ class GraspSet:
     def for_hand(self, name: str) -> GraspSet:
         return self.select(self.hand_index == self.hand_id(name))
 
+    def only_hands(self, names: Sequence[str]) -> GraspSet:
+        """Keep the grasps of these hands and drop the other hands from ``hands`` (indices renumbered)."""
+        ids = [self.hand_id(n) for n in names]
+        remap = np.full(len(self.hands), -1, dtype=np.int64)
+        remap[ids] = np.arange(len(ids))
+        kept = self.select(np.isin(self.hand_index, ids))
+        return replace(kept, hands=tuple(self.hands[i] for i in ids), hand_index=remap[kept.hand_index])
+
     def split(self, name: str, seed: int = 0) -> GraspSet:
         """The grasps whose *object* falls in split ``name`` (train / val / test)."""
         if name not in SPLITS:

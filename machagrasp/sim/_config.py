@@ -70,7 +70,7 @@ class SimConfig:
     """End a pull early once the object is at rest relative to the palm (see ``rest_*``): under a constant
     force a resting, dissipative system stays at rest. ``machagrasp bench hold`` checks on a fixed set that
     this leaves the verdicts unchanged."""
-    rest_after: float = 0.3
+    rest_after: float = 0.15
     """s into a pull before the rest check may end it."""
     rest_speed: float = 0.002
     """m/s: relative object speed counted as rest."""

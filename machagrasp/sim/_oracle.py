@@ -21,9 +21,9 @@ from ._hold import HoldResult, HoldTester
 
 @dataclass(frozen=True)
 class OracleConfig:
-    close_speed: float = 1.0
+    close_speed: float = 2.5
     """Fraction of each joint's range per second the targets travel."""
-    max_time: float = 1.5
+    max_time: float = 1.0
     """s; closing stops here even if joints still move."""
     stall_speed: float = 0.05
     """rad/s (m/s): below this for every joint counts as stalled."""

@@ -1,0 +1,145 @@
+"""Training, resuming, DDP, fine-tuning, checkpoints and the inference API, on a tiny synthetic data set."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from machagrasp.checkpoint import load_checkpoint, save_checkpoint
+from machagrasp.cli import main as cli_main
+from machagrasp.errors import CheckpointError, ConfigError
+from machagrasp.hand import load_hand
+from machagrasp.objects import procedural
+from machagrasp.predict import MachaGrasp
+from machagrasp.train import TrainConfig, train
+
+
+@pytest.fixture(scope="module")
+def tiny_data(tmp_path_factory) -> Path:
+    """Two hands on 12 procedural objects (a few hundred grasps, ~1 min on 2 cores)."""
+    out = tmp_path_factory.mktemp("data") / "tiny"
+    assert cli_main(["synth", "--out", str(out), "--hands", "barrett", "robotiq3f", "--objects", "procedural:12,5",
+                     "--families", "box", "cylinder", "sphere", "--proposals-per-object", "6", "--workers", "2",
+                     "--objects-per-shard", "3"]) == 0
+    return out
+
+
+def _train(data: Path, out: Path, **kw) -> dict:
+    cfg = TrainConfig(data=(data,), out=out, epochs=kw.pop("epochs", 3), batch_size=16, n_rotations=2,
+                      warmup_epochs=1, threads=1, **kw)
+    return train(cfg, progress=False)
+
+
+def test_train_kal_writes_run_and_learns(tiny_data, tmp_path):
+    summary = _train(tiny_data, tmp_path / "run", epochs=6)
+    run = tmp_path / "run"
+    for name in ("config.json", "log.csv", "loss.png", "last.safetensors", "best.safetensors", "state.pt",
+                 "summary.json"):
+        assert (run / name).is_file(), name
+    rows = list(csv.DictReader((run / "log.csv").open()))
+    assert len(rows) == 6
+    assert float(rows[-1]["train_loss"]) < float(rows[0]["train_loss"])
+    assert summary["peak_rss_mb"] < 8000
+    net, meta = load_checkpoint(run / "best.safetensors")
+    assert meta["loss"] == "kal" and set(meta["hands"]) == {"barrett", "robotiq3f"}
+    assert not net.training
+
+
+def test_resume_continues_the_log(tiny_data, tmp_path):
+    out = tmp_path / "run"
+    _train(tiny_data, out, epochs=2)
+    with pytest.raises(ConfigError):
+        _train(tiny_data, out, epochs=3)  # not without --resume
+    _train(tiny_data, out, epochs=3, resume=True)
+    rows = list(csv.DictReader((out / "log.csv").open()))
+    assert [int(r["epoch"]) for r in rows] == [1, 2, 3]
+
+
+def test_mse_ablation_and_finetune(tiny_data, tmp_path):
+    _train(tiny_data, tmp_path / "base", loss="mse", hands=("barrett",), epochs=2)
+    assert cli_main(["finetune", "--checkpoint", str(tmp_path / "base" / "best.safetensors"), "--hand", "robotiq3f",
+                     "--data", str(tiny_data), "--out", str(tmp_path / "ft"), "--epochs", "2", "--batch-size", "16",
+                     "--threads", "1"]) == 0
+    _, meta = load_checkpoint(tmp_path / "ft" / "best.safetensors")
+    assert meta["loss"] == "mse" and meta["hands"] == ["robotiq3f"] and "few-shot" in meta["name"]
+
+
+def test_ddp_two_processes(tiny_data, tmp_path):
+    """torchrun --nproc_per_node 2 (gloo): both ranks train, rank 0 writes the run."""
+    out = tmp_path / "ddp"
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    cmd = [sys.executable, "-m", "torch.distributed.run", "--nproc_per_node", "2", "--master_port", "29533",
+           "-m", "machagrasp.cli", "train", "--data", str(tiny_data), "--out", str(out), "--epochs", "2",
+           "--batch-size", "8", "--n-rotations", "2", "--threads", "1", "--warmup-epochs", "1"]
+    res = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stderr[-2000:]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["world_size"] == 2 and summary["epochs"] == 2
+
+
+def test_inference_api_caches_and_respects_limits(tiny_data, tmp_path):
+    _train(tiny_data, tmp_path / "run", epochs=1)
+    model = MachaGrasp.from_checkpoint(tmp_path / "run" / "best.safetensors")
+    hand = load_hand("robotiq3f")
+    obj = procedural.generate("mug", 3)
+    T = np.tile(np.eye(4), (5, 1, 1))
+    T[:, 2, 3] = np.linspace(0.1, 0.2, 5)
+    pred = model.predict(hand, obj, T)
+    assert pred.q.shape == (5, hand.dof) and pred.amplitudes.shape == (5, 9)
+    assert np.all(pred.q >= hand.lower - 1e-9) and np.all(pred.q <= hand.upper + 1e-9)
+    single = model.predict(hand, obj, T[2])
+    assert np.allclose(single.q[0], pred.q[2], atol=1e-5)
+    assert len(model._hands) == 1 and len(model._objects) == 1  # cached
+    E = model.eigengrasps(hand)
+    assert E.shape == (9, hand.dof)
+    a = pred.amplitudes
+    assert np.allclose(model.decode(hand, a), pred.q, atol=1e-5)
+
+
+def test_bad_checkpoints(tmp_path):
+    with pytest.raises(CheckpointError):
+        load_checkpoint(tmp_path / "missing.safetensors")
+    (tmp_path / "junk.safetensors").write_bytes(os.urandom(300))
+    with pytest.raises(CheckpointError):
+        load_checkpoint(tmp_path / "junk.safetensors")
+    # a checkpoint of another architecture: weights of a different width under the same config keys
+    from machagrasp.model import MachaGraspNet, ModelConfig
+
+    net = MachaGraspNet(ModelConfig.cpu())
+    save_checkpoint(tmp_path / "ok.safetensors", net, {"name": "x"})
+    from safetensors.torch import load_file, save_file
+
+    tensors = load_file(str(tmp_path / "ok.safetensors"))
+    key = next(iter(tensors))
+    tensors[key] = torch.zeros(3, 3)
+    from safetensors import safe_open
+
+    with safe_open(str(tmp_path / "ok.safetensors"), framework="pt") as f:
+        header = f.metadata()
+    save_file(tensors, str(tmp_path / "other.safetensors"), metadata=header)
+    with pytest.raises(CheckpointError, match="do not match"):
+        load_checkpoint(tmp_path / "other.safetensors")
+    # a file with a different format tag
+    save_file({"w": torch.zeros(2)}, str(tmp_path / "foreign.safetensors"), metadata={"format": "other"})
+    with pytest.raises(CheckpointError, match="not a MachaGrasp checkpoint"):
+        load_checkpoint(tmp_path / "foreign.safetensors")
+    assert cli_main(["predict", "--hand", "barrett", "--object", "mug", "--checkpoint",
+                     str(tmp_path / "junk.safetensors"), "--json"]) == 2
+
+
+def test_predict_cli_json(tiny_data, tmp_path, capsys):
+    _train(tiny_data, tmp_path / "run", epochs=1)
+    ckpt = tmp_path / "run" / "best.safetensors"
+    assert cli_main(["predict", "--hand", "barrett", "--object", "mug", "--checkpoint", str(ckpt), "--wrist",
+                     "0", "0", "0.15", "1", "0", "0", "0", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert len(out["q"]) == 8 and len(out["amplitudes"]) == 9 and len(out["joint_names"]) == 8
+    assert out["T_object_wrist"]["position"] == [0.0, 0.0, 0.15]
