@@ -1,0 +1,573 @@
+"""``machagrasp bench hold|synth|proposals|predict|viewer``: the project's speed figures.
+
+Each command prints its figures and the process's peak resident memory (and its workers'), or, with
+``--json``, one JSON object holding the same. Figures depend on the machine's load: on a shared machine,
+compare numbers of one run with each other, and rerun before quoting one.
+
+* ``hold``: strict hold tests per second with W worker processes on a fixed set of grasps (the closing
+  oracle's results on seeded procedural objects, or the grasps of ``--data``), and the verdict agreement of
+  the default settings with ``early_success=False`` and with ``timestep=0.002``: the speed-ups must leave
+  the verdicts unchanged.
+* ``synth``: stable grasps per CPU-hour per hand (``time.process_time`` of the shard workers) and the yield.
+* ``proposals``: wrist proposals per second including the collision rejection, and the rejection rate.
+* ``predict``: model latency at batch 1 with cached embeddings, throughput at batch 1024, prediction from
+  a raw mesh file, and the ratio to the closing oracle's time per successful grasp on the same object.
+* ``viewer``: the viewer's wrist-update latency (``app.bench.measure_update_latency``), where the app exists.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import resource
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Any
+
+import numpy as np
+import tyro
+
+from .errors import ConfigError
+
+JsonFlag = Annotated[bool, tyro.conf.arg(name="json")]
+
+
+def peak_rss_mb() -> float:
+    """Peak resident set size of this process (MB)."""
+    return round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0, 1)
+
+
+def _emit(result: dict[str, Any], as_json: bool, lines: list[str]) -> None:
+    """Print the figures (or the JSON object) and the peak RSS; workers report their own peak."""
+    result["peak_rss_mb"] = peak_rss_mb()
+    if as_json:
+        print(json.dumps(result))
+        return
+    for line in lines:
+        print(line)
+    workers = result.get("peak_rss_workers_mb")
+    print(
+        f"peak RSS: {result['peak_rss_mb']:.1f} MB (this process)"
+        + (f", {workers:.1f} MB (largest worker)" if workers else "")
+    )
+
+
+def _pool(workers: int):
+    import multiprocessing as mp
+
+    from .data._synth import _worker_init
+
+    return mp.get_context("spawn").Pool(workers, initializer=_worker_init)
+
+
+# -----------------------------------------------------------------------------------------------------
+# bench hold
+# -----------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class BenchHoldArgs:
+    hand: str = "allegro"
+    n: int = 200
+    """Grasps in the fixed set."""
+    workers: int = 2
+    data: Path | None = None
+    """Take the set from this data set (every stored attempt, stable or not) instead of synthesising it."""
+    per_object: int = 10
+    """Oracle grasps per procedural object when synthesising the set."""
+    seed: int = 0
+    json: JsonFlag = False
+
+
+def _oracle_set(args: tuple[str, str, int, int]) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """One object's share of the fixed set: the closing oracle's results (successes and failures)."""
+    from .data import resolve_object
+    from .hand import load_hand
+    from .sim import HoldTester, close_hand, propose_wrist_poses
+
+    hand_src, oid, k, seed = args
+    hand = load_hand(hand_src)
+    obj = resolve_object(oid)
+    tester = HoldTester(hand, obj)
+    pts, nrm = obj.sample_surface(2048, seed=0)
+    props = propose_wrist_poses(tester.scene, pts, nrm, k, np.random.default_rng([seed, k]))
+    out = []
+    for T, q_open in zip(props.T_object_wrist, props.q_open):
+        q, T_sim, _ = close_hand(tester, T, q_open)
+        out.append((oid, T_sim, np.clip(q, hand.lower, hand.upper)))
+    return out
+
+
+def _hold_chunk(args: tuple[str, str, dict[str, Any], np.ndarray, np.ndarray]) -> dict[str, Any]:
+    """Hold-test one object's grasps under one SimConfig (a worker task)."""
+    from .data import resolve_object
+    from .hand import load_hand
+    from .sim import HoldTester, SimConfig
+
+    hand_src, oid, cfg, T, q = args
+    t0 = time.perf_counter()
+    hand = load_hand(hand_src)
+    tester = HoldTester(hand, resolve_object(oid), SimConfig(**cfg))
+    t1, c1 = time.perf_counter(), time.process_time()
+    res = [tester.run(T[i], q[i, : hand.dof]) for i in range(len(T))]
+    t2, c2 = time.perf_counter(), time.process_time()
+    return {
+        "success": [r.success for r in res],
+        "reasons": [r.reason for r in res],
+        "steps": [r.steps for r in res],
+        "compile_seconds": t1 - t0,
+        "test_seconds": t2 - t1,
+        "test_cpu_seconds": c2 - c1,
+        "peak_rss_mb": peak_rss_mb(),
+    }
+
+
+def bench_hold(args: BenchHoldArgs) -> dict[str, Any]:
+    from .data import load_grasps, object_ids_for
+    from .hand import load_hand, resolve_hand_path
+
+    if args.n < 1 or args.workers < 1:
+        raise ConfigError("--n and --workers must be at least 1")
+    hand = load_hand(args.hand)
+    src = str(resolve_hand_path(args.hand))
+    t0 = time.perf_counter()
+    with _pool(args.workers) as pool:
+        pool.map(math.sqrt, range(args.workers))  # start the workers before timing
+        if args.data is not None:
+            g = load_grasps(args.data, stable_only=False)
+            sel = np.nonzero(g.hand_index == g.hand_id(hand.name))[0]
+            sel = (
+                sel[np.linspace(0, len(sel) - 1, min(args.n, len(sel))).round().astype(int)]
+                if len(sel)
+                else sel
+            )
+            grasps = [
+                (str(g.object_ids[g.object_index[i]]), g.T_object_wrist[i], g.q[i, : hand.dof]) for i in sel
+            ]
+            source = f"{len(grasps)} stored attempts of {hand.name} from {args.data}"
+        else:
+            n_obj = max(1, math.ceil(args.n / args.per_object))
+            ids = object_ids_for(f"procedural:{n_obj},{args.seed}", None)
+            parts = pool.map(_oracle_set, [(src, o, args.per_object, args.seed) for o in ids])
+            grasps = [x for p in parts for x in p][: args.n]
+            source = f"closing-oracle grasps of {hand.name} on procedural:{n_obj},{args.seed} (seeded)"
+        if not grasps:
+            raise ConfigError(f"no grasps of {hand.name} to test", fix="check --data / --hand")
+        set_seconds = time.perf_counter() - t0
+        by_obj: dict[str, list[int]] = {}
+        for i, (oid, _, _) in enumerate(grasps):
+            by_obj.setdefault(oid, []).append(i)
+        order = [i for idx in by_obj.values() for i in idx]
+        configs = {
+            "default": {},
+            "early_success=False": {"early_success": False},
+            "timestep=0.002": {"timestep": 0.002},
+        }
+        runs: dict[str, dict[str, Any]] = {}
+        worker_rss = 0.0
+        for name, cfg in configs.items():
+            tasks = [
+                (src, oid, cfg, np.stack([grasps[i][1] for i in idx]), np.stack([grasps[i][2] for i in idx]))
+                for oid, idx in by_obj.items()
+            ]
+            t = time.perf_counter()
+            parts = pool.map(_hold_chunk, tasks, chunksize=1)
+            wall = time.perf_counter() - t
+            ok = np.array([s for p in parts for s in p["success"]])
+            steps = np.array([s for p in parts for s in p["steps"]])
+            busy = sum(p["test_seconds"] for p in parts)
+            cpu = sum(p["test_cpu_seconds"] for p in parts)
+            worker_rss = max([worker_rss, *(p["peak_rss_mb"] for p in parts)])
+            runs[name] = {
+                "wall_seconds": round(wall, 3),
+                "tests_per_second": round(len(ok) / wall, 2),
+                "tests_per_worker_second": round(len(ok) / busy, 2) if busy else None,
+                "tests_per_cpu_second": round(len(ok) / cpu, 2) if cpu else None,
+                "projected_tests_per_second": round(args.workers * len(ok) / cpu, 1) if cpu else None,
+                "compile_seconds": round(sum(p["compile_seconds"] for p in parts), 3),
+                "successes": int(ok.sum()),
+                "mean_steps": round(float(steps.mean()), 1),
+                "_ok": ok,
+            }
+    n = len(order)
+    ref = runs["default"].pop("_ok")
+    agreement = {}
+    for name in list(configs)[1:]:
+        other = runs[name].pop("_ok")
+        agreement[name] = {
+            "agree": int((ref == other).sum()),
+            "n": n,
+            "pass_only_default": int((ref & ~other).sum()),
+            "pass_only_other": int((~ref & other).sum()),
+        }
+    return {
+        "bench": "hold",
+        "hand": hand.name,
+        "protocol": "strict",
+        "n": n,
+        "workers": args.workers,
+        "set": source,
+        "set_seconds": round(set_seconds, 2),
+        "runs": runs,
+        "agreement": agreement,
+        "target_tests_per_second": 50,
+        "meets_target": runs["default"]["tests_per_second"] >= 50,
+        "peak_rss_workers_mb": worker_rss,
+    }
+
+
+def bench_hold_main(argv: list[str]) -> int:
+    args = tyro.cli(BenchHoldArgs, args=argv, prog="machagrasp bench hold")
+    r = bench_hold(args)
+    lines = [f"bench hold: {r['n']} grasps ({r['set']}), strict protocol, {r['workers']} workers"]
+    for name, run in r["runs"].items():
+        lines.append(
+            f"  {name:<20} {run['tests_per_second']:7.1f} tests/s  ({run['tests_per_cpu_second']} per CPU-s, "
+            f"{run['mean_steps']:.0f} steps/test, {run['successes']}/{r['n']} pass, wall {run['wall_seconds']} s)"
+        )
+    for name, a in r["agreement"].items():
+        lines.append(
+            f"  verdicts default vs {name}: {a['agree']}/{a['n']} agree "
+            f"(pass only default {a['pass_only_default']}, pass only {name} {a['pass_only_other']})"
+        )
+    lines.append(
+        f"  target >= 50 tests/s with 2 workers: {'met' if r['meets_target'] else 'NOT met'} "
+        f"(measured wall rate; {r['runs']['default']['projected_tests_per_second']} tests/s projected from "
+        f"CPU time, i.e. on {r['workers']} otherwise idle cores)"
+    )
+    _emit(r, args.json, lines)
+    return 0
+
+
+# -----------------------------------------------------------------------------------------------------
+# bench synth
+# -----------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class BenchSynthArgs:
+    hands: tuple[str, ...] = ("allegro", "barrett", "shadowhand")
+    objects: str = "procedural:8,0"
+    proposals: int = 16
+    """Proposals per (hand, object)."""
+    workers: int = 1
+    objects_per_shard: int = 2
+    json: JsonFlag = False
+
+
+def bench_synth(args: BenchSynthArgs) -> dict[str, Any]:
+    from .data import SynthConfig
+    from .data._synth import iter_synthesis, pending_shards, prepare
+
+    per_hand: dict[str, dict[str, Any]] = {}
+    with tempfile.TemporaryDirectory(prefix="machagrasp-bench-synth-") as tmp:
+        for spec in args.hands:
+            cfg = SynthConfig(
+                hands=(spec,),
+                objects=args.objects,
+                proposals_per_object=args.proposals,
+                objects_per_shard=args.objects_per_shard,
+            )
+            out = Path(tmp) / Path(spec).stem
+            manifest = prepare(cfg, out)
+            t = time.perf_counter()
+            stable = attempts = 0
+            cpu = 0.0
+            for res in iter_synthesis(out, manifest, pending_shards(out, manifest, None), args.workers):
+                stable += res["stable"]
+                attempts += res["attempts"]
+                cpu += res["cpu_seconds"]
+            name = manifest["hands"][0]["name"]
+            per_hand[name] = {
+                "stable": stable,
+                "attempts": attempts,
+                "yield": round(stable / attempts, 4) if attempts else None,
+                "cpu_seconds": round(cpu, 2),
+                "wall_seconds": round(time.perf_counter() - t, 2),
+                "stable_per_cpu_hour": round(stable / cpu * 3600, 1) if cpu > 0 else None,
+            }
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0 if args.workers > 1 else None
+    return {
+        "peak_rss_workers_mb": round(kids, 1) if kids else None,
+        "bench": "synth",
+        "objects": args.objects,
+        "proposals_per_object": args.proposals,
+        "workers": args.workers,
+        "protocol": "strict",
+        "per_hand": per_hand,
+    }
+
+
+def bench_synth_main(argv: list[str]) -> int:
+    args = tyro.cli(BenchSynthArgs, args=argv, prog="machagrasp bench synth")
+    r = bench_synth(args)
+    lines = [f"bench synth: {r['objects']}, {r['proposals_per_object']} proposals per object, strict"]
+    for name, h in r["per_hand"].items():
+        lines.append(
+            f"  {name:<14} {h['stable_per_cpu_hour'] or 0:9.0f} stable / CPU-hour   yield "
+            f"{100 * (h['yield'] or 0):5.1f} % ({h['stable']}/{h['attempts']}), {h['cpu_seconds']} CPU-s"
+        )
+    _emit(r, args.json, lines)
+    return 0
+
+
+# -----------------------------------------------------------------------------------------------------
+# bench proposals
+# -----------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class BenchProposalsArgs:
+    hand: str = "allegro"
+    n: int = 2000
+    """Proposals to generate (spread over the objects)."""
+    objects: str = "procedural:4,0"
+    seed: int = 0
+    json: JsonFlag = False
+
+
+def bench_proposals(args: BenchProposalsArgs) -> dict[str, Any]:
+    from .data import object_ids_for, resolve_object
+    from .hand import load_hand
+    from .sim import build_scene, propose_wrist_poses
+
+    hand = load_hand(args.hand)
+    ids = object_ids_for(args.objects, None)
+    per = max(1, math.ceil(args.n / len(ids)))
+    accepted = attempts = 0
+    seconds = setup = 0.0
+    for k, oid in enumerate(ids):
+        t = time.perf_counter()
+        obj = resolve_object(oid)
+        scene = build_scene(hand, obj)
+        pts, nrm = obj.sample_surface(2048, seed=0)
+        setup += time.perf_counter() - t
+        t = time.perf_counter()
+        props = propose_wrist_poses(scene, pts, nrm, per, np.random.default_rng([args.seed, k]))
+        seconds += time.perf_counter() - t
+        accepted += len(props.T_object_wrist)
+        attempts += props.attempts
+    return {
+        "bench": "proposals",
+        "hand": hand.name,
+        "objects": args.objects,
+        "proposals": accepted,
+        "candidates": attempts,
+        "seconds": round(seconds, 4),
+        "setup_seconds": round(setup, 3),
+        "proposals_per_second": round(accepted / seconds, 1) if seconds else None,
+        "candidates_per_second": round(attempts / seconds, 1) if seconds else None,
+        "rejection_rate": round(1 - accepted / attempts, 4) if attempts else None,
+        "target_proposals_per_second": 1000,
+    }
+
+
+def bench_proposals_main(argv: list[str]) -> int:
+    args = tyro.cli(BenchProposalsArgs, args=argv, prog="machagrasp bench proposals")
+    r = bench_proposals(args)
+    lines = [
+        f"bench proposals: {r['hand']} on {r['objects']}: {r['proposals']} proposals from {r['candidates']} "
+        f"candidates in {r['seconds']} s",
+        f"  {r['proposals_per_second']} proposals/s (target >= 1000), {r['candidates_per_second']} candidates/s, "
+        f"rejection rate {100 * (r['rejection_rate'] or 0):.1f} % (collision with the open pre-shape)",
+        f"  scene compile + sampling (not counted): {r['setup_seconds']} s",
+    ]
+    _emit(r, args.json, lines)
+    return 0
+
+
+# -----------------------------------------------------------------------------------------------------
+# bench predict
+# -----------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class BenchPredictArgs:
+    checkpoint: Path | None = None
+    """Default: the bundled KAL checkpoint, else an untrained cpu-preset model."""
+    hand: str = "allegro"
+    mesh: Path | None = None
+    """Mesh file for the raw-mesh and oracle figures (default: the demo mug)."""
+    repeats: int = 200
+    """Batch-1 predictions timed."""
+    batch: int = 1024
+    oracle_proposals: int = 16
+    """Proposals on the mesh for the oracle comparison."""
+    threads: int = 1
+    """Torch intra-op threads (1: one core, as a robot controller would give it)."""
+    seed: int = 0
+    json: JsonFlag = False
+
+
+def _median_seconds(fn, repeats: int) -> tuple[float, float]:
+    ts = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t)
+    return float(np.median(ts)), float(np.percentile(ts, 90))
+
+
+def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
+    import torch
+
+    from .hand import load_hand
+    from .objects import demo_objects_dir, load_object
+    from .predict import MachaGrasp, default_checkpoints
+    from .sim import HoldTester, close_hand, propose_wrist_poses
+
+    torch.set_num_threads(max(1, args.threads))
+    hand = load_hand(args.hand)
+    if args.checkpoint is not None:
+        model = MachaGrasp.from_checkpoint(args.checkpoint)
+        model_source = f"checkpoint {args.checkpoint}"
+    else:
+        kal = default_checkpoints(hand.name)[0]
+        if kal.is_file():
+            model = MachaGrasp.from_checkpoint(kal)
+            model_source = f"bundled KAL checkpoint {kal}"
+        else:
+            model = MachaGrasp.untrained(name="untrained")
+            model_source = "untrained cpu-preset model (no bundled KAL checkpoint yet): speed only"
+    mesh = args.mesh or demo_objects_dir() / "mug.obj"
+    obj = load_object(mesh)
+
+    # wrist poses from the proposal sampler on the mesh
+    tester = HoldTester(hand, obj)
+    pts, nrm = obj.sample_surface(2048, seed=0)
+    t = time.perf_counter()
+    props = propose_wrist_poses(
+        tester.scene, pts, nrm, args.oracle_proposals, np.random.default_rng(args.seed)
+    )
+    proposal_s = time.perf_counter() - t
+    if len(props.T_object_wrist) == 0:
+        raise ConfigError(f"no collision-free wrist proposal for {hand.name} on {mesh}")
+    T1 = props.T_object_wrist[:1]
+    Tb = props.T_object_wrist[np.arange(args.batch) % len(props.T_object_wrist)]
+
+    # 1) cached embeddings, batch 1
+    model.predict(hand, obj, T1)
+    lat, lat90 = _median_seconds(lambda: model.predict(hand, obj, T1), args.repeats)
+    # 2) batched throughput
+    model.predict(hand, obj, Tb)
+    tb, _ = _median_seconds(lambda: model.predict(hand, obj, Tb), 3)
+
+    # 3) from a raw mesh file: load + sample + encode + predict, nothing cached
+    def from_mesh() -> None:
+        fresh = MachaGrasp(model.net, model.meta, model.name)
+        fresh.predict(hand, load_object(mesh), T1)
+
+    from_mesh()
+    tm, _ = _median_seconds(from_mesh, 5)
+
+    # 4) against the closing oracle on the same object and poses (the hold test is not timed)
+    t = time.perf_counter()
+    closed = [close_hand(tester, T, q) for T, q in zip(props.T_object_wrist, props.q_open)]
+    close_s = time.perf_counter() - t
+    oracle_ok = sum(tester.run(Tc, np.clip(qc, hand.lower, hand.upper)).success for qc, Tc, _ in closed)
+    fresh = MachaGrasp(model.net, model.meta, model.name)
+    t = time.perf_counter()
+    qm = fresh.predict(hand, obj, props.T_object_wrist).q
+    model_s = time.perf_counter() - t
+    model_ok = sum(tester.run(T, q).success for T, q in zip(props.T_object_wrist, qm))
+    oracle_sps = (proposal_s + close_s) / oracle_ok if oracle_ok else None
+    model_sps = (proposal_s + model_s) / model_ok if model_ok else None
+    return {
+        "bench": "predict",
+        "model": model.name,
+        "model_source": model_source,
+        "hand": hand.name,
+        "mesh": str(mesh),
+        "torch_threads": torch.get_num_threads(),
+        "torch_interop_threads": torch.get_num_interop_threads(),
+        "latency_batch1_ms": round(lat * 1000, 3),
+        "latency_batch1_p90_ms": round(lat90 * 1000, 3),
+        "target_latency_ms": 2.0,
+        "batch": args.batch,
+        "throughput_grasps_per_second": round(args.batch / tb, 1),
+        "target_throughput": 2000,
+        "from_mesh_ms": round(tm * 1000, 2),
+        "target_from_mesh_ms": 50.0,
+        "oracle": {
+            "proposals": len(props.T_object_wrist),
+            "successes": int(oracle_ok),
+            "seconds_per_success": round(oracle_sps, 5) if oracle_sps else None,
+        },
+        "model_on_proposals": {
+            "successes": int(model_ok),
+            "seconds_per_success": round(model_sps, 5) if model_sps else None,
+        },
+        "oracle_time_per_success_over_latency": round(oracle_sps / lat, 1) if oracle_sps else None,
+        "oracle_over_model_time_per_success": round(oracle_sps / model_sps, 1)
+        if oracle_sps and model_sps
+        else None,
+    }
+
+
+def bench_predict_main(argv: list[str]) -> int:
+    args = tyro.cli(BenchPredictArgs, args=argv, prog="machagrasp bench predict")
+    r = bench_predict(args)
+    o, mo = r["oracle"], r["model_on_proposals"]
+    lines = [
+        f"bench predict: {r['model']} ({r['model_source']}), {r['hand']}, mesh {r['mesh']}",
+        f"  torch threads {r['torch_threads']} (inter-op {r['torch_interop_threads']})",
+        f"  cached embeddings, batch 1: {r['latency_batch1_ms']:.3f} ms median, "
+        f"{r['latency_batch1_p90_ms']:.3f} ms p90 (target <= 2 ms)",
+        f"  batch {r['batch']}: {r['throughput_grasps_per_second']:.0f} grasps/s (target >= 2000)",
+        f"  from a raw mesh (load + sample + encode + predict): {r['from_mesh_ms']:.1f} ms (target <= 50 ms)",
+        f"  closing oracle on the same poses: {o['successes']}/{o['proposals']} stable, "
+        f"{o['seconds_per_success'] or '∞'} s per success (proposal + closing) = "
+        f"{r['oracle_time_per_success_over_latency'] or '∞'} x the batch-1 latency",
+        f"  model on the same poses: {mo['successes']}/{o['proposals']} stable, "
+        f"{mo['seconds_per_success'] or '∞'} s per success; oracle / model time per success: "
+        f"{r['oracle_over_model_time_per_success'] or '-'}",
+    ]
+    _emit(r, args.json, lines)
+    return 0
+
+
+# -----------------------------------------------------------------------------------------------------
+# bench viewer
+# -----------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class BenchViewerArgs:
+    n: int = 50
+    """Wrist moves to time."""
+    hand: str = "robotiq3f"
+    object: str = "mug"
+    json: JsonFlag = False
+
+
+def bench_viewer_main(argv: list[str]) -> int:
+    import importlib
+    import importlib.util
+
+    args = tyro.cli(BenchViewerArgs, args=argv, prog="machagrasp bench viewer")
+    try:
+        spec = importlib.util.find_spec("app.bench")
+    except ModuleNotFoundError:
+        spec = None
+    if spec is None:
+        print("bench viewer: not available (the app package `app.bench` is not installed)", file=sys.stderr)
+        return 1
+    import contextlib
+
+    bench = importlib.import_module("app.bench")
+    with contextlib.redirect_stdout(sys.stderr):  # the server's banner must not mix with the figures
+        r = dict(bench.measure_update_latency(args.n, hand=args.hand, object=args.object))
+    r = {"bench": "viewer", **r}
+    lines = [
+        f"bench viewer: {r.get('hand')} / {r.get('object')}, {r.get('n')} wrist moves ({r.get('models')})",
+        f"  update latency p50 {r.get('p50_ms')} ms, p95 {r.get('p95_ms')} ms, max {r.get('max_ms')} ms",
+    ]
+    _emit(r, args.json, lines)
+    return 0
+
+
+__all__ = [
+    "BenchHoldArgs",
+    "BenchPredictArgs",
+    "BenchProposalsArgs",
+    "BenchSynthArgs",
+    "BenchViewerArgs",
+    "bench_hold",
+    "bench_predict",
+    "bench_proposals",
+    "bench_synth",
+    "peak_rss_mb",
+]
