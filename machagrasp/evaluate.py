@@ -114,7 +114,9 @@ def wilson_interval(successes: int, n: int, z: float = 1.959964) -> tuple[float,
     denom = 1.0 + z * z / n
     centre = (p + z * z / (2 * n)) / denom
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
-    return max(0.0, centre - half), min(1.0, centre + half)
+    lo = 0.0 if successes == 0 else max(0.0, centre - half)
+    hi = 1.0 if successes == n else min(1.0, centre + half)
+    return lo, hi
 
 
 # -----------------------------------------------------------------------------------------------------
@@ -720,9 +722,9 @@ def summarise(
             "metric": metric,
             "method": method,
             **_rate_entry(ok),
-            "method_seconds": round(method_s, 4),
-            "proposal_seconds": round(prop_s, 4),
-            "seconds_per_success": round((method_s + prop_s) / ok.sum(), 5) if ok.sum() else None,
+            "method_seconds": round(method_s, 6),
+            "proposal_seconds": round(prop_s, 6),
+            "seconds_per_success": round((method_s + prop_s) / ok.sum(), 7) if ok.sum() else None,
             "hold_seconds": round(hold_s, 3),
             "hold_seconds_per_test": round(hold_s / len(ok), 5) if len(ok) else None,
             "reasons": dict(Counter(x for r in recs for x in r["reasons"])),
