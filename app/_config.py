@@ -27,3 +27,6 @@ class ViewerConfig:
     """Uploaded object meshes larger than this are refused."""
     proposal_seed: int = 0
     """Seed of the "next proposal" sampler."""
+    torch_threads: int = 1
+    """torch intra-op threads (0: leave torch's default). The per-move model work is a few small matrices:
+    one thread avoids oversubscribing a shared CPU (2 threads under load ran 100x slower here)."""

@@ -113,7 +113,7 @@ def format_outcome(outcome: HoldOutcome) -> str:
     r = outcome.result
     if r is None:
         return f"**{t.label}: error** — {outcome.error}"
-    verdict = "✅ **PASS**" if r.success else "❌ **FAIL**"
+    verdict = "**PASS**" if r.success else "**FAIL**"
     lines = [
         f"**{t.label}**: {verdict} — reason `{r.reason}` ({r.protocol}, {outcome.seconds:.1f} s, "
         f"{r.contact_count} contacts, penetration {r.penetration * 1000:.1f} mm)",

@@ -90,7 +90,7 @@ def load_predictor(path: str | Path) -> Predictor:
     p = Path(path)
     if not p.is_file():
         raise CheckpointError(
-            "checkpoint file not found", source=p, fix="give the path of a MachaGrasp checkpoint file"
+            "checkpoint file not found", source=p, fix="give the path of a MachaGrasp .safetensors checkpoint"
         )
     mg: Predictor = _predict_module().MachaGrasp.from_checkpoint(p)
     return mg

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import torch
 import viser
 import viser.transforms as vtf
 
@@ -118,6 +119,8 @@ class GraspViewer:
         verbose: bool = False,
     ) -> None:
         self.config = cfg = config or ViewerConfig()
+        if cfg.torch_threads > 0:
+            torch.set_num_threads(cfg.torch_threads)
         self._lock = threading.RLock()
         self._hand: HandModel = load_hand(cfg.hand)
         self._obj: ObjectModel = self._resolve_object(cfg.object, seed=0)
@@ -162,7 +165,7 @@ class GraspViewer:
         set_value(self.panels.model.checkpoint, str(self.slots[PRIMARY].checkpoint or ""))
         set_value(self.panels.compare.checkpoint, str(self.slots[COMPARE].checkpoint or ""))
         self._grid = self.server.scene.add_grid(
-            "/grid", width=1.0, height=1.0, cell_size=0.02, section_size=0.1, plane="xy"
+            "/grid", width=1.2, height=1.2, cell_size=0.02, section_size=0.1, plane="xy"
         )
         self._gizmo = self.server.scene.add_transform_controls("/wrist", scale=0.1, depth_test=False)
         self._object_drawing: ObjectDrawing | None = None
@@ -383,28 +386,35 @@ class GraspViewer:
         if wait:
             thread.join()
 
-    def screenshot(self, path: str | Path, *, height: int = 720, width: int = 1280) -> Path:
-        """Render the 3D view in a connected browser tab (viser's ``get_render``) and save a PNG."""
+    def screenshot(
+        self, path: str | Path, *, height: int = 720, width: int = 1280, timeout: float = 60.0
+    ) -> Path:
+        """Render the 3D view in a connected browser tab (viser's ``get_render``) and save it as an image.
+
+        Raises :class:`MachaGraspError` when no tab is connected; viser's ``TimeoutError`` when the tab
+        returns no frame within ``timeout`` (software WebGL on a busy CPU can take many seconds a frame)."""
         from PIL import Image
 
         clients = list(self.server.get_clients().values())
         if not clients:
             raise MachaGraspError("no browser tab is connected", fix=f"open {self.url} first")
-        image = clients[0].get_render(height=height, width=width, transport_format="png", timeout=30.0)
+        image = clients[0].get_render(height=height, width=width, transport_format="jpeg", timeout=timeout)
         out = Path(path)
         out.parent.mkdir(parents=True, exist_ok=True)
         Image.fromarray(image).save(out)
         return out
 
     def stop(self) -> None:
-        """Stop the server (the port is free afterwards) and the viewer's threads."""
+        """Stop the server (the port is free afterwards) and the viewer's threads. Idempotent."""
         with self._cond:
+            if self._stopping:
+                return
             self._stopping = True
             self._cond.notify_all()
         with self._lock:
             self._stop_playback()
         self._worker.join(timeout=5.0)
-        self._jobs.wait(timeout=30.0)
+        self._jobs.wait(timeout=15.0)
         self.server.stop()
 
     # ------------------------------------------------------------------------------------------------
@@ -532,7 +542,7 @@ class GraspViewer:
 
     def _frame_camera(self) -> None:
         r = float(np.max(self._obj.extent))
-        d = max(0.3, 3.5 * r)
+        d = max(0.22, 2.6 * r)
         position = np.array([0.9 * d, -1.1 * d, 0.8 * d])
         look_at = np.zeros(3)
         if self._layout == LAYOUT_SIDE and self._compare_visible:
@@ -558,7 +568,7 @@ class GraspViewer:
                 hand,
                 f"/hands/{slot.name}",
                 tint=tint,
-                opacity=0.75 if slot.name == COMPARE else None,
+                opacity=0.55 if slot.name == COMPARE else None,
                 show_primitives=show_prims,
             )
             warn += slot.drawing.warnings
@@ -574,7 +584,7 @@ class GraspViewer:
         self._scenes.warm(hand, self._obj)
         self._set_status(
             f"Hand **{hand.name}** ({hand.dof} DoF), object **{self._obj.name}**"
-            + ("".join(f"\n\n⚠️ {w}" for w in warn[:3]))
+            + ("".join(f"\n\n**Warning:** {w}" for w in warn[:3]))
         )
 
     def _visible_slots(self) -> list[Slot]:
@@ -617,7 +627,7 @@ class GraspViewer:
                 self._apply_wrist(req)
             except Exception as e:  # shown in the GUI; the worker keeps serving
                 traceback.print_exc()
-                self._set_status(f"❌ {_err(e)}")
+                self._set_status(f"**Error:** {_err(e)}")
             with self._cond:
                 self._done_seq = max(self._done_seq, req.seq)
                 self._cond.notify_all()
@@ -660,7 +670,7 @@ class GraspViewer:
             lines.append(f"- {role}: **{slot.label}** {where}" if slot.predictor else f"- {role}: no model")
         info = f"**Checkpoints: {label}**\n\n" + "\n".join(lines)
         if self._model_errors:
-            info += "\n\n" + "\n\n".join(f"⚠️ {e}" for e in self._model_errors)
+            info += "\n\n" + "\n\n".join(f"**Warning:** {e}" for e in self._model_errors)
         self.panels.model.info.content = info
         self.panels.model.predict.disabled = primary.predictor is None
 
@@ -746,7 +756,7 @@ class GraspViewer:
         p.progress.visible = value < 100.0
         p.progress.animated = value < 100.0
         set_value(p.progress, value)
-        p.status.content = "" if text == "done" else f"⏳ {text}"
+        p.status.content = "" if text == "done" else f"{text} …"
 
     def _on_hold_done(self, outcomes: list[HoldOutcome]) -> None:
         with self._lock:
@@ -804,7 +814,7 @@ class GraspViewer:
                 if other.drawing is not None:
                     other.drawing.set_visible(False)
         self._showing_frame = True
-        self.panels.hold.status.content = f"▶ {outcome.task.label}: `{f.phase}` t = {f.time:.2f} s"
+        self.panels.hold.status.content = f"Playback {outcome.task.label}: `{f.phase}` t = {f.time:.2f} s"
 
     def _restore_live_view(self) -> None:
         """Undo a playback frame: object at rest, both hands at the live state."""
@@ -856,7 +866,7 @@ class GraspViewer:
             except Exception as e:
                 if not isinstance(e, MachaGraspError):
                     traceback.print_exc()
-                self._set_status(f"❌ {_err(e)}")
+                self._set_status(f"**Error:** {_err(e)}")
                 if event.client is not None:
                     event.client.add_notification("MachaGrasp", _err(e), color="red", auto_close_seconds=8.0)
 
@@ -877,7 +887,7 @@ class GraspViewer:
         @self._guard
         def _(event: viser.GuiEvent) -> None:
             if event.client is not None:
-                self._set_status(f"⏳ loading hand {ho.hand.value} …")
+                self._set_status(f"loading hand {ho.hand.value} …")
                 self.load_hand(ho.hand.value)
 
         @ho.load_hand.on_click
@@ -886,14 +896,14 @@ class GraspViewer:
             path = ho.hand_path.value.strip()
             if not path:
                 raise MachaGraspError("type a URDF path first", fix="or pick a bundled hand above")
-            self._set_status(f"⏳ loading hand {path} …")
+            self._set_status(f"loading hand {path} …")
             self.load_hand(path)
 
         @ho.object.on_update
         @self._guard
         def _(event: viser.GuiEvent) -> None:
             if event.client is not None:
-                self._set_status(f"⏳ loading object {ho.object.value} …")
+                self._set_status(f"loading object {ho.object.value} …")
                 self.load_object(ho.object.value, seed=int(ho.seed.value))
 
         @ho.seed.on_update
@@ -908,14 +918,14 @@ class GraspViewer:
             path = ho.object_path.value.strip()
             if not path:
                 raise MachaGraspError("type a mesh path first", fix="or pick an object above, or upload one")
-            self._set_status(f"⏳ loading object {path} …")
+            self._set_status(f"loading object {path} …")
             self.load_object(path)
 
         @ho.upload.on_upload
         @self._guard
         def _(event: viser.GuiEvent) -> None:
             f = ho.upload.value
-            self._set_status(f"⏳ parsing {f.name} ({len(f.content) / 1e6:.1f} MB) …")
+            self._set_status(f"parsing {f.name} ({len(f.content) / 1e6:.1f} MB) …")
             self.load_object_bytes(f.content, f.name)
 
         @ho.show_object.on_update

@@ -1,0 +1,147 @@
+"""Viewer update latency: wrist update -> new articulation sent, measured on a headless server.
+
+``measure_update_latency(n)`` starts a :class:`~app.GraspViewer` on a free port (no browser), moves the wrist
+``n`` times through the same path the gizmo callback takes, and reports the time from each wrist update to
+the primary hand's articulation being flushed to the websocket (p50 / p95 / max, ms) and the process's
+peak RSS. ``python -m app.bench --n 50`` prints it as JSON; ``machagrasp bench viewer`` wraps it.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ._config import ViewerConfig
+from ._predictor import Predictor, default_checkpoints
+
+
+def free_port(host: str = "127.0.0.1") -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind((host, 0))
+        return int(s.getsockname()[1])
+
+
+def peak_rss_mb() -> float:
+    """Peak resident set size of this process (``VmHWM``), MB."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return float(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    import resource
+
+    return float(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss) / 1024.0
+
+
+def _wrist_path(T0: np.ndarray, n: int) -> list[np.ndarray]:
+    """``n`` poses circling ``T0``: 1 cm translations and a few degrees of roll, like a slow drag."""
+    out = []
+    for i in range(n):
+        phase = 2 * np.pi * i / max(n, 1)
+        T = T0.copy()
+        T[:3, 3] += 0.01 * np.array([np.cos(phase), np.sin(phase), 0.3 * np.sin(2 * phase)])
+        c, s = np.cos(0.05 * np.sin(phase)), np.sin(0.05 * np.sin(phase))
+        T[:3, :3] = T0[:3, :3] @ np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        out.append(T)
+    return out
+
+
+def measure_update_latency(
+    n: int = 50,
+    *,
+    hand: str = "robotiq3f",
+    object: str = "mug",
+    checkpoint: Path | None = None,
+    compare: Path | None = None,
+    warmup: int = 5,
+) -> dict[str, Any]:
+    """Start the viewer headless, move the wrist ``n`` times, return latency percentiles and peak RSS.
+
+    Models: ``checkpoint`` / ``compare`` when given, else the hand's default pair; when those files are not
+    shipped yet, untrained models of the ``cpu`` preset (the same amount of computation per move), which
+    the result says under ``models``.
+
+    Returns:
+        ``{"n", "p50_ms", "p95_ms", "max_ms", "mean_ms", "peak_rss_mb", "hand", "object", "models",
+        "compare_shown"}``.
+    """
+    from ._viewer import GraspViewer
+
+    predictor: Predictor | None = None
+    cmp: Predictor | None = None
+    source = "checkpoints"
+    if checkpoint is None:
+        kal, mse, label = default_checkpoints(hand)
+        if kal.is_file():
+            checkpoint, compare = kal, compare or (mse if mse.is_file() else None)
+            source = f"default checkpoints ({label})"
+        else:
+            from machagrasp.model import ModelConfig
+            from machagrasp.predict import MachaGrasp
+
+            predictor = MachaGrasp.untrained(ModelConfig.cpu(), "KAL", seed=0)
+            cmp = MachaGrasp.untrained(ModelConfig.cpu(), "MSE", seed=1)
+            source = "untrained cpu-preset models (no shipped checkpoints found)"
+    config = ViewerConfig(
+        hand=hand, object=object, checkpoint=checkpoint, compare=compare, host="127.0.0.1", port=free_port()
+    )
+    viewer = GraspViewer(config, predictor=predictor, compare=cmp)
+    try:
+        T0 = viewer.T_object_wrist
+        for T in _wrist_path(T0, warmup):
+            viewer.set_wrist(T, wait=True)
+        before = viewer.n_predictions
+        mark = len(viewer.latencies_ms)
+        for T in _wrist_path(T0, n):
+            viewer.set_wrist(T, wait=True)
+        lat = np.array(list(viewer.latencies_ms)[mark:])
+        predicted = viewer.n_predictions - before
+        models = [f"{s.label}" for s in viewer.slots.values() if s.predictor is not None]
+    finally:
+        viewer.stop()
+    return {
+        "n": len(lat),
+        "p50_ms": round(float(np.percentile(lat, 50)), 2),
+        "p95_ms": round(float(np.percentile(lat, 95)), 2),
+        "max_ms": round(float(lat.max()), 2),
+        "mean_ms": round(float(lat.mean()), 2),
+        "peak_rss_mb": round(peak_rss_mb(), 1),
+        "hand": hand,
+        "object": object,
+        "models": f"{' + '.join(models)} from {source}",
+        "predictions": int(predicted),
+        "compare_shown": len(models) > 1,
+    }
+
+
+@dataclass(frozen=True)
+class BenchArgs:
+    n: int = 50
+    """Wrist moves to time."""
+    hand: str = "robotiq3f"
+    object: str = "mug"
+    checkpoint: Path | None = None
+    compare: Path | None = None
+
+
+def main(argv: list[str] | None = None) -> int:
+    import tyro
+
+    args = tyro.cli(
+        BenchArgs, args=argv, description="Viewer update latency (wrist move -> articulation sent)."
+    )
+    result = measure_update_latency(
+        args.n, hand=args.hand, object=args.object, checkpoint=args.checkpoint, compare=args.compare
+    )
+    print(json.dumps(result))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
