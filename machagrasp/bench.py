@@ -55,7 +55,23 @@ def _emit(result: dict[str, Any], as_json: bool, lines: list[str]) -> None:
     )
 
 
+class _InProcess:
+    """The pool interface for one worker: run the tasks here (no process start-up to wait for)."""
+
+    def __enter__(self) -> _InProcess:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        return None
+
+    def map(self, fn, tasks, chunksize: int = 1) -> list:
+        return [fn(t) for t in tasks]
+
+
 def _pool(workers: int):
+    """``workers`` spawned processes (one torch thread each), or the current process for one worker."""
+    if workers <= 1:
+        return _InProcess()
     import multiprocessing as mp
 
     from .data._synth import _worker_init

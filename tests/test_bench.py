@@ -1,0 +1,80 @@
+"""``machagrasp bench ...``: every benchmark runs with tiny sizes, prints its figures and a peak-RSS figure."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+
+import pytest
+
+from machagrasp.cli import main
+
+
+def _run_json(capsys, *argv: str) -> dict:
+    assert main(["bench", *argv, "--json"]) == 0
+    out = capsys.readouterr().out.strip().splitlines()
+    result = json.loads(out[-1])
+    assert result["peak_rss_mb"] > 0
+    return result
+
+
+def test_bench_hold(capsys):
+    r = _run_json(capsys, "hold", "--hand", "barrett", "--n", "6", "--per-object", "3", "--workers", "1")
+    assert r["n"] == 6 and r["protocol"] == "strict"
+    assert set(r["runs"]) == {"default", "early_success=False", "timestep=0.002"}
+    for run in r["runs"].values():
+        assert run["tests_per_second"] > 0 and 0 <= run["successes"] <= 6
+    for a in r["agreement"].values():
+        assert a["n"] == 6 and a["agree"] + a["pass_only_default"] + a["pass_only_other"] == 6
+    # early exit on success only shortens the pulls
+    assert r["runs"]["default"]["mean_steps"] <= r["runs"]["early_success=False"]["mean_steps"]
+    assert r["peak_rss_workers_mb"] > 0
+
+
+def test_bench_hold_from_data_with_two_workers(capsys, tmp_path):
+    data = tmp_path / "d"
+    args = ["synth", "--out", str(data), "--hands", "barrett", "--objects", "procedural:2,3"]
+    assert main([*args, "--proposals-per-object", "2", "--points", "128", "--workers", "1"]) == 0
+    capsys.readouterr()
+    assert (
+        main(["bench", "hold", "--hand", "barrett", "--data", str(data), "--n", "4", "--workers", "2"]) == 0
+    )
+    text = capsys.readouterr().out
+    assert "tests/s" in text and "agree" in text and "peak RSS:" in text and "MB" in text
+
+
+def test_bench_synth(capsys):
+    r = _run_json(capsys, "synth", "--hands", "barrett", "--objects", "procedural:1,0", "--proposals", "2")
+    h = r["per_hand"]["barrett"]
+    assert h["attempts"] == 2 and 0 <= h["stable"] <= 2 and h["cpu_seconds"] > 0
+    assert h["yield"] == pytest.approx(h["stable"] / 2)
+    if h["stable"]:
+        assert h["stable_per_cpu_hour"] == pytest.approx(h["stable"] / h["cpu_seconds"] * 3600, rel=0.01)
+
+
+def test_bench_proposals(capsys):
+    r = _run_json(capsys, "proposals", "--hand", "allegro", "--n", "40", "--objects", "procedural:2,0")
+    assert r["proposals"] == 40 and r["candidates"] >= 40
+    assert r["proposals_per_second"] > 0 and 0 <= r["rejection_rate"] < 1
+    assert main(["bench", "proposals", "--n", "10", "--objects", "procedural:1,0"]) == 0
+    text = capsys.readouterr().out
+    assert "proposals/s" in text and "rejection rate" in text and "peak RSS:" in text
+
+
+def test_bench_predict(capsys):
+    r = _run_json(capsys, "predict", "--repeats", "5", "--batch", "32", "--oracle-proposals", "2")
+    assert r["latency_batch1_ms"] > 0 and r["throughput_grasps_per_second"] > 0 and r["from_mesh_ms"] > 0
+    assert r["torch_threads"] == 1 and r["torch_interop_threads"] >= 1
+    assert "untrained" in r["model_source"] or "checkpoint" in r["model_source"]
+    assert r["oracle"]["proposals"] == 2
+
+
+def test_bench_viewer(capsys):
+    code = main(["bench", "viewer", "--n", "3", "--json"])
+    captured = capsys.readouterr()
+    if importlib.util.find_spec("app") is None or importlib.util.find_spec("app.bench") is None:
+        assert code == 1 and "not available" in captured.err
+        return
+    assert code == 0
+    r = json.loads(captured.out.strip().splitlines()[-1])
+    assert r["n"] == 3 and r["p50_ms"] > 0 and r["peak_rss_mb"] > 0
