@@ -476,7 +476,7 @@ def run_evaluation(args: EvaluateArgs) -> dict[str, Any]:
     import torch
     from tqdm import tqdm
 
-    from .data import load_grasps, object_ids_for
+    from .data import load_grasps, object_ids_for, object_split
     from .hand import load_hand
     from .predict import MachaGrasp
 
@@ -550,9 +550,12 @@ def run_evaluation(args: EvaluateArgs) -> dict[str, Any]:
     if args.objects:
         proposal_objects = object_ids_for(args.objects, None)
     else:
-        proposal_objects = (
-            [str(o) for o in test.object_ids[np.unique(test.object_index)]] if len(test) else []
-        )
+        # every object of the test data (also those without a stable grasp), in the chosen split
+        proposal_objects = [
+            str(o)
+            for o in test.object_ids
+            if args.split == "all" or object_split(str(o), args.split_seed) == args.split
+        ]
     if args.max_objects is not None:
         proposal_objects = proposal_objects[: args.max_objects]
 
