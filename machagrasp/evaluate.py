@@ -287,8 +287,8 @@ def _evaluate_unit(w: _Worker, unit: _Unit) -> dict[str, Any]:
     if unit.hand not in w.hands:
         w.hands[unit.hand] = load_hand(job.hands[unit.hand])
     hand = w.hands[unit.hand]
-    obj = resolve_object(unit.object_id)
     t0 = time.perf_counter()
+    obj = resolve_object(unit.object_id)
     tester = HoldTester(hand, obj, SimConfig())
     setup = time.perf_counter() - t0
     out: dict[str, Any] = {
@@ -792,6 +792,14 @@ def _pct(r: dict[str, Any] | None) -> str:
     return f"{100 * r['rate']:.1f} % ({r['successes']}/{r['n']}) [{100 * lo:.0f}–{100 * hi:.0f}]"
 
 
+def _duration(seconds: float) -> str:
+    if seconds >= 1.0:
+        return f"{seconds:.2f} s"
+    if seconds >= 1e-3:
+        return f"{seconds * 1e3:.1f} ms"
+    return f"{seconds * 1e6:.0f} µs"
+
+
 def render_report(out: dict[str, Any]) -> str:
     """The Markdown report of an evaluation's results."""
     methods = out["methods"]
@@ -837,8 +845,9 @@ def render_report(out: dict[str, Any]) -> str:
     lines += [
         f"## Time per successful grasp ({protocol})",
         "",
-        "Seconds of proposal + prediction (+ the oracle's closing simulation) per success; the hold test "
-        "itself is not included (its seconds per test are in brackets).",
+        "Proposal + prediction (+ the oracle's closing simulation) time per success; the hold test itself "
+        "is not included (its time per test is in brackets). Scene compilation, shared by all methods, is "
+        "under Hands.",
         "",
     ]
     for metric in METRICS:
@@ -854,8 +863,8 @@ def render_report(out: dict[str, Any]) -> str:
                 if r is None:
                     cells.append("–")
                     continue
-                sps = "∞" if r["seconds_per_success"] is None else f"{r['seconds_per_success']:.4f}"
-                cells.append(f"{sps} [{r['hold_seconds_per_test'] or 0:.3f}]")
+                sps = "∞" if r["seconds_per_success"] is None else _duration(r["seconds_per_success"])
+                cells.append(f"{sps} [{_duration(r['hold_seconds_per_test'] or 0.0)}]")
             lines.append(f"| {h} | " + " | ".join(cells) + " |")
         lines.append("")
     lines += [
