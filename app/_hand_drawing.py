@@ -130,6 +130,9 @@ class HandDrawing:
             self.primitives.append(
                 self._add_primitive(f"{name}/prim", link.primitive, visible=show_primitives)
             )
+        self._drawn = [i for i in range(len(hand.links)) if self.visuals[i] or self.primitives[i] is not None]
+        """Links with something drawn (geometry-less tip links are never moved)."""
+        self._last_q: np.ndarray | None = None
 
     # ------------------------------------------------------------------------------------------------
     def _add_geometry(
@@ -200,8 +203,13 @@ class HandDrawing:
             return self._kin.link_poses(torch.as_tensor(np.asarray(q), dtype=torch.float32))[0].numpy()
 
     def set_pose(self, T_world_wrist: np.ndarray, q: np.ndarray) -> None:
-        """Place the root at ``T_world_wrist`` (4, 4) and the links at ``q`` (D,)."""
+        """Place the root at ``T_world_wrist`` (4, 4) and the links at ``q`` (D,) (links only if q changed)."""
+        q = np.asarray(q, dtype=np.float64)
+        if self._last_q is not None and self._last_q.shape == q.shape and np.array_equal(self._last_q, q):
+            self.set_root(T_world_wrist)
+            return
         self.set_link_poses(T_world_wrist, self.link_poses(q))
+        self._last_q = q.copy()
 
     def set_root(self, T_world_wrist: np.ndarray) -> None:
         self.root.wxyz, self.root.position = pose_wxyz(T_world_wrist)
@@ -209,10 +217,12 @@ class HandDrawing:
     def set_link_poses(self, T_world_wrist: np.ndarray, poses: np.ndarray) -> None:
         """Root at ``T_world_wrist``; links at ``poses`` (n_links, 4, 4) in the wrist frame."""
         self.set_root(T_world_wrist)
+        self._last_q = None
         wxyz = vtf.SO3.from_matrix(poses[:, :3, :3]).wxyz
-        for frame, w, p in zip(self.link_frames, wxyz, poses[:, :3, 3]):
-            frame.wxyz = w
-            frame.position = p
+        for i in self._drawn:
+            frame = self.link_frames[i]
+            frame.wxyz = wxyz[i]
+            frame.position = poses[i, :3, 3]
 
     def set_visible(self, visible: bool) -> None:
         self.root.visible = visible

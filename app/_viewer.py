@@ -877,7 +877,8 @@ class GraspViewer:
         ho = P.hand_object
 
         @self._gizmo.on_update
-        def _(event: viser.TransformControlsEvent) -> None:
+        async def _(event: viser.TransformControlsEvent) -> None:
+            # async: runs on viser's event loop in message order; it only hands the pose to the worker.
             T = np.eye(4)
             T[:3, :3] = vtf.SO3(np.asarray(event.target.wxyz)).as_matrix()
             T[:3, 3] = event.target.position

@@ -18,7 +18,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from app import MODE_LIVE, MODE_MANUAL, GraspViewer, ViewerConfig
+from app import LAYOUT_OVERLAID, LAYOUT_SIDE, MODE_LIVE, MODE_MANUAL, GraspViewer, ViewerConfig
+from app._panels import set_value
 from app.bench import free_port, measure_update_latency
 
 CHROMIUM = Path("/usr/bin/chromium")
@@ -32,6 +33,8 @@ CHROMIUM_ARGS = [
     "--disable-sync",
     "--no-first-run",
 ]
+SMALL = {"width": 720, "height": 540}
+LARGE = {"width": 1280, "height": 800}
 ARTIFACTS = Path(__file__).resolve().parent.parent / "test-artifacts"
 
 needs_browser = pytest.mark.skipif(
@@ -96,12 +99,25 @@ class Page:
 
     def __init__(self, browser: object, url: str) -> None:
         self.errors: list[str] = []
-        # A small viewport: software WebGL renders every frame on the CPU.
-        self.page = browser.new_page(viewport={"width": 1100, "height": 800})  # type: ignore[attr-defined]
+        # A small viewport: software WebGL renders every frame on the CPU (a 1100x800 frame took ~0.5 s on
+        # this loaded 2-core machine and starved every page interaction; 720x540 takes ~30 ms).
+        self.page = browser.new_page(viewport=SMALL)  # type: ignore[attr-defined]
         self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
         self.page.on("pageerror", lambda e: self.errors.append(f"pageerror: {e}"))
         self.page.goto(url, wait_until="domcontentloaded")
         self.page.get_by_text("Run hold test").first.wait_for(timeout=60_000)
+        # The first frames compile shaders and build the scene (seconds each): wait until frames are quick.
+        wait_for(lambda: self.frame_ms() < 250.0, timeout=60.0, what="the page to render smoothly")
+
+    def frame_ms(self) -> float:
+        """Mean time of the next 5 animation frames, ms."""
+        return float(
+            self.page.evaluate(
+                "new Promise(r => { const t0 = performance.now(); let n = 0;"
+                " const f = () => (++n < 5 ? requestAnimationFrame(f) : r((performance.now() - t0) / 5));"
+                " requestAnimationFrame(f); })"
+            )
+        )
 
     def button(self, label: str) -> object:
         return self.page.get_by_role("button", name=label).first
@@ -117,7 +133,6 @@ class Page:
 @pytest.fixture(scope="module")
 def tab(browser: object, viewer: GraspViewer) -> Iterator[Page]:
     t = Page(browser, viewer.url)
-    time.sleep(1.0)  # let the scene replay finish
     yield t
     if not t.page.is_closed():
         t.page.close()
@@ -192,13 +207,24 @@ def test_hold_test_shows_result(tab: Page, viewer: GraspViewer) -> None:
     wait_for(lambda: "PASS" in tab.text() or "FAIL" in tab.text(), what="the verdict in the panel")
     text = tab.text()
     assert "reason" in text and "+x" in text  # verdict, reason and the per-direction table
+    # Playback of the recorded motion (where the test got past the placement check and recorded frames).
+    recorded = [o for o in viewer.hold_outcomes if o.result is not None and o.result.trajectory]
+    if recorded:
+        viewer.play(recorded[0].task.slot, wait=True, fps=500.0)
+        obj = viewer._object_drawing
+        assert obj is not None and np.allclose(obj.root.position, 0.0)  # back at rest afterwards
 
 
 @needs_browser
 def test_screenshot_is_saved(tab: Page, viewer: GraspViewer) -> None:
     ARTIFACTS.mkdir(exist_ok=True)
     page_png = ARTIFACTS / "viewer_page.png"
-    tab.page.screenshot(path=str(page_png))
+    tab.page.set_viewport_size(LARGE)
+    try:
+        time.sleep(1.5)
+        tab.page.screenshot(path=str(page_png))
+    finally:
+        tab.page.set_viewport_size(SMALL)
     assert page_png.is_file() and page_png.stat().st_size > 10_000
     # viser's own capture of the 3D view; software WebGL on a loaded 2-core machine may not deliver a
     # frame in time, which is the browser's problem, not the viewer's: warn, don't fail.
@@ -208,6 +234,39 @@ def test_screenshot_is_saved(tab: Page, viewer: GraspViewer) -> None:
         warnings.warn(f"get_render gave no frame: {e}", stacklevel=1)
     else:
         assert render.is_file() and render.stat().st_size > 5_000
+
+
+@needs_browser
+def test_kal_colours_primitives_layout_and_hand_switch(tab: Page, viewer: GraspViewer) -> None:
+    drawing = viewer.slots["primary"].drawing
+    assert drawing is not None
+    finger = next(i for i, hs in enumerate(drawing.visuals) if i > 0 and hs)
+    plain = tuple(drawing.visuals[finger][0].color)
+    set_value(viewer.panels.kal.enabled, True)
+    assert tuple(drawing.visuals[finger][0].color) != plain
+    assert "KAL weight" in str(viewer.panels.kal.legend.content)
+    set_value(viewer.panels.kal.enabled, False)
+    assert tuple(drawing.visuals[finger][0].color) == plain
+
+    set_value(viewer.panels.hand_object.show_primitives, True)
+    assert all(p.visible for p in drawing.primitives if p is not None)
+    set_value(viewer.panels.hand_object.show_primitives, False)
+
+    viewer.set_compare(layout=LAYOUT_SIDE)
+    cmp = viewer.slots["compare"].drawing
+    assert cmp is not None
+    assert float(cmp.root.position[1] - drawing.root.position[1]) > 0.2  # beside, on its own object copy
+    viewer.set_compare(layout=LAYOUT_OVERLAID)
+    assert np.allclose(cmp.root.position, drawing.root.position)
+
+    # Barrett has 8 DoF: the 9th amplitude slider is disabled (in the browser too), the read-out follows.
+    viewer.load_hand("barrett")
+    assert viewer.wait_idle()
+    assert [s.disabled for s in viewer.panels.eigengrasps.sliders] == [False] * 8 + [True]
+    wait_for(lambda: tab.count("[role=slider][aria-disabled=true]") == 2, what="a9 disabled in the page")
+    wait_for(lambda: "j11" in tab.text(), what="barrett's joints in the read-out")
+    viewer.load_hand("robotiq3f")
+    assert viewer.wait_idle() and viewer.hand.dof == 11
 
 
 @needs_browser
