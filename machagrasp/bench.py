@@ -297,7 +297,7 @@ def bench_synth(args: BenchSynthArgs) -> dict[str, Any]:
                 "stable": stable,
                 "attempts": attempts,
                 "yield": round(stable / attempts, 4) if attempts else None,
-                "cpu_seconds": round(cpu, 2),
+                "cpu_seconds": round(cpu, 4),
                 "wall_seconds": round(time.perf_counter() - t, 2),
                 "stable_per_cpu_hour": round(stable / cpu * 3600, 1) if cpu > 0 else None,
             }
