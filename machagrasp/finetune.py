@@ -48,7 +48,7 @@ def finetune_main(argv: list[str]) -> int:
         data=args.data,
         out=args.out,
         loss=loss,
-        epochs=args.epochs,  # type: ignore[arg-type]
+        epochs=args.epochs,
         batch_size=args.batch_size,
         lr=args.lr,
         warmup_epochs=args.warmup_epochs,
