@@ -69,6 +69,9 @@ class Slot:
     name: str
     """``primary`` or ``compare``."""
     predictor: Predictor | None = None
+    """The model in use (``None``: none loaded, or it cannot handle the current hand)."""
+    loaded: Predictor | None = None
+    """The model as loaded, kept across hands that it cannot handle."""
     checkpoint: Path | None = None
     amplitudes: np.ndarray = field(default_factory=lambda: np.zeros(N_EIGENGRASPS))
     """(K,)."""
@@ -128,6 +131,9 @@ class GraspViewer:
         self._predictor_cache: dict[Path, Predictor] = {}
         self._checkpoint_label = "custom" if predictor is not None else ""
         self._model_errors: list[str] = []
+        """Why a checkpoint could not be loaded."""
+        self._hand_errors: list[str] = []
+        """Why a loaded model cannot handle the current hand."""
         self.slots = {PRIMARY: Slot(PRIMARY), COMPARE: Slot(COMPARE)}
         self._mode = MODE_LIVE
         self._layout = LAYOUT_OVERLAID
@@ -304,10 +310,10 @@ class GraspViewer:
     def load_hand(self, name_or_path: str | Path) -> HandModel:
         """Switch to another hand (URDF path or bundled name). Raises :class:`MachaGraspError`."""
         hand = load_hand(name_or_path)
-        if self._use_default_checkpoints:
-            self._setup_models(None, None, hand=hand)
         with self._lock:
             self._stop_playback()
+            if self._use_default_checkpoints:  # the new hand may ship its own fine-tuned pair
+                self._setup_models(None, None, hand=hand)
             self._hand = hand
             self._install_hand(hand)
         self.reset_wrist()
@@ -334,7 +340,7 @@ class GraspViewer:
         p = self._get_predictor(Path(path))
         with self._lock:
             self._use_default_checkpoints = False
-            self.slots[slot].predictor = p
+            self.slots[slot].predictor = self.slots[slot].loaded = p
             self.slots[slot].checkpoint = Path(path)
             self._checkpoint_label = "custom"
             self._model_errors = []
@@ -455,7 +461,8 @@ class GraspViewer:
                 except Exception as e:
                     errors.append(f"{name} checkpoint: {_err(e)}")
                     path = None
-            slot.predictor, slot.checkpoint = p, (path if injected[name] is None else None)
+            slot.predictor = slot.loaded = p
+            slot.checkpoint = path if injected[name] is None else None
         self._model_errors = errors
 
     def _predict_slot(self, slot: Slot) -> None:
@@ -558,6 +565,7 @@ class GraspViewer:
         """(Re)draw both hands for ``hand``; amplitudes back to zero."""
         scene = self.server.scene
         show_prims = self.panels.hand_object.show_primitives.value
+        self._hand_errors = []
         warn: list[str] = []
         for slot in self.slots.values():
             if slot.drawing is not None:
@@ -572,11 +580,16 @@ class GraspViewer:
                 show_primitives=show_prims,
             )
             warn += slot.drawing.warnings
-            K = n_eigengrasps(slot.predictor, hand)
-            slot.amplitudes = np.zeros(K)
-            slot.q = (
-                decode_one(slot.predictor, hand, slot.amplitudes) if slot.predictor else hand.mid_q.copy()
-            )
+            slot.amplitudes = np.zeros(N_EIGENGRASPS)
+            slot.q = hand.mid_q.copy()
+            slot.predictor = slot.loaded
+            if slot.predictor is not None:
+                try:
+                    slot.amplitudes = np.zeros(n_eigengrasps(slot.predictor, hand))
+                    slot.q = decode_one(slot.predictor, hand, slot.amplitudes)
+                except Exception as e:  # e.g. more DoF than the model handles: draw the hand, no model
+                    self._hand_errors.append(f"{slot.label} on {hand.name}: {_err(e)}")
+                    slot.predictor = None
         self._link_dof = link_dof_index(hand)
         self._clear_hold_results()
         self._refresh_slider_state()
@@ -669,8 +682,8 @@ class GraspViewer:
             where = f"`{slot.checkpoint.name}`" if slot.checkpoint else "(given in code)"
             lines.append(f"- {role}: **{slot.label}** {where}" if slot.predictor else f"- {role}: no model")
         info = f"**Checkpoints: {label}**\n\n" + "\n".join(lines)
-        if self._model_errors:
-            info += "\n\n" + "\n\n".join(f"**Warning:** {e}" for e in self._model_errors)
+        if self._model_errors or self._hand_errors:
+            info += "\n\n" + "\n\n".join(f"**Warning:** {e}" for e in self._model_errors + self._hand_errors)
         self.panels.model.info.content = info
         self.panels.model.predict.disabled = primary.predictor is None
 
@@ -887,9 +900,15 @@ class GraspViewer:
         @ho.hand.on_update
         @self._guard
         def _(event: viser.GuiEvent) -> None:
-            if event.client is not None:
-                self._set_status(f"loading hand {ho.hand.value} …")
+            if event.client is None:
+                return
+            self._set_status(f"loading hand {ho.hand.value} …")
+            try:
                 self.load_hand(ho.hand.value)
+            except Exception:
+                if self._hand.name in ho.hand.options:  # show the hand that is still loaded
+                    set_value(ho.hand, self._hand.name)
+                raise
 
         @ho.load_hand.on_click
         @self._guard
@@ -903,9 +922,10 @@ class GraspViewer:
         @ho.object.on_update
         @self._guard
         def _(event: viser.GuiEvent) -> None:
-            if event.client is not None:
-                self._set_status(f"loading object {ho.object.value} …")
-                self.load_object(ho.object.value, seed=int(ho.seed.value))
+            if event.client is None:
+                return
+            self._set_status(f"loading object {ho.object.value} …")
+            self.load_object(ho.object.value, seed=int(ho.seed.value))
 
         @ho.seed.on_update
         @self._guard

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import sys
 import time
 
@@ -27,10 +28,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: cannot serve on {config.host}:{config.port} ({e})", file=sys.stderr)
         return 2
     print(f"MachaGrasp viewer: open {viewer.url}", flush=True)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))  # `kill` stops it as cleanly as Ctrl-C
     try:
         while True:
             time.sleep(3600.0)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, SystemExit):
         pass
     finally:
         viewer.stop()
