@@ -773,18 +773,21 @@ class GraspViewer:
 
     def _on_hold_done(self, outcomes: list[HoldOutcome]) -> None:
         with self._lock:
+            p = self.panels.hold
+            p.run.disabled = False
+            if any(o.task.hand is not self._hand or o.task.obj is not self._obj for o in outcomes):
+                p.result.content = "The hand or object changed while the test ran: run it again."
+                return
             self._hold_outcomes = outcomes
             labels = []
             for o in outcomes:
                 self.slots[o.task.slot].outcome = o
                 labels.append(f"{o.task.label} ({o.task.slot})")
-            p = self.panels.hold
             p.result.content = "\n\n".join(format_outcome(o) for o in outcomes)
             if labels:
                 p.playback.options = tuple(labels)
                 set_value(p.playback, labels[0])
             self._sync_frame_slider()
-            p.run.disabled = False
 
     def _outcome_for_choice(self) -> HoldOutcome | None:
         choice = self.panels.hold.playback.value

@@ -77,7 +77,7 @@ def measure_update_latency(
     cmp: Predictor | None = None
     source = "checkpoints"
     if checkpoint is None:
-        kal, mse, label = default_checkpoints(hand)
+        kal, mse, label = default_checkpoints(Path(hand).stem)
         if kal.is_file():
             checkpoint, compare = kal, compare or (mse if mse.is_file() else None)
             source = f"default checkpoints ({label})"
