@@ -561,8 +561,12 @@ def train_main(argv: list[str]) -> int:
 # -----------------------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class PretrainConfig:
-    data: tuple[Path, ...]
+    data: tuple[Path, ...] = ()
     """Data sets whose (training-split) objects are used."""
+    objects: str | None = None
+    """Or objects straight from a spec (``procedural:N[,SEED]`` or a mesh folder), as ``machagrasp synth``
+    takes it; the training split is the same object-level split."""
+    families: tuple[str, ...] | None = None
     out: Path = Path("static_assets/checkpoints") / DEFAULT_AE
     preset: Literal["cpu", "paper"] = "cpu"
     epochs: int = 60
@@ -621,11 +625,25 @@ def pretrain(cfg: PretrainConfig, progress: bool = True) -> dict[str, Any]:
 
     torch.set_num_threads(cfg.threads or os.cpu_count() or 2)
     torch.manual_seed(cfg.seed)
-    grasps = load_grasps(list(cfg.data), stable_only=False)
-    from .data import object_split
+    from .data import object_ids_for, object_split, resolve_object
 
-    split = np.array([object_split(o, cfg.split_seed) for o in grasps.object_ids])
-    pts_all = torch.from_numpy(grasps.points[:, : cfg.n_points].astype(np.float32))
+    if cfg.objects:
+        ids = object_ids_for(cfg.objects, cfg.families)
+        clouds = np.stack(
+            [
+                resolve_object(o).sample_surface(cfg.n_points, seed=0)[0]
+                for o in tqdm(ids, desc="objects", disable=not progress)
+            ]
+        )
+    elif cfg.data:
+        grasps = load_grasps(list(cfg.data), stable_only=False)
+        ids, clouds = [str(o) for o in grasps.object_ids], grasps.points
+    else:
+        raise ConfigError(
+            "pretrain-objects needs --data or --objects", fix="e.g. --objects procedural:1000,0"
+        )
+    split = np.array([object_split(o, cfg.split_seed) for o in ids])
+    pts_all = torch.from_numpy(np.asarray(clouds)[:, : cfg.n_points].astype(np.float32))
     tr, va = pts_all[split == "train"], pts_all[split == "val"]
     mcfg = preset_config(cfg.preset)
     ae = PointAutoencoder(mcfg.pointnet, _decoder_config(cfg.preset))
