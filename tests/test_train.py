@@ -26,23 +26,60 @@ from machagrasp.train import TrainConfig, train
 def tiny_data(tmp_path_factory) -> Path:
     """Two hands on 12 procedural objects (a few hundred grasps, ~1 min on 2 cores)."""
     out = tmp_path_factory.mktemp("data") / "tiny"
-    assert cli_main(["synth", "--out", str(out), "--hands", "barrett", "robotiq3f", "--objects", "procedural:12,5",
-                     "--families", "box", "cylinder", "sphere", "--proposals-per-object", "6", "--workers", "2",
-                     "--objects-per-shard", "3"]) == 0
+    assert (
+        cli_main(
+            [
+                "synth",
+                "--out",
+                str(out),
+                "--hands",
+                "barrett",
+                "robotiq3f",
+                "--objects",
+                "procedural:12,5",
+                "--families",
+                "box",
+                "cylinder",
+                "sphere",
+                "--proposals-per-object",
+                "6",
+                "--workers",
+                "2",
+                "--objects-per-shard",
+                "3",
+            ]
+        )
+        == 0
+    )
     return out
 
 
 def _train(data: Path, out: Path, **kw) -> dict:
-    cfg = TrainConfig(data=(data,), out=out, epochs=kw.pop("epochs", 3), batch_size=16, n_rotations=2,
-                      warmup_epochs=1, threads=1, **kw)
+    cfg = TrainConfig(
+        data=(data,),
+        out=out,
+        epochs=kw.pop("epochs", 3),
+        batch_size=16,
+        n_rotations=2,
+        warmup_epochs=1,
+        threads=1,
+        **kw,
+    )
     return train(cfg, progress=False)
 
 
 def test_train_kal_writes_run_and_learns(tiny_data, tmp_path):
     summary = _train(tiny_data, tmp_path / "run", epochs=6)
     run = tmp_path / "run"
-    for name in ("config.json", "log.csv", "loss.png", "last.safetensors", "best.safetensors", "state.pt",
-                 "summary.json"):
+    for name in (
+        "config.json",
+        "log.csv",
+        "loss.png",
+        "last.safetensors",
+        "best.safetensors",
+        "state.pt",
+        "summary.json",
+    ):
         assert (run / name).is_file(), name
     rows = list(csv.DictReader((run / "log.csv").open()))
     assert len(rows) == 6
@@ -65,9 +102,28 @@ def test_resume_continues_the_log(tiny_data, tmp_path):
 
 def test_mse_ablation_and_finetune(tiny_data, tmp_path):
     _train(tiny_data, tmp_path / "base", loss="mse", hands=("barrett",), epochs=2)
-    assert cli_main(["finetune", "--checkpoint", str(tmp_path / "base" / "best.safetensors"), "--hand", "robotiq3f",
-                     "--data", str(tiny_data), "--out", str(tmp_path / "ft"), "--epochs", "2", "--batch-size", "16",
-                     "--threads", "1"]) == 0
+    assert (
+        cli_main(
+            [
+                "finetune",
+                "--checkpoint",
+                str(tmp_path / "base" / "best.safetensors"),
+                "--hand",
+                "robotiq3f",
+                "--data",
+                str(tiny_data),
+                "--out",
+                str(tmp_path / "ft"),
+                "--epochs",
+                "2",
+                "--batch-size",
+                "16",
+                "--threads",
+                "1",
+            ]
+        )
+        == 0
+    )
     _, meta = load_checkpoint(tmp_path / "ft" / "best.safetensors")
     assert meta["loss"] == "mse" and meta["hands"] == ["robotiq3f"] and "few-shot" in meta["name"]
 
@@ -76,9 +132,32 @@ def test_ddp_two_processes(tiny_data, tmp_path):
     """torchrun --nproc_per_node 2 (gloo): both ranks train, rank 0 writes the run."""
     out = tmp_path / "ddp"
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    cmd = [sys.executable, "-m", "torch.distributed.run", "--nproc_per_node", "2", "--master_port", "29533",
-           "-m", "machagrasp.cli", "train", "--data", str(tiny_data), "--out", str(out), "--epochs", "2",
-           "--batch-size", "8", "--n-rotations", "2", "--threads", "1", "--warmup-epochs", "1"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "torch.distributed.run",
+        "--nproc_per_node",
+        "2",
+        "--master_port",
+        "29533",
+        "-m",
+        "machagrasp.cli",
+        "train",
+        "--data",
+        str(tiny_data),
+        "--out",
+        str(out),
+        "--epochs",
+        "2",
+        "--batch-size",
+        "8",
+        "--n-rotations",
+        "2",
+        "--threads",
+        "1",
+        "--warmup-epochs",
+        "1",
+    ]
     res = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
     assert res.returncode == 0, res.stderr[-2000:]
     summary = json.loads((out / "summary.json").read_text())
@@ -131,15 +210,49 @@ def test_bad_checkpoints(tmp_path):
     save_file({"w": torch.zeros(2)}, str(tmp_path / "foreign.safetensors"), metadata={"format": "other"})
     with pytest.raises(CheckpointError, match="not a MachaGrasp checkpoint"):
         load_checkpoint(tmp_path / "foreign.safetensors")
-    assert cli_main(["predict", "--hand", "barrett", "--object", "mug", "--checkpoint",
-                     str(tmp_path / "junk.safetensors"), "--json"]) == 2
+    assert (
+        cli_main(
+            [
+                "predict",
+                "--hand",
+                "barrett",
+                "--object",
+                "mug",
+                "--checkpoint",
+                str(tmp_path / "junk.safetensors"),
+                "--json",
+            ]
+        )
+        == 2
+    )
 
 
 def test_predict_cli_json(tiny_data, tmp_path, capsys):
     _train(tiny_data, tmp_path / "run", epochs=1)
     ckpt = tmp_path / "run" / "best.safetensors"
-    assert cli_main(["predict", "--hand", "barrett", "--object", "mug", "--checkpoint", str(ckpt), "--wrist",
-                     "0", "0", "0.15", "1", "0", "0", "0", "--json"]) == 0
+    assert (
+        cli_main(
+            [
+                "predict",
+                "--hand",
+                "barrett",
+                "--object",
+                "mug",
+                "--checkpoint",
+                str(ckpt),
+                "--wrist",
+                "0",
+                "0",
+                "0.15",
+                "1",
+                "0",
+                "0",
+                "0",
+                "--json",
+            ]
+        )
+        == 0
+    )
     out = json.loads(capsys.readouterr().out)
     assert len(out["q"]) == 8 and len(out["amplitudes"]) == 9 and len(out["joint_names"]) == 8
     assert out["T_object_wrist"]["position"] == [0.0, 0.0, 0.15]

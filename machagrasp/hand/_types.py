@@ -57,7 +57,9 @@ class Geometry:
             r, length = self.size
             ang = np.linspace(0, 2 * np.pi, 24, endpoint=False)
             ring = np.stack([r * np.cos(ang), r * np.sin(ang), np.zeros_like(ang)], axis=1)
-            local = np.concatenate([ring + np.array([0, 0, -length / 2]), ring + np.array([0, 0, length / 2])])
+            local = np.concatenate(
+                [ring + np.array([0, 0, -length / 2]), ring + np.array([0, 0, length / 2])]
+            )
         elif self.kind == "sphere":
             (r,) = self.size
             golden = np.pi * (3.0 - np.sqrt(5.0))
