@@ -32,7 +32,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import platform
 import time
 import zlib
 from collections import Counter
@@ -43,6 +42,7 @@ from typing import Annotated, Any, Literal
 import numpy as np
 import tyro
 
+from ._versions import package_versions
 from .errors import ConfigError, DataError, MachaGraspError
 
 ORACLE, PCA_MEAN, NN, STORED = "oracle", "pca_mean", "nn", "stored"
@@ -456,21 +456,6 @@ def _parse_margins(text: str | None) -> tuple[float, ...]:
     return vals
 
 
-def _versions() -> dict[str, str]:
-    import mujoco
-    import torch
-
-    from . import __version__
-
-    return {
-        "machagrasp": __version__,
-        "mujoco": mujoco.__version__,
-        "torch": torch.__version__,
-        "numpy": np.__version__,
-        "python": platform.python_version(),
-    }
-
-
 def run_evaluation(args: EvaluateArgs) -> dict[str, Any]:
     """Run the whole evaluation; returns the results (also written to ``args.json_out`` etc.)."""
     import torch
@@ -633,7 +618,7 @@ def run_evaluation(args: EvaluateArgs) -> dict[str, Any]:
     out.update(
         {
             "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
-            "versions": _versions(),
+            "versions": package_versions(),
             "machine": {"cpus": os.cpu_count(), "torch_threads": args.threads, "workers": args.workers},
             "checkpoints": ckpt_info,
             "test_data": [str(d) for d in args.data],

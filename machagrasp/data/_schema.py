@@ -25,6 +25,7 @@ translation        (G, 6) float16  max object translation per pull direction (m)
 rotation           (G, 6) float16  max rotation per direction (deg)
 penetration        (G,) float16    m, at the placed pose
 robust             (G,) int8       perturbed replay: 1 passed, 0 failed, -1 not run
+seconds            (2,) float64    the shard's wall and CPU seconds
 =================  ==============  ==============================================================
 
 Shards are written to a temporary name and renamed, so a crash never leaves half a shard; a resumed run

@@ -8,7 +8,6 @@ the finished ones, so an interrupted synthesis loses at most the shards in fligh
 from __future__ import annotations
 
 import dataclasses
-import platform
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
@@ -17,10 +16,12 @@ from typing import Any
 
 import numpy as np
 
+from .._versions import package_versions
 from ..errors import DataError
 from ..sim import Protocol
 from ._objects import object_ids_for, resolve_object
 from ._schema import (
+    GRASP_KEYS,
     Q_PAD,
     REASON_CODE,
     SCHEMA_VERSION,
@@ -62,23 +63,6 @@ class SynthConfig:
         return d
 
 
-def _versions() -> dict[str, str]:
-    import mujoco
-    import torch
-    import trimesh
-
-    from .. import __version__
-
-    return {
-        "machagrasp": __version__,
-        "mujoco": mujoco.__version__,
-        "torch": torch.__version__,
-        "trimesh": trimesh.__version__,
-        "numpy": np.__version__,
-        "python": platform.python_version(),
-    }
-
-
 def _hand_entry(spec: str) -> dict[str, Any]:
     from ..hand import load_hand, resolve_hand_path
 
@@ -115,7 +99,7 @@ def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
         "schema_version": SCHEMA_VERSION,
         "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
         "config": cfg.to_json(),
-        "versions": _versions(),
+        "versions": package_versions(),
         "hands": hands,
         "object_ids": object_ids,
         "n_shards": n_shards,
@@ -190,22 +174,7 @@ def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]
                 fix="finish with the original URDF or start a new data set",
             )
     sim_cfg = SimConfig(protocol=cfg["protocol"])
-    rows: dict[str, list] = {
-        k: []
-        for k in (
-            "hand_index",
-            "object_index",
-            "wrist_pos",
-            "wrist_quat",
-            "q",
-            "success",
-            "reason",
-            "translation",
-            "rotation",
-            "penetration",
-            "robust",
-        )
-    }
+    rows: dict[str, list] = {k: [] for k in GRASP_KEYS}
     points_all = []
     for oi, oid in enumerate(ids):
         obj = resolve_object(oid)
