@@ -23,8 +23,7 @@ import viser
 import viser.transforms as vtf
 
 from machagrasp.errors import MachaGraspError
-from machagrasp.hand import Geometry, HandModel, Primitive
-from machagrasp.hand._meshes import load_mesh_arrays
+from machagrasp.hand import Geometry, HandModel, Primitive, load_mesh_arrays
 
 RGB = tuple[int, int, int]
 

@@ -11,6 +11,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from machagrasp import predict
 from machagrasp.errors import CheckpointError
 from machagrasp.hand import HandModel
 from machagrasp.objects import ObjectModel
@@ -68,20 +69,9 @@ def n_eigengrasps(p: Predictor | None, hand: HandModel) -> int:
     return int(as_numpy(p.eigengrasps(hand)).shape[0])
 
 
-def _predict_module() -> Any:
-    try:
-        import machagrasp.predict as predict
-    except ImportError as e:
-        raise CheckpointError(
-            f"the prediction module machagrasp.predict is not available ({e})",
-            fix="update the machagrasp package; the viewer runs without a model meanwhile",
-        ) from None
-    return predict
-
-
 def default_checkpoints(hand_name: str) -> tuple[Path, Path, str]:
     """The hand's default (KAL, MSE) checkpoints and a label saying which pair (fine-tuned / zero-shot)."""
-    kal, mse, label = _predict_module().default_checkpoints(hand_name)
+    kal, mse, label = predict.default_checkpoints(hand_name)
     return Path(kal), Path(mse), str(label)
 
 
@@ -92,5 +82,5 @@ def load_predictor(path: str | Path) -> Predictor:
         raise CheckpointError(
             "checkpoint file not found", source=p, fix="give the path of a MachaGrasp .safetensors checkpoint"
         )
-    mg: Predictor = _predict_module().MachaGrasp.from_checkpoint(p)
+    mg: Predictor = predict.MachaGrasp.from_checkpoint(p)
     return mg

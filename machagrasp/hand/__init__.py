@@ -5,6 +5,7 @@ from ._bundled import shared_hands as shared_hands
 from ._config import HandConfig as HandConfig
 from ._kinematics import KAL_LAMBDA as KAL_LAMBDA
 from ._kinematics import HandKinematics as HandKinematics
+from ._meshes import load_mesh_arrays as load_mesh_arrays
 from ._model import HandModel as HandModel
 from ._model import load_hand as load_hand
 from ._model import load_hand_from_string as load_hand_from_string
