@@ -517,17 +517,17 @@ def _analyse(
     standoff = float(np.linalg.norm(grasp_centre - palm_surface))
 
     def closing_gradient(q: np.ndarray) -> np.ndarray:
-        """d(sum over tips of distance tip -> grasp centre)/dq, (D,)."""
+        """(B, D) poses -> (B, D) d(sum over tips of distance tip -> grasp centre)/dq."""
         qt = torch.as_tensor(q)
-        p = kin.tip_positions(qt)[0].numpy()
-        J = kin.tip_jacobians(qt)[0].numpy()  # (T, 6, D)
+        p = kin.tip_positions(qt).numpy()  # (B, T, 3)
+        J = kin.tip_jacobians(qt).numpy()  # (B, T, 6, D)
         u = p - grasp_centre
-        u = u / np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-9)
-        return np.einsum("ti,tid->d", u, J[:, :3, :])
+        u = u / np.maximum(np.linalg.norm(u, axis=-1, keepdims=True), 1e-9)
+        return np.einsum("bti,btid->bd", u, J[:, :, :3, :])
 
-    g_mid = closing_gradient(mid)
+    g_mid = closing_gradient(mid[None])[0]
     rng = np.random.default_rng(0)
-    signs = np.stack([np.sign(closing_gradient(rng.uniform(lower, upper))) for _ in range(16)])
+    signs = np.sign(closing_gradient(rng.uniform(lower, upper, size=(16, len(lower)))))
     stability = (signs == np.sign(g_mid)[None]).mean(axis=0)
 
     # Axis of every DoF in the wrist frame at mid-range (a mimic leader: its own joint's axis).
