@@ -27,6 +27,11 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
     ("pretrain-objects",): ("machagrasp.train", "pretrain_main", "pretrain the PointNet++ autoencoder"),
     ("train",): ("machagrasp.train", "train_main", "train MachaGrasp (KAL or MSE)"),
     ("finetune",): ("machagrasp.finetune", "finetune_main", "few-shot adaptation to a new hand"),
+    ("calibrate",): (
+        "machagrasp.calibrate",
+        "calibrate_main",
+        "choose a checkpoint's decode margin on val data",
+    ),
     ("predict",): ("machagrasp.predict", "predict_main", "predict an articulation"),
     ("evaluate",): ("machagrasp.evaluate", "evaluate_main", "success rates and timings"),
     ("bench", "hold"): ("machagrasp.bench", "bench_hold_main", "hold tests per second"),
