@@ -67,17 +67,13 @@ class SimConfig:
     check_every: int = 5
     """Steps between motion checks (early exit); the verdict uses the maximum over these samples."""
     early_success: bool = True
-    """End a pull early once the object is at rest relative to the palm (see ``rest_*``): under a constant
-    force a resting, dissipative system stays at rest. ``machagrasp bench hold`` checks on a fixed set that
-    this leaves the verdicts unchanged."""
+    """End a pull early once the object's creep, measured over ``rest_window`` and extrapolated (x2) over
+    the rest of the pull, keeps it under both limits: the verdict uses the maximum motion, which can then
+    not cross a limit. ``machagrasp bench hold`` checks on a fixed set that this leaves verdicts unchanged."""
     rest_after: float = 0.15
-    """s into a pull before the rest check may end it."""
-    rest_speed: float = 0.002
-    """m/s: relative object speed counted as rest."""
-    rest_angular_speed_deg: float = 1.0
-    """deg/s counted as rest."""
-    rest_checks: int = 4
-    """Consecutive motion checks at rest needed."""
+    """s into a pull before the early end may happen."""
+    rest_window: float = 0.06
+    """s over which the creep rate is measured."""
 
     # --- paper protocol -----------------------------------------------------------------------------
     paper_steps: int = 200

@@ -89,7 +89,12 @@ class HoldResult:
 
 
 def _rotation_angle_deg(R: np.ndarray) -> float:
-    return math.degrees(math.acos(max(-1.0, min(1.0, (float(np.trace(R)) - 1.0) / 2.0))))
+    return _trace_to_deg(float(np.trace(R)))
+
+
+def _trace_to_deg(trace: float) -> float:
+    """Rotation angle (deg) of a rotation matrix with this trace."""
+    return math.degrees(math.acos(max(-1.0, min(1.0, (trace - 1.0) / 2.0))))
 
 
 class HoldTester:
@@ -203,38 +208,44 @@ class HoldTester:
         force = cfg.object_mass * cfg.pull_accel
         n_pull = max(1, round(cfg.pull_time / cfg.timestep))
         chunk = max(1, cfg.check_every)
+        rest_after = round(cfg.rest_after / cfg.timestep)
+        rest_window = max(2 * chunk, round(cfg.rest_window / cfg.timestep))
         for i, direction in enumerate(DIRECTIONS):
             mujoco.mj_setState(m, d, self._state, self._state_spec)
             d.ctrl[:] = ctrl
             d.xfrc_applied[:] = 0.0
             d.xfrc_applied[sc.object_body, :3] = force * direction
             t0 = d.time
-            max_t = max_r = 0.0
+            max_t = 0.0
+            min_tr = 3.0  # trace(R_ref^T R); the rotation angle grows as it falls
             done = 0
-            at_rest = 0
-            p_prev, R_prev = p_ref, R_ref
-            rest_after = round(cfg.rest_after / cfg.timestep)
+            window: list[tuple[int, np.ndarray, np.ndarray]] = []  # (step, p, R) of recent checks
             while done < n_pull:
                 n = min(chunk, n_pull - done)
                 mujoco.mj_step(m, d, nstep=n)
                 done += n
                 steps += n
                 p, R = sc.object_pose_in_palm()
-                max_t = max(max_t, float(np.linalg.norm(p - p_ref)))
-                max_r = max(max_r, _rotation_angle_deg(R_ref.T @ R))
-                if cfg.early_success:
-                    span_s = n * cfg.timestep
-                    v = float(np.linalg.norm(p - p_prev)) / span_s
-                    w = _rotation_angle_deg(R_prev.T @ R) / span_s
-                    at_rest = at_rest + 1 if (v < cfg.rest_speed and w < cfg.rest_angular_speed_deg) else 0
-                    p_prev, R_prev = p, R
-                    if (
-                        done >= rest_after
-                        and at_rest >= cfg.rest_checks
-                        and max_t < cfg.max_translation
-                        and max_r < cfg.max_rotation_deg
-                    ):
-                        break
+                dp = p - p_ref
+                max_t = max(max_t, math.sqrt(float(dp @ dp)))
+                min_tr = min(min_tr, float(np.vdot(R_ref, R)))
+                max_r = _trace_to_deg(min_tr)
+                if cfg.early_success and max_t < cfg.max_translation and max_r < cfg.max_rotation_deg:
+                    window.append((done, p, R))
+                    while window[0][0] < done - rest_window:
+                        window.pop(0)
+                    if done >= rest_after and window[0][0] <= done - rest_window // 2:
+                        # Creep rate over the window; extrapolated (x2) over the rest of the pull, the
+                        # motion stays under both limits, so the verdict cannot change: stop here.
+                        span = (done - window[0][0]) * cfg.timestep
+                        v = float(np.linalg.norm(p - window[0][1])) / span
+                        w = _trace_to_deg(float(np.vdot(window[0][2], R))) / span
+                        left = (n_pull - done) * cfg.timestep
+                        if (
+                            max_t + 2 * v * left < cfg.max_translation
+                            and max_r + 2 * w * left < cfg.max_rotation_deg
+                        ):
+                            break
                 if record:
                     frames.append(self._frame(DIRECTION_NAMES[i], d.time - t0))
                 if not np.isfinite(max_t):
