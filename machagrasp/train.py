@@ -346,6 +346,10 @@ def train(cfg: TrainConfig, progress: bool = True) -> dict[str, Any]:
             fix="delete feature_cache.pt (or the run folder) and start again",
         )
     feats = cached["features"]
+    if not cfg.init_checkpoint:  # object-feature statistics of the training objects, clean clouds
+        train_objs = torch.from_numpy(np.unique(train_set.object_index))
+        f0 = feats[train_objs, 0]
+        net.amplitude_predictor.set_object_normalization(f0.mean(0), f0.std(0).clamp_min(1e-3))
 
     def tensors(s: GraspSet) -> dict[str, Tensor]:
         return {

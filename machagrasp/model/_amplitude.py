@@ -41,6 +41,9 @@ class AmplitudeConfig:
     """Hidden width of each per-eigengrasp amplitude head MLP d→h→1 ("one small head per eigengrasp")."""
     dropout: float = 0.0
     """Dropout inside the transformer layers."""
+    translation_scale: float = 0.1
+    """The wrist translation enters the tokens as ``t / translation_scale`` (units of 10 cm), so that it is
+    not drowned by the object feature in the token's LayerNorm (objects are 3-20 cm, t is ~0.1 m)."""
     activation: Literal["relu", "gelu"] = "relu"
     """Activation of the feed-forward blocks and heads. ReLU: exact GELU (erf) costs ~15x more per element
     on the CPUs here, which matters against the 2 ms per-grasp budget."""
@@ -134,6 +137,21 @@ class AmplitudePredictor(nn.Module):
             layer, cfg.n_layers, norm=nn.LayerNorm(cfg.d_model), enable_nested_tensor=False
         )
         self.heads = PerTokenMLP(cfg.d_model, cfg.head_hidden, n_eigengrasps, cfg.activation)
+        # Standardisation of the object feature (training-set statistics; saved in the state dict).
+        self.obj_mean: Tensor
+        self.obj_std: Tensor
+        self.register_buffer("obj_mean", torch.zeros(obj_dim))
+        self.register_buffer("obj_std", torch.ones(obj_dim))
+
+    @torch.no_grad()
+    def set_object_normalization(self, mean: Tensor, std: Tensor) -> None:
+        """Standardise f_obj as ``(f_obj - mean) / std``; ``mean``, ``std`` ``(obj_dim,)``, std > 0."""
+        check_tensor("mean", mean, (self.obj_dim,), spec=f"({self.obj_dim},)", kind="float")
+        check_tensor("std", std, (self.obj_dim,), spec=f"({self.obj_dim},)", kind="float")
+        if not bool((std > 0).all()):
+            raise ConfigError("object feature std must be > 0 everywhere", fix="clamp it from below")
+        self.obj_mean.copy_(mean)
+        self.obj_std.copy_(std)
 
     def forward(self, E: Tensor, m: Tensor, dof_mask: Tensor, f_obj: Tensor, t: Tensor, R: Tensor) -> Tensor:
         """Predict amplitudes.
@@ -158,7 +176,8 @@ class AmplitudePredictor(nn.Module):
         check_tensor("R", R, (None, 3, 3), spec="(B, 3, 3)", kind="float")
         sizes = {"E": E.shape[0], "m": m.shape[0], "dof_mask": dof_mask.shape[0], "f_obj": f_obj.shape[0]}
         B = broadcast_batch({**sizes, "t": t.shape[0], "R": R.shape[0]})
-        shared = [m, f_obj, t, rot6d(R)]
+        f = (f_obj - self.obj_mean) / self.obj_std
+        shared = [m, f, t / self.cfg.translation_scale, rot6d(R)]
         c = torch.cat([p.expand(B, p.shape[-1]) for p in shared], dim=-1)  # (B, dm + F + 9), same for all k
         x = self.input(E, c) + self.index_embedding  # (B, K, d) = Linear(LayerNorm(τ_k)) + index embedding
         k_mask = torch.arange(K, device=dof_mask.device)[None, :] < dof_mask.sum(-1, keepdim=True)  # (B*, K)
