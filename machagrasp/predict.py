@@ -69,6 +69,9 @@ class MachaGrasp:
         self.n_points = int(meta.get("n_points", 1024))
         self.decode_margin = float(meta.get("decode_margin", 0.0))
         """Fraction of each flex joint's range the decoded q is opened by (calibrated on validation data)."""
+        self.refine = bool(meta.get("refine", False))
+        """Open fingers that cut into the object's point cloud (:mod:`machagrasp.refine`) after decoding."""
+        self._refiners: dict[str, Any] = {}
         self._hands: OrderedDict[str, tuple[MorphologyOutput, torch.Tensor, torch.Tensor]] = OrderedDict()
         self._objects: OrderedDict[str, torch.Tensor] = OrderedDict()
 
@@ -178,8 +181,17 @@ class MachaGrasp:
         t = torch.from_numpy(T[:, :3, 3]).float()
         R = torch.from_numpy(T[:, :3, :3]).float()
         a = self.net.predict_amplitudes(morph, f_obj, t, R)
-        q = decode(a, morph.E)
-        return Prediction(self._finish(hand, q), a.numpy().copy(), hand.dof_names, T)
+        q = self._finish(hand, decode(a, morph.E))
+        if self.refine:
+            q = self._refiner(hand).refine(q, T, self.object_points(obj)[1])
+        return Prediction(q, a.numpy().copy(), hand.dof_names, T)
+
+    def _refiner(self, hand: HandModel):  # -> ContactRefiner
+        from .refine import ContactRefiner
+
+        if hand.urdf_hash not in self._refiners:
+            self._refiners[hand.urdf_hash] = ContactRefiner(hand)
+        return self._refiners[hand.urdf_hash]
 
 
 # -----------------------------------------------------------------------------------------------------

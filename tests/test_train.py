@@ -256,3 +256,39 @@ def test_predict_cli_json(tiny_data, tmp_path, capsys):
     out = json.loads(capsys.readouterr().out)
     assert len(out["q"]) == 8 and len(out["amplitudes"]) == 9 and len(out["joint_names"]) == 8
     assert out["T_object_wrist"]["position"] == [0.0, 0.0, 0.15]
+
+
+def test_calibrate_writes_the_best_margin(tiny_data, tmp_path):
+    _train(tiny_data, tmp_path / "run", epochs=1)
+    ckpt = tmp_path / "run" / "best.safetensors"
+    from machagrasp.calibrate import CalibrateArgs, sweep
+
+    res = sweep(
+        CalibrateArgs(
+            checkpoint=ckpt, data=(tiny_data,), margins=(0.0, 0.1), split="train", max_grasps_per_hand=3
+        ),
+        progress=False,
+    )
+    assert set(res["rates"]) == {"0.0", "0.1"} and all(0.0 <= r <= 1.0 for r in res["rates"].values())
+    assert (
+        cli_main(
+            [
+                "calibrate",
+                "--checkpoint",
+                str(ckpt),
+                "--data",
+                str(tiny_data),
+                "--margins",
+                "0",
+                "0.1",
+                "--split",
+                "train",
+                "--max-grasps-per-hand",
+                "3",
+            ]
+        )
+        == 0
+    )
+    _, meta = load_checkpoint(ckpt)
+    assert meta["decode_margin"] in (0.0, 0.1) and meta["calibration"]["best_margin"] == meta["decode_margin"]
+    assert MachaGrasp.from_checkpoint(ckpt).decode_margin == meta["decode_margin"]
