@@ -4,7 +4,8 @@ The strict hold test starts from a pre-shape and squeezes 10 % of each joint's r
 slightly under-closed prediction is forgiven while an over-closed one fails the 5 mm penetration check.
 Opening every flex joint of the prediction by a small fraction of its range trades the first for the second.
 This command measures reproduction success on the validation split of a data set for each candidate margin
-and writes the best one into the checkpoint (``meta["decode_margin"]``), with the sweep for the record.
+and for the contact refinement (:mod:`machagrasp.refine`), and writes the best decode mode into the
+checkpoint (``meta["decode_margin"]``, ``meta["refine"]``), with the sweep for the record.
 """
 
 from __future__ import annotations
@@ -27,7 +28,9 @@ class CalibrateArgs:
     checkpoint: Path
     data: tuple[Path, ...]
     """Data sets whose validation split is used (never the test objects)."""
-    margins: tuple[float, ...] = (0.0, 0.02, 0.04, 0.06, 0.08, 0.1)
+    margins: tuple[float, ...] = (0.0, 0.05, 0.1)
+    refine: bool = True
+    """Also try the contact refinement (:mod:`machagrasp.refine`, margin 0) as a decode mode."""
     split: str = "val"
     max_grasps_per_hand: int = 150
     hands: tuple[str, ...] | None = None
@@ -53,7 +56,8 @@ def sweep(args: CalibrateArgs, progress: bool = True) -> dict:
     if args.hands:
         grasps = grasps.only_hands(args.hands)
     per_hand: dict[str, dict[str, float]] = {}
-    total = {m: [0, 0] for m in args.margins}
+    modes = [(m, False) for m in args.margins] + ([(0.0, True)] if args.refine else [])
+    total = {mode: [0, 0] for mode in modes}
     for h, entry in enumerate(grasps.hands):
         if entry["name"] not in model.meta.get("hands", []):
             continue
@@ -61,7 +65,7 @@ def sweep(args: CalibrateArgs, progress: bool = True) -> dict:
         idx = np.nonzero(grasps.hand_index == h)[0]
         if len(idx) > args.max_grasps_per_hand:
             idx = idx[np.linspace(0, len(idx) - 1, args.max_grasps_per_hand).round().astype(int)]
-        ok = {m: 0 for m in args.margins}
+        ok = {mode: 0 for mode in modes}
         order = idx[np.argsort(grasps.object_index[idx], kind="stable")]
         tester, current = None, -1
         for i in tqdm(order, desc=f"calibrate {entry['name']}", disable=not progress, unit="grasp"):
@@ -97,7 +101,7 @@ def calibrate_main(argv: list[str]) -> int:
     res = sweep(args, progress=not args.json)
     if args.write:
         net, meta = load_checkpoint(args.checkpoint)
-        meta = {**meta, "decode_margin": res["best_margin"], "calibration": res}
+        meta = {**meta, "decode_margin": res["best_margin"], "refine": res["best_refine"], "calibration": res}
         meta.pop("model_config", None)
         save_checkpoint(args.checkpoint, net, meta)
     if args.json:

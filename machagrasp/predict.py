@@ -27,6 +27,10 @@ from .model import MachaGraspNet, ModelConfig, MorphologyOutput, decode
 from .objects import ObjectModel, load_object
 
 
+REFINE_POINTS = 4096
+"""Surface points of an ObjectModel used by the contact refinement."""
+
+
 @dataclass(frozen=True)
 class Prediction:
     q: np.ndarray
@@ -183,7 +187,13 @@ class MachaGrasp:
         a = self.net.predict_amplitudes(morph, f_obj, t, R)
         q = self._finish(hand, decode(a, morph.E))
         if self.refine:
-            q = self._refiner(hand).refine(q, T, self.object_points(obj)[1])
+            # a denser cloud than the network's: sparse points let a finger edge slip between them
+            pts = (
+                obj.sample_surface(REFINE_POINTS, seed=1)[0]
+                if isinstance(obj, ObjectModel)
+                else self.object_points(obj)[1]
+            )
+            q = self._refiner(hand).refine(q, T, pts)
         return Prediction(q, a.numpy().copy(), hand.dof_names, T)
 
     def _refiner(self, hand: HandModel):  # -> ContactRefiner

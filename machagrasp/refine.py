@@ -1,12 +1,13 @@
-"""Decode-time contact refinement: open the fingers of a predicted articulation until they no longer cut
-into the object's point cloud.
+"""Decode-time contact refinement: move each finger of a predicted articulation onto the object's surface.
 
 The strict hold test forgives a slightly under-closed articulation (it squeezes 10 % of each joint's range
-past q) but fails any with more than 5 mm of penetration. A network's conditional-mean prediction is
-over-closed wherever the object is in the way, so this step, which costs one batched FK and point test
-per iteration and no physics, backs each offending finger's flex joints off along their opening direction
-in small steps until its links hold no object point more than ``tolerance`` deep. Fingers that are clear
-are left alone; spread and wrist joints never move.
+past q) but fails any with more than 5 mm of penetration, and a finger that stops short of the object by
+more than the squeeze does not grip. A network's conditional-mean prediction errs both ways, so this step,
+which costs one batched FK and point-in-primitive test per iteration and no physics, moves each finger's
+flex joints together along their closing direction: open while a link holds an object point more than
+``tolerance`` deep, close (``close=True``) while no link touches the cloud, with the step halved whenever
+a finger turns back (a bisection onto the surface). Spread and wrist joints never move; a finger that
+misses the object closes at most ``max_close`` of its range past the prediction.
 """
 
 from __future__ import annotations
@@ -22,11 +23,15 @@ from .hand._types import BOX, CYLINDER, SPHERE
 
 @dataclass(frozen=True)
 class RefineConfig:
-    step: float = 0.03
-    """Fraction of each flex joint's range opened per iteration."""
-    max_iters: int = 12
-    tolerance: float = 0.003
+    step: float = 0.04
+    """Initial fraction of each flex joint's range moved per iteration (halved at every turn)."""
+    max_iters: int = 16
+    tolerance: float = 0.002
     """m: points this far inside a link primitive are allowed (the hold test allows 5 mm)."""
+    close: bool = True
+    """Also close fingers that do not touch the object (else only open penetrating ones)."""
+    max_close: float = 0.4
+    """Fraction of the range a finger may close past the prediction."""
 
 
 class ContactRefiner:
@@ -103,16 +108,34 @@ class ContactRefiner:
     @torch.no_grad()
     def refine(self, q: np.ndarray, T_object_wrist: np.ndarray, points: np.ndarray) -> np.ndarray:
         """(B, D) q, (B, 4, 4) wrist poses, (N, 3) object points (object frame) -> refined (B, D) q."""
+        cfg = self.cfg
         qt = torch.as_tensor(np.atleast_2d(q), dtype=torch.float32).clone()
+        q0 = qt.clone()
         T = torch.as_tensor(np.asarray(T_object_wrist, dtype=np.float32).reshape(-1, 4, 4))
         P = torch.as_tensor(np.asarray(points, dtype=np.float32))
         pw = torch.einsum("bji,bnj->bni", T[:, :3, :3], P[None] - T[:, None, :3, 3])  # (B, N, 3)
-        for _ in range(self.cfg.max_iters):
-            deep = self.depth(qt, pw) > self.cfg.tolerance  # (B, n_f)
-            if not deep.any():
+        B, n_f = qt.shape[0], self.finger_dofs.shape[0]
+        step = torch.full((B, n_f), cfg.step)
+        last = torch.zeros(B, n_f)  # last move per finger: +1 closed, -1 opened, 0 none
+        budget = cfg.max_close * torch.ones(B, n_f)  # closing allowed past the prediction
+        for _ in range(cfg.max_iters):
+            depth = self.depth(qt, pw)  # (B, n_f)
+            move = torch.zeros(B, n_f)
+            move[depth > cfg.tolerance] = -1.0
+            if cfg.close:
+                closing = (depth <= 0.0) & (budget > 1e-6)
+                move[closing] = 1.0
+            if not move.any():
                 break
-            move = (deep.float() @ self.finger_dofs).clamp_max(1.0)  # (B, D) 1 on DoF of offending fingers
-            qt = torch.maximum(
-                torch.minimum(qt - self.cfg.step * move * self._span, self._upper), self._lower
-            )
+            turned = (move != 0) & (last != 0) & (move != last)
+            step = torch.where(turned, step / 2, step)
+            amount = move * step
+            budget = budget - amount.clamp_min(0.0)
+            qt = qt + (amount @ self.finger_dofs) * self._span
+            qt = torch.maximum(torch.minimum(qt, self._upper), self._lower)
+            last = torch.where(move != 0, move, last)
+        # never close past the prediction by more than max_close (also for fingers that turned)
+        limit = q0 + cfg.max_close * self._span.abs() * torch.sign(self._span)
+        over = (qt - limit) * torch.sign(self._span) > 0
+        qt = torch.where(over, limit, qt)
         return qt.double().numpy()

@@ -269,7 +269,8 @@ def test_calibrate_writes_the_best_margin(tiny_data, tmp_path):
         ),
         progress=False,
     )
-    assert set(res["rates"]) == {"0.0", "0.1"} and all(0.0 <= r <= 1.0 for r in res["rates"].values())
+    assert set(res["rates"]) == {"margin 0", "margin 0.1", "refine"}
+    assert all(0.0 <= r <= 1.0 for r in res["rates"].values())
     assert (
         cli_main(
             [
@@ -291,4 +292,5 @@ def test_calibrate_writes_the_best_margin(tiny_data, tmp_path):
     )
     _, meta = load_checkpoint(ckpt)
     assert meta["decode_margin"] in (0.0, 0.1) and meta["calibration"]["best_margin"] == meta["decode_margin"]
-    assert MachaGrasp.from_checkpoint(ckpt).decode_margin == meta["decode_margin"]
+    loaded = MachaGrasp.from_checkpoint(ckpt)
+    assert loaded.decode_margin == meta["decode_margin"] and loaded.refine == meta["refine"]
