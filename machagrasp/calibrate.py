@@ -75,25 +75,30 @@ def sweep(args: CalibrateArgs, progress: bool = True) -> dict:
                 tester, current = HoldTester(hand, obj), o
             assert tester is not None
             T = grasps.T_object_wrist[i]
-            for m in args.margins:
-                model.decode_margin = m
+            for mode in modes:
+                model.decode_margin, model.refine = mode
                 q = model.predict(hand, obj, T).q[0]
-                ok[m] += tester.run(T, q).success
-        per_hand[entry["name"]] = {str(m): ok[m] / max(len(idx), 1) for m in args.margins}
-        for m in args.margins:
-            total[m][0] += ok[m]
-            total[m][1] += len(idx)
-    rates = {m: s / n for m, (s, n) in total.items() if n}
+                ok[mode] += tester.run(T, q).success
+        per_hand[entry["name"]] = {_label(mode): ok[mode] / max(len(idx), 1) for mode in modes}
+        for mode in modes:
+            total[mode][0] += ok[mode]
+            total[mode][1] += len(idx)
+    rates = {mode: s / n for mode, (s, n) in total.items() if n}
     if not rates:
         raise ConfigError("no validation grasps of the checkpoint's hands", fix="check --data and --hands")
-    best = max(rates, key=lambda m: (rates[m], -m))
+    best = max(rates, key=lambda mode: (rates[mode], -mode[0], -int(mode[1])))
     return {
         "checkpoint": str(args.checkpoint),
         "split": args.split,
-        "best_margin": best,
-        "rates": {str(m): r for m, r in rates.items()},
+        "best_margin": best[0],
+        "best_refine": best[1],
+        "rates": {_label(mode): r for mode, r in rates.items()},
         "per_hand": per_hand,
     }
+
+
+def _label(mode: tuple[float, bool]) -> str:
+    return "refine" if mode[1] else f"margin {mode[0]:g}"
 
 
 def calibrate_main(argv: list[str]) -> int:
@@ -107,13 +112,8 @@ def calibrate_main(argv: list[str]) -> int:
     if args.json:
         print(json.dumps(res))
     else:
-        print(
-            f"{args.checkpoint}: best decode margin {res['best_margin']} "
-            f"({'written' if args.write else 'not written'})"
-        )
+        best = "refine" if res["best_refine"] else f"margin {res['best_margin']:g}"
+        print(f"{args.checkpoint}: best decode mode {best} ({'written' if args.write else 'not written'})")
         for m, r in res["rates"].items():
-            print(
-                f"  margin {float(m):.2f}: {r:.1%}   "
-                + "  ".join(f"{h} {v[m]:.0%}" for h, v in res["per_hand"].items())
-            )
+            print(f"  {m:<12} {r:.1%}   " + "  ".join(f"{h} {v[m]:.0%}" for h, v in res["per_hand"].items()))
     return 0

@@ -26,7 +26,6 @@ from .hand import HandModel, hand_batch, load_hand
 from .model import MachaGraspNet, ModelConfig, MorphologyOutput, decode
 from .objects import ObjectModel, load_object
 
-
 REFINE_POINTS = 4096
 """Surface points of an ObjectModel used by the contact refinement."""
 
