@@ -1,17 +1,19 @@
-"""``machagrasp calibrate``: choose a checkpoint's decode opening margin on validation grasps.
+"""``machagrasp calibrate``: choose a checkpoint's decode mode per hand on validation grasps.
 
 The strict hold test starts from a pre-shape and squeezes 10 % of each joint's range past ``q``, so a
 slightly under-closed prediction is forgiven while an over-closed one fails the 5 mm penetration check.
-Opening every flex joint of the prediction by a small fraction of its range trades the first for the second.
-This command measures reproduction success on the validation split of a data set for each candidate margin
-and for the contact refinement (:mod:`machagrasp.refine`), and writes the best decode mode into the
-checkpoint (``meta["decode_margin"]``, ``meta["refine"]``), with the sweep for the record.
+Two decode-time corrections trade one failure for the other: opening every flex joint by a fraction of its
+range (a margin), and the contact refinement (:mod:`machagrasp.refine`), which moves each finger until the
+deepest object point in its links lies in a depth band. This command measures reproduction success on the
+validation split for each candidate mode and hand, and writes the best mode of each hand into the checkpoint
+(``meta["decode_per_hand"]``, keyed by URDF hash) and the best overall mode as the default for other hands
+(``decode_margin``, ``refine``, ``refine_depth``), with the sweep for the record.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Annotated
 
@@ -21,6 +23,7 @@ import tyro
 from .checkpoint import load_checkpoint, save_checkpoint
 from .data import load_grasps, resolve_object
 from .errors import ConfigError
+from .predict import DecodeMode
 
 
 @dataclass(frozen=True)
@@ -29,8 +32,8 @@ class CalibrateArgs:
     data: tuple[Path, ...]
     """Data sets whose validation split is used (never the test objects)."""
     margins: tuple[float, ...] = (0.0, 0.05, 0.1)
-    refine: bool = True
-    """Also try the contact refinement (:mod:`machagrasp.refine`, margin 0) as a decode mode."""
+    refine_bands: tuple[float, ...] = (0.0, 2.0, 1.0, 3.0, 2.0, 4.0)
+    """Refinement depth bands to try, as flat (min_depth, tolerance) pairs in mm; empty: no refinement."""
     split: str = "val"
     max_grasps_per_hand: int = 150
     hands: tuple[str, ...] | None = None
@@ -38,6 +41,23 @@ class CalibrateArgs:
     """Write the best margin into the checkpoint (atomically)."""
     threads: int = 1
     json: Annotated[bool, tyro.conf.arg(name="json")] = False
+
+
+def candidate_modes(args: CalibrateArgs) -> list[DecodeMode]:
+    if any(not 0.0 <= m < 0.5 for m in args.margins):
+        raise ConfigError(f"margins must be fractions in [0, 0.5), got {args.margins}")
+    bands = args.refine_bands
+    if len(bands) % 2 or any(not 0.0 <= b <= 5.0 for b in bands):
+        raise ConfigError(
+            f"--refine-bands takes (min_depth, tolerance) pairs in mm within [0, 5], got {bands}",
+            fix="e.g. --refine-bands 0 2 1 3",
+        )
+    pairs = [(bands[i], bands[i + 1]) for i in range(0, len(bands), 2)]
+    if any(lo >= hi for lo, hi in pairs):
+        raise ConfigError(f"each refinement band needs min_depth < tolerance, got {pairs}")
+    return [DecodeMode(margin=m) for m in args.margins] + [
+        DecodeMode(refine=True, min_depth=lo / 1000, tolerance=hi / 1000) for lo, hi in pairs
+    ]
 
 
 def sweep(args: CalibrateArgs, progress: bool = True) -> dict:
@@ -49,14 +69,13 @@ def sweep(args: CalibrateArgs, progress: bool = True) -> dict:
     from .sim import HoldTester
 
     torch.set_num_threads(args.threads)
-    if any(not 0.0 <= m < 0.5 for m in args.margins):
-        raise ConfigError(f"margins must be fractions in [0, 0.5), got {args.margins}")
+    modes = candidate_modes(args)
     model = MachaGrasp.from_checkpoint(args.checkpoint)
     grasps = load_grasps(list(args.data)).split(args.split)
     if args.hands:
         grasps = grasps.only_hands(args.hands)
     per_hand: dict[str, dict[str, float]] = {}
-    modes = [(m, False) for m in args.margins] + ([(0.0, True)] if args.refine else [])
+    best_per_hand: dict[str, dict] = {}
     total = {mode: [0, 0] for mode in modes}
     for h, entry in enumerate(grasps.hands):
         if entry["name"] not in model.meta.get("hands", []):
@@ -76,29 +95,33 @@ def sweep(args: CalibrateArgs, progress: bool = True) -> dict:
             assert tester is not None
             T = grasps.T_object_wrist[i]
             for mode in modes:
-                model.decode_margin, model.refine = mode
+                model.per_hand = {hand.urdf_hash: mode}
                 q = model.predict(hand, obj, T).q[0]
                 ok[mode] += tester.run(T, q).success
-        per_hand[entry["name"]] = {_label(mode): ok[mode] / max(len(idx), 1) for mode in modes}
+        per_hand[entry["name"]] = {mode.label: ok[mode] / max(len(idx), 1) for mode in modes}
+        best = max(modes, key=lambda mode: (ok[mode], _simplicity(mode)))
+        best_per_hand[hand.urdf_hash] = {"hand": entry["name"], **asdict(best)}
         for mode in modes:
             total[mode][0] += ok[mode]
             total[mode][1] += len(idx)
     rates = {mode: s / n for mode, (s, n) in total.items() if n}
     if not rates:
         raise ConfigError("no validation grasps of the checkpoint's hands", fix="check --data and --hands")
-    best = max(rates, key=lambda mode: (rates[mode], -mode[0], -int(mode[1])))
+    best = max(rates, key=lambda mode: (rates[mode], _simplicity(mode)))
     return {
         "checkpoint": str(args.checkpoint),
         "split": args.split,
-        "best_margin": best[0],
-        "best_refine": best[1],
-        "rates": {_label(mode): r for mode, r in rates.items()},
+        "best": asdict(best),
+        "best_label": best.label,
+        "best_per_hand": best_per_hand,
+        "rates": {mode.label: r for mode, r in rates.items()},
         "per_hand": per_hand,
     }
 
 
-def _label(mode: tuple[float, bool]) -> str:
-    return "refine" if mode[1] else f"margin {mode[0]:g}"
+def _simplicity(mode: DecodeMode) -> tuple:
+    """Tie-break: no refinement before refinement, then the smaller margin / narrower band."""
+    return (-int(mode.refine), -mode.margin, -mode.tolerance, -mode.min_depth)
 
 
 def calibrate_main(argv: list[str]) -> int:
@@ -106,14 +129,31 @@ def calibrate_main(argv: list[str]) -> int:
     res = sweep(args, progress=not args.json)
     if args.write:
         net, meta = load_checkpoint(args.checkpoint)
-        meta = {**meta, "decode_margin": res["best_margin"], "refine": res["best_refine"], "calibration": res}
+        b = res["best"]
+        per_hand = {
+            k: {f: v[f] for f in ("margin", "refine", "min_depth", "tolerance")}
+            for k, v in res["best_per_hand"].items()
+        }
+        meta = {
+            **meta,
+            "decode_margin": b["margin"],
+            "refine": b["refine"],
+            "refine_depth": [b["min_depth"], b["tolerance"]],
+            "decode_per_hand": per_hand,
+            "calibration": res,
+        }
         meta.pop("model_config", None)
         save_checkpoint(args.checkpoint, net, meta)
     if args.json:
         print(json.dumps(res))
     else:
-        best = "refine" if res["best_refine"] else f"margin {res['best_margin']:g}"
-        print(f"{args.checkpoint}: best decode mode {best} ({'written' if args.write else 'not written'})")
+        print(
+            f"{args.checkpoint}: overall best decode mode {res['best_label']} ({'written' if args.write else 'not written'})"
+        )
         for m, r in res["rates"].items():
-            print(f"  {m:<12} {r:.1%}   " + "  ".join(f"{h} {v[m]:.0%}" for h, v in res["per_hand"].items()))
+            print(f"  {m:<20} {r:.1%}   " + "  ".join(f"{h} {v[m]:.0%}" for h, v in res["per_hand"].items()))
+        for v in res["best_per_hand"].values():
+            print(
+                f"  {v['hand']}: {DecodeMode(**{k: v[k] for k in ('margin', 'refine', 'min_depth', 'tolerance')}).label}"
+            )
     return 0

@@ -341,8 +341,8 @@ def _evaluate_unit(w: _Worker, unit: _Unit) -> dict[str, Any]:
     def predict(name: str, T: np.ndarray, margin: float | None = None) -> tuple[np.ndarray, float]:
         m = w.models[name]
         fresh = MachaGrasp(m.net, m.meta, m.name)  # empty caches: each metric pays its own encoding
-        if margin is not None:
-            fresh.decode_margin = margin
+        if margin is not None:  # the sweep: this margin alone, for every hand
+            fresh.decode_margin, fresh.refine, fresh.per_hand = margin, False, {}
         t = time.perf_counter()
         q = fresh.predict(hand, obj, T).q
         return q, time.perf_counter() - t
@@ -444,6 +444,16 @@ def _even(idx: np.ndarray, limit: int | None) -> np.ndarray:
     return idx[np.linspace(0, len(idx) - 1, limit).round().astype(int)]
 
 
+def _decode_labels(model: Any) -> dict[str, str]:
+    """Hand name (or ``other hands``) -> the decode mode a MachaGrasp model uses for it."""
+    from .predict import DecodeMode
+
+    names = {k: v["hand"] for k, v in model.meta.get("calibration", {}).get("best_per_hand", {}).items()}
+    labels = {names.get(k, k[:8]): mode.label for k, mode in model.per_hand.items()}
+    labels["other hands"] = DecodeMode(model.decode_margin, model.refine, *model.refine_depth).label
+    return labels
+
+
 def _parse_margins(text: str | None) -> tuple[float, ...]:
     if not text:
         return ()
@@ -494,6 +504,7 @@ def run_evaluation(args: EvaluateArgs) -> dict[str, Any]:
                 "hands": model.meta.get("hands"),
                 "hand_hashes": model.meta.get("hand_hashes", []),
                 "decode_margin": model.decode_margin,
+                "decode": _decode_labels(model),
                 "data": model.meta.get("data"),
             }
         )
@@ -803,7 +814,9 @@ def render_report(out: dict[str, Any]) -> str:
     for c in out["checkpoints"]:
         lines.append(
             f"- **{c['name']}**: `{c['path']}` (loss {c['loss']}, preset {c['preset']}, trained on "
-            f"{', '.join(c['hands'] or []) or '?'}, decode margin {c['decode_margin']})"
+            f"{', '.join(c['hands'] or []) or '?'}; decode: "
+            + ", ".join(f"{h} {label}" for h, label in c.get("decode", {}).items())
+            + ")"
         )
     lines += [
         "",

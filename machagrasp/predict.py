@@ -61,6 +61,25 @@ def default_checkpoints(hand_name: str) -> tuple[Path, Path, str]:
     )
 
 
+@dataclass(frozen=True)
+class DecodeMode:
+    """How amplitudes become the returned q: an opening margin, then optionally the contact refinement."""
+
+    margin: float = 0.0
+    """Fraction of each flex joint's range the decoded q is opened by."""
+    refine: bool = False
+    min_depth: float = 0.0
+    """m, refinement only: a finger closes until an object point lies this deep in one of its links..."""
+    tolerance: float = 0.002
+    """m: ...and opens while one lies deeper than this."""
+
+    @property
+    def label(self) -> str:
+        if self.refine:
+            return f"refine {self.min_depth * 1000:g}-{self.tolerance * 1000:g} mm"
+        return f"margin {self.margin:g}"
+
+
 class MachaGrasp:
     """A trained MachaGrasp model with per-hand and per-object caches. Not thread-safe (use one per thread
     or guard calls with a lock)."""
@@ -73,8 +92,14 @@ class MachaGrasp:
         self.decode_margin = float(meta.get("decode_margin", 0.0))
         """Fraction of each flex joint's range the decoded q is opened by (calibrated on validation data)."""
         self.refine = bool(meta.get("refine", False))
-        """Open fingers that cut into the object's point cloud (:mod:`machagrasp.refine`) after decoding."""
-        self._refiners: dict[str, Any] = {}
+        """Move fingers onto the object's point cloud (:mod:`machagrasp.refine`) after decoding."""
+        self.refine_depth = tuple(meta.get("refine_depth", (0.0, 0.002)))
+        """(min_depth, tolerance) in m of the refinement: the band of point depth a finger settles in."""
+        self.per_hand: dict[str, DecodeMode] = {
+            h: DecodeMode(**v) for h, v in (meta.get("decode_per_hand") or {}).items()
+        }
+        """URDF hash -> the decode mode calibrated for that hand; other hands use the attributes above."""
+        self._refiners: dict[tuple[str, float, float], Any] = {}
         self._hands: OrderedDict[str, tuple[MorphologyOutput, torch.Tensor, torch.Tensor]] = OrderedDict()
         self._objects: OrderedDict[str, torch.Tensor] = OrderedDict()
 
@@ -155,10 +180,16 @@ class MachaGrasp:
         morph, _, _ = self.encode_hand(hand)
         return morph.E[0, :, : hand.dof].numpy().copy()
 
-    def _finish(self, hand: HandModel, q: torch.Tensor) -> np.ndarray:
+    def decode_mode(self, hand: HandModel) -> DecodeMode:
+        """The hand's calibrated decode mode, else the checkpoint-wide one."""
+        if hand.urdf_hash in self.per_hand:
+            return self.per_hand[hand.urdf_hash]
+        return DecodeMode(self.decode_margin, self.refine, *self.refine_depth)
+
+    def _finish(self, hand: HandModel, q: torch.Tensor, margin: float) -> np.ndarray:
         qn = q[:, : hand.dof].double().numpy()
-        if self.decode_margin:
-            qn = qn - self.decode_margin * (hand.upper - hand.lower) * hand.closing_direction
+        if margin:
+            qn = qn - margin * (hand.upper - hand.lower) * hand.closing_direction
         return np.clip(qn, hand.lower, hand.upper)
 
     @torch.no_grad()
@@ -167,7 +198,7 @@ class MachaGrasp:
         morph, _, _ = self.encode_hand(hand)
         a = torch.as_tensor(np.atleast_2d(amplitudes), dtype=torch.float32)
         a = a * morph.eigengrasp_mask.float()
-        return self._finish(hand, decode(a, morph.E))
+        return self._finish(hand, decode(a, morph.E), self.decode_mode(hand).margin)
 
     @torch.no_grad()
     def predict(
@@ -184,23 +215,26 @@ class MachaGrasp:
         t = torch.from_numpy(T[:, :3, 3]).float()
         R = torch.from_numpy(T[:, :3, :3]).float()
         a = self.net.predict_amplitudes(morph, f_obj, t, R)
-        q = self._finish(hand, decode(a, morph.E))
-        if self.refine:
+        mode = self.decode_mode(hand)
+        q = self._finish(hand, decode(a, morph.E), mode.margin)
+        if mode.refine:
             # a denser cloud than the network's: sparse points let a finger edge slip between them
             pts = (
                 obj.sample_surface(REFINE_POINTS, seed=1)[0]
                 if isinstance(obj, ObjectModel)
                 else self.object_points(obj)[1]
             )
-            q = self._refiner(hand).refine(q, T, pts)
+            q = self._refiner(hand, mode).refine(q, T, pts)
         return Prediction(q, a.numpy().copy(), hand.dof_names, T)
 
-    def _refiner(self, hand: HandModel):  # -> ContactRefiner
-        from .refine import ContactRefiner
+    def _refiner(self, hand: HandModel, mode: DecodeMode):  # -> ContactRefiner
+        from .refine import ContactRefiner, RefineConfig
 
-        if hand.urdf_hash not in self._refiners:
-            self._refiners[hand.urdf_hash] = ContactRefiner(hand)
-        return self._refiners[hand.urdf_hash]
+        key = (hand.urdf_hash, mode.min_depth, mode.tolerance)
+        if key not in self._refiners:
+            cfg = RefineConfig(min_depth=mode.min_depth, tolerance=mode.tolerance)
+            self._refiners[key] = ContactRefiner(hand, cfg)
+        return self._refiners[key]
 
 
 # -----------------------------------------------------------------------------------------------------

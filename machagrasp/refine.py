@@ -28,6 +28,8 @@ class RefineConfig:
     max_iters: int = 16
     tolerance: float = 0.002
     """m: points this far inside a link primitive are allowed (the hold test allows 5 mm)."""
+    min_depth: float = 0.0
+    """m: a finger closes until some object point lies at least this deep in one of its links."""
     close: bool = True
     """Also close fingers that do not touch the object (else only open penetrating ones)."""
     max_close: float = 0.4
@@ -123,7 +125,7 @@ class ContactRefiner:
             move = torch.zeros(B, n_f)
             move[depth > cfg.tolerance] = -1.0
             if cfg.close:
-                closing = (depth <= 0.0) & (budget > 1e-6)
+                closing = (depth <= cfg.min_depth) & (budget > 1e-6)
                 move[closing] = 1.0
             if not move.any():
                 break

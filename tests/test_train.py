@@ -265,12 +265,19 @@ def test_calibrate_writes_the_best_margin(tiny_data, tmp_path):
 
     res = sweep(
         CalibrateArgs(
-            checkpoint=ckpt, data=(tiny_data,), margins=(0.0, 0.1), split="train", max_grasps_per_hand=3
+            checkpoint=ckpt,
+            data=(tiny_data,),
+            margins=(0.0, 0.1),
+            refine_bands=(0.0, 2.0),
+            split="train",
+            max_grasps_per_hand=3,
         ),
         progress=False,
     )
-    assert set(res["rates"]) == {"margin 0", "margin 0.1", "refine"}
+    assert set(res["rates"]) == {"margin 0", "margin 0.1", "refine 0-2 mm"}
     assert all(0.0 <= r <= 1.0 for r in res["rates"].values())
+    with pytest.raises(ConfigError, match="min_depth < tolerance"):
+        sweep(CalibrateArgs(checkpoint=ckpt, data=(tiny_data,), refine_bands=(3.0, 2.0)), progress=False)
     assert (
         cli_main(
             [
@@ -291,6 +298,13 @@ def test_calibrate_writes_the_best_margin(tiny_data, tmp_path):
         == 0
     )
     _, meta = load_checkpoint(ckpt)
-    assert meta["decode_margin"] in (0.0, 0.1) and meta["calibration"]["best_margin"] == meta["decode_margin"]
+    assert (
+        meta["decode_margin"] in (0.0, 0.1) and meta["calibration"]["best"]["margin"] == meta["decode_margin"]
+    )
     loaded = MachaGrasp.from_checkpoint(ckpt)
     assert loaded.decode_margin == meta["decode_margin"] and loaded.refine == meta["refine"]
+    # every calibrated hand gets its own mode, which predict() uses for that hand
+    hand = load_hand(meta["calibration"]["best_per_hand"][next(iter(loaded.per_hand))]["hand"])
+    assert hand.urdf_hash in loaded.per_hand
+    chosen = loaded.decode_mode(hand)
+    assert chosen.label in meta["calibration"]["rates"]
