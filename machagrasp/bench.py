@@ -463,6 +463,13 @@ def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
     model.predict(hand, obj, Tb)
     tb, _ = _median_seconds(lambda: model.predict(hand, obj, Tb), 3)
 
+    # 1b, 2b) the network alone, without the checkpoint's decode-time refinement
+    net_only = MachaGrasp(model.net, model.meta, model.name)
+    net_only.decode_margin, net_only.refine, net_only.per_hand = 0.0, False, {}
+    net_only.predict(hand, obj, Tb)
+    lat_net, _ = _median_seconds(lambda: net_only.predict(hand, obj, T1), args.repeats)
+    tb_net, _ = _median_seconds(lambda: net_only.predict(hand, obj, Tb), 3)
+
     # 3) from a raw mesh file: load + sample + encode + predict, nothing cached
     def from_mesh() -> None:
         fresh = MachaGrasp(model.net, model.meta, model.name)
@@ -494,6 +501,9 @@ def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
         "latency_batch1_ms": round(lat * 1000, 3),
         "latency_batch1_p90_ms": round(lat90 * 1000, 3),
         "target_latency_ms": 2.0,
+        "decode_mode": model.decode_mode(hand).label,
+        "network_only_latency_batch1_ms": round(lat_net * 1000, 3),
+        "network_only_throughput_grasps_per_second": round(args.batch / tb_net, 1),
         "batch": args.batch,
         "throughput_grasps_per_second": round(args.batch / tb, 1),
         "target_throughput": 2000,
@@ -525,6 +535,8 @@ def bench_predict_main(argv: list[str]) -> int:
         f"  cached embeddings, batch 1: {r['latency_batch1_ms']:.3f} ms median, "
         f"{r['latency_batch1_p90_ms']:.3f} ms p90 (target <= 2 ms)",
         f"  batch {r['batch']}: {r['throughput_grasps_per_second']:.0f} grasps/s (target >= 2000)",
+        f"  (decode mode {r['decode_mode']}; the network alone: {r['network_only_latency_batch1_ms']:.3f} ms "
+        f"batch 1, {r['network_only_throughput_grasps_per_second']:.0f} grasps/s batched)",
         f"  from a raw mesh (load + sample + encode + predict): {r['from_mesh_ms']:.1f} ms (target <= 50 ms)",
         f"  closing oracle on the same poses: {o['successes']}/{o['proposals']} stable, "
         f"{o['seconds_per_success'] or '∞'} s per success (proposal + closing) = "
