@@ -25,15 +25,43 @@ from .hand._types import BOX, CYLINDER, SPHERE
 class RefineConfig:
     step: float = 0.04
     """Initial fraction of each flex joint's range moved per iteration (halved at every turn)."""
-    max_iters: int = 16
+    max_iters: int = 32
     tolerance: float = 0.002
     """m: points this far inside a link primitive are allowed (the hold test allows 5 mm)."""
+    min_depth: float = 0.0
+    """m: a finger closes until an object point lies deeper than this in one of its links."""
     min_depth: float = 0.0
     """m: a finger closes until some object point lies at least this deep in one of its links."""
     close: bool = True
     """Also close fingers that do not touch the object (else only open penetrating ones)."""
     max_close: float = 0.4
     """Fraction of the range a finger may close past the prediction."""
+
+
+class PointClusters:
+    """B point clouds of N points grouped into clusters by the voxels of item 0. Made for the same cloud
+    in B rigidly moved frames (then the clusters are tight in every item); correct for any batch."""
+
+    def __init__(self, points: torch.Tensor, voxel: float = 0.015) -> None:
+        cell = torch.floor(points[0] / voxel).long()
+        cell = cell - cell.min(dim=0).values
+        span = int(cell.max()) + 1
+        key = (cell[:, 0] * span + cell[:, 1]) * span + cell[:, 2]  # 1-D unique is far cheaper than dim=0
+        _, cluster = torch.unique(key, return_inverse=True)  # (N,) cluster per point
+        C = int(cluster.max()) + 1
+        self.order = torch.argsort(cluster, stable=True)
+        """(N,) point indices sorted by cluster."""
+        self.count = torch.bincount(cluster, minlength=C)
+        self.start = torch.cumsum(self.count, 0) - self.count
+        """(C,) where each cluster's points begin in ``order``."""
+        sums = torch.zeros(points.shape[0], C, 3).index_add_(1, cluster, points)
+        self.centres = sums / self.count[None, :, None]  # (B, C, 3)
+        offsets = (points - self.centres[:, cluster]).norm(dim=-1)  # (B, N)
+        self.radius = torch.zeros(points.shape[0], C).scatter_reduce(
+            1, cluster[None].expand_as(offsets), offsets, reduce="amax"
+        )
+        """(B, C) bounding radius of each cluster (the same in every item for rigid copies; correct, if
+        loose, for any other batch)."""
 
 
 class ContactRefiner:
@@ -65,6 +93,10 @@ class ContactRefiner:
         self.size = torch.tensor(
             np.stack([r[2].size for r in rows]) if rows else np.zeros((0, 3)), dtype=torch.float32
         )
+        self.radius = torch.tensor(
+            [_bounding_radius(r[2].code, r[2].size) for r in rows], dtype=torch.float32
+        )
+        """(L,) m: radius of each primitive's bounding sphere about its centre (points outside cannot be in)."""
         # (n_fingers, D): the flex DoF each finger opens
         n_f = len(hand.fingertips)
         self.finger_dofs = torch.zeros(n_f, hand.dof)
@@ -77,35 +109,56 @@ class ContactRefiner:
         self._upper = torch.tensor(hand.upper, dtype=torch.float32)
         assert len(names) == len(hand.links)
 
-    def depth(self, q: torch.Tensor, points_wrist: torch.Tensor) -> torch.Tensor:
-        """(B, D) q, (B, N, 3) object points in the wrist frame -> (B, n_fingers) deepest penetration (m)."""
+    def depth(
+        self, q: torch.Tensor, points_wrist: torch.Tensor, clusters: PointClusters | None = None
+    ) -> torch.Tensor:
+        """(B, D) q, (B, N, 3) object points in the wrist frame -> (B, n_fingers) deepest penetration (m).
+
+        Points are grouped into voxel clusters (pass ``clusters`` to reuse them across calls); a
+        bounding-sphere test between link primitives and clusters picks the few (link, point) pairs that
+        can overlap, and only those get the exact point-in-primitive test."""
         B = q.shape[0]
-        n_f = self.finger_dofs.shape[0]
-        if len(self.link_index) == 0:
+        n_f, L = self.finger_dofs.shape[0], len(self.link_index)
+        if L == 0:
             return torch.zeros(B, n_f)
+        cl = clusters or PointClusters(points_wrist)
         poses = self.kin.link_poses(q)[:, self.link_index]  # (B, L, 4, 4)
         T = poses @ self.T_link_prim  # (B, L, 4, 4) primitive frames in the wrist frame
         R, t = T[..., :3, :3], T[..., :3, 3]
-        local = torch.einsum("blji,blnj->blni", R, points_wrist[:, None] - t[:, :, None])  # (B, L, N, 3)
-        half = self.size / 2
-        d = torch.full(local.shape[:3], -1.0)
-        box = self.code == BOX
-        if box.any():
-            inside = half[box][None, :, None, :] - local[:, box].abs()  # (B, Lb, N, 3) > 0 inside per axis
-            d[:, box] = inside.min(dim=-1).values
-        cyl = self.code == CYLINDER
-        if cyl.any():
-            length, radius = self.size[cyl, 0], self.size[cyl, 1]
-            lc = local[:, cyl]
-            radial = radius[None, :, None] - lc[..., :2].norm(dim=-1)
-            axial = length[None, :, None] / 2 - lc[..., 2].abs()
-            d[:, cyl] = torch.minimum(radial, axial)
-        sph = self.code == SPHERE
-        if sph.any():
-            d[:, sph] = self.size[sph, 0][None, :, None] - local[:, sph].norm(dim=-1)
-        per_link = d.max(dim=-1).values.clamp_min(0.0)  # (B, L) deepest point inside each link
+        # matmul-based distances carry ~1e-5 m of rounding: pad by 1 mm, the exact test decides
+        reach = self.radius[None, :, None] + cl.radius[:, None, :] + 1e-3
+        b, lk, c = (torch.cdist(t, cl.centres) < reach).nonzero(as_tuple=True)  # (link, cluster) pairs
+        per_link = torch.zeros(B * L)
+        if len(b):
+            count = cl.count[c]
+            pair = torch.repeat_interleave(torch.arange(len(c)), count)
+            first = torch.cumsum(count, 0) - count
+            n = cl.order[(cl.start[c] - first).repeat_interleave(count) + torch.arange(int(count.sum()))]
+            flat = (b * L + lk)[pair]  # flat (item, link) index; index_select beats advanced indexing
+            offset = points_wrist.reshape(-1, 3).index_select(0, b[pair] * points_wrist.shape[1] + n)
+            offset = offset - t.reshape(-1, 3).index_select(0, flat)
+            lk = lk[pair]
+            keep = (offset.square().sum(-1) < self.radius.index_select(0, lk).square()).nonzero().squeeze(1)
+            flat, offset, lk = flat[keep], offset[keep], lk[keep]  # points inside the bounding spheres
+            local = torch.bmm(offset[:, None, :], R.reshape(-1, 3, 3).index_select(0, flat))[
+                :, 0
+            ]  # R^T (p - t)
+            d = self._inside_depth(lk, local)
+            per_link = per_link.scatter_reduce(0, flat, d.clamp_min(0.0), reduce="amax")
         out = torch.zeros(B, n_f)
-        return out.scatter_reduce(1, self.link_finger[None].expand(B, -1), per_link, reduce="amax")
+        return out.scatter_reduce(1, self.link_finger[None].expand(B, -1), per_link.view(B, L), reduce="amax")
+
+    def _inside_depth(self, link: torch.Tensor, local: torch.Tensor) -> torch.Tensor:
+        """(K,) primitive indices, (K, 3) points in those primitives' frames -> (K,) signed depth inside
+        (> 0: inside, the distance to the nearest face for boxes and cylinders)."""
+        code, size = self.code.index_select(0, link), self.size.index_select(0, link)
+        box = (size / 2 - local.abs()).min(dim=-1).values
+        cyl = torch.minimum(size[:, 1] - local[:, :2].norm(dim=-1), size[:, 0] / 2 - local[:, 2].abs())
+        sph = size[:, 0] - local.norm(dim=-1)
+        none = torch.full_like(box, -1.0)
+        return torch.where(
+            code == BOX, box, torch.where(code == CYLINDER, cyl, torch.where(code == SPHERE, sph, none))
+        )
 
     @torch.no_grad()
     def refine(self, q: np.ndarray, T_object_wrist: np.ndarray, points: np.ndarray) -> np.ndarray:
@@ -117,11 +170,12 @@ class ContactRefiner:
         P = torch.as_tensor(np.asarray(points, dtype=np.float32))
         pw = torch.einsum("bji,bnj->bni", T[:, :3, :3], P[None] - T[:, None, :3, 3])  # (B, N, 3)
         B, n_f = qt.shape[0], self.finger_dofs.shape[0]
+        clusters = PointClusters(pw)
         step = torch.full((B, n_f), cfg.step)
         last = torch.zeros(B, n_f)  # last move per finger: +1 closed, -1 opened, 0 none
         budget = cfg.max_close * torch.ones(B, n_f)  # closing allowed past the prediction
         for _ in range(cfg.max_iters):
-            depth = self.depth(qt, pw)  # (B, n_f)
+            depth = self.depth(qt, pw, clusters)  # (B, n_f)
             move = torch.zeros(B, n_f)
             move[depth > cfg.tolerance] = -1.0
             if cfg.close:
@@ -140,4 +194,14 @@ class ContactRefiner:
         limit = q0 + cfg.max_close * self._span.abs() * torch.sign(self._span)
         over = (qt - limit) * torch.sign(self._span) > 0
         qt = torch.where(over, limit, qt)
-        return qt.double().numpy()
+        return np.clip(qt.double().numpy(), self.hand.lower, self.hand.upper)  # float32 rounding
+
+
+def _bounding_radius(code: int, size: np.ndarray) -> float:
+    """Radius of the sphere about a primitive's centre that contains it (box: full extents; cylinder:
+    length, radius; sphere: radius)."""
+    if code == BOX:
+        return float(np.linalg.norm(np.asarray(size) / 2))
+    if code == CYLINDER:
+        return float(np.hypot(size[0] / 2, size[1]))
+    return float(size[0])
