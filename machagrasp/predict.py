@@ -190,6 +190,11 @@ class MachaGrasp:
         qn = q[:, : hand.dof].double().numpy()
         if margin:
             qn = qn - margin * (hand.upper - hand.lower) * hand.closing_direction
+        # Joints above the palm (role "wrist", e.g. the real Shadow hand's WRJ1/2) are not articulation: the
+        # wrist pose is an input, defined with them at mid-range (as in the proposals' pre-shape).
+        wrist = np.array([r == "wrist" for r in hand.roles], dtype=bool)
+        if wrist.any():
+            qn[:, wrist] = ((hand.lower + hand.upper) / 2)[wrist]
         return np.clip(qn, hand.lower, hand.upper)
 
     @torch.no_grad()

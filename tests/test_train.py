@@ -308,3 +308,20 @@ def test_calibrate_writes_the_best_margin(tiny_data, tmp_path):
     assert hand.urdf_hash in loaded.per_hand
     chosen = loaded.decode_mode(hand)
     assert chosen.label in meta["calibration"]["rates"]
+
+
+def test_wrist_joints_stay_at_mid_range(shared_dir):
+    """A hand with joints above the palm (the real Shadow hand's WRJ1/2): the model never moves them, since
+    the wrist pose is its input."""
+    urdf = shared_dir / "hands" / "shadowhand" / "shadowhand.urdf"
+    if not urdf.is_file():
+        pytest.skip(f"{urdf} is absent")
+    hand = load_hand(urdf)
+    wrist = np.array([r == "wrist" for r in hand.roles])
+    assert wrist.sum() == 2
+    model = MachaGrasp.untrained()
+    T = np.eye(4)
+    T[:3, 3] = [0.0, -0.1, 0.0]
+    q = model.predict(hand, procedural.generate("box", 0), np.stack([T, T])).q
+    np.testing.assert_allclose(q[:, wrist], np.broadcast_to(((hand.lower + hand.upper) / 2)[wrist], (2, 2)))
+    assert np.ptp(q[:, ~wrist]) > 0  # the other joints are the network's
