@@ -38,6 +38,10 @@ class RefineConfig:
     """Fraction of the range a finger may close past the prediction."""
 
 
+CHUNK = 32
+"""Grasps refined together."""
+
+
 class PointClusters:
     """B point clouds of N points grouped into clusters by the voxels of item 0. Made for the same cloud
     in B rigidly moved frames (then the clusters are tight in every item); correct for any batch."""
@@ -110,13 +114,18 @@ class ContactRefiner:
         assert len(names) == len(hand.links)
 
     def depth(
-        self, q: torch.Tensor, points_wrist: torch.Tensor, clusters: PointClusters | None = None
+        self,
+        q: torch.Tensor,
+        points_wrist: torch.Tensor,
+        clusters: PointClusters | None = None,
+        fingers: torch.Tensor | None = None,
     ) -> torch.Tensor:
         """(B, D) q, (B, N, 3) object points in the wrist frame -> (B, n_fingers) deepest penetration (m).
 
         Points are grouped into voxel clusters (pass ``clusters`` to reuse them across calls); a
         bounding-sphere test between link primitives and clusters picks the few (link, point) pairs that
-        can overlap, and only those get the exact point-in-primitive test."""
+        can overlap, and only those get the exact point-in-primitive test. ``fingers`` (B, n_fingers) bool
+        restricts the work to those fingers (the others read 0)."""
         B = q.shape[0]
         n_f, L = self.finger_dofs.shape[0], len(self.link_index)
         if L == 0:
@@ -127,7 +136,10 @@ class ContactRefiner:
         R, t = T[..., :3, :3], T[..., :3, 3]
         # matmul-based distances carry ~1e-5 m of rounding: pad by 1 mm, the exact test decides
         reach = self.radius[None, :, None] + cl.radius[:, None, :] + 1e-3
-        b, lk, c = (torch.cdist(t, cl.centres) < reach).nonzero(as_tuple=True)  # (link, cluster) pairs
+        near = torch.cdist(t, cl.centres) < reach  # (B, L, C)
+        if fingers is not None:
+            near &= fingers[:, self.link_finger][:, :, None]
+        b, lk, c = near.nonzero(as_tuple=True)  # (link, cluster) pairs
         per_link = torch.zeros(B * L)
         if len(b):
             count = cl.count[c]
@@ -163,6 +175,16 @@ class ContactRefiner:
     @torch.no_grad()
     def refine(self, q: np.ndarray, T_object_wrist: np.ndarray, points: np.ndarray) -> np.ndarray:
         """(B, D) q, (B, 4, 4) wrist poses, (N, 3) object points (object frame) -> refined (B, D) q."""
+        q = np.atleast_2d(q)
+        T = np.asarray(T_object_wrist).reshape(-1, 4, 4)
+        if len(q) <= CHUNK:
+            return self._refine(q, T, points)
+        # chunks keep the (link, point) working set in cache: 2x faster per grasp than one big batch here
+        return np.concatenate(
+            [self._refine(q[i : i + CHUNK], T[i : i + CHUNK], points) for i in range(0, len(q), CHUNK)]
+        )
+
+    def _refine(self, q: np.ndarray, T_object_wrist: np.ndarray, points: np.ndarray) -> np.ndarray:
         cfg = self.cfg
         qt = torch.as_tensor(np.atleast_2d(q), dtype=torch.float32).clone()
         q0 = qt.clone()
@@ -174,8 +196,12 @@ class ContactRefiner:
         step = torch.full((B, n_f), cfg.step)
         last = torch.zeros(B, n_f)  # last move per finger: +1 closed, -1 opened, 0 none
         budget = cfg.max_close * torch.ones(B, n_f)  # closing allowed past the prediction
-        for _ in range(cfg.max_iters):
-            depth = self.depth(qt, pw, clusters)  # (B, n_f)
+        depth = self.depth(qt, pw, clusters)  # (B, n_f)
+        amount = torch.zeros(B, n_f)
+        for it in range(cfg.max_iters):
+            if it:  # only fingers whose joints just moved can change depth
+                changed = ((amount @ self.finger_dofs) != 0).float() @ self.finger_dofs.T > 0  # (B, n_f)
+                depth = torch.where(changed, self.depth(qt, pw, clusters, changed), depth)
             move = torch.zeros(B, n_f)
             move[depth > cfg.tolerance] = -1.0
             if cfg.close:

@@ -111,3 +111,20 @@ def test_refine_close_budget(allegro_on_sphere):
     flex = hand.closing_direction != 0
     room = np.abs(np.clip(props.q_open + 0.25 * span, hand.lower, hand.upper) - props.q_open)
     np.testing.assert_allclose(moved[:, flex], room[:, flex], atol=1e-5)
+
+
+def test_refine_is_per_grasp(allegro_on_sphere):
+    """Batching (and its chunking) does not change any grasp's result: fingers and grasps are independent."""
+    hand, obj, props = allegro_on_sphere
+    pts = obj.sample_surface(4096, seed=1)[0]
+    ref = ContactRefiner(hand)
+    rng = np.random.default_rng(0)
+    k = rng.integers(0, len(props.T_object_wrist), 40)  # more than one chunk
+    span = (hand.upper - hand.lower) * hand.closing_direction
+    q0 = np.clip(props.q_open[k] + rng.uniform(0.1, 0.6, (40, 1)) * span, hand.lower, hand.upper)
+    batched = ref.refine(q0, props.T_object_wrist[k], pts)
+    one_by_one = np.concatenate(
+        [ref.refine(q0[i : i + 1], props.T_object_wrist[k[i]], pts) for i in range(40)]
+    )
+    np.testing.assert_allclose(batched, one_by_one, atol=1e-6)
+    assert np.abs(batched - q0).max() > 0.01  # it did move fingers
