@@ -240,7 +240,8 @@ def bench_hold_main(argv: list[str]) -> int:
     for name, run in r["runs"].items():
         lines.append(
             f"  {name:<20} {run['tests_per_second']:7.1f} tests/s  ({run['tests_per_cpu_second']} per CPU-s, "
-            f"{run['mean_steps']:.0f} steps/test, {run['successes']}/{r['n']} pass, wall {run['wall_seconds']} s)"
+            f"{run['mean_steps']:.0f} steps/test, {run['successes']}/{r['n']} pass, wall {run['wall_seconds']} s "
+            f"incl. {run['compile_seconds']} s of scene compilation summed over workers)"
         )
     for name, a in r["agreement"].items():
         lines.append(
