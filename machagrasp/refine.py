@@ -30,8 +30,6 @@ class RefineConfig:
     """m: points this far inside a link primitive are allowed (the hold test allows 5 mm)."""
     min_depth: float = 0.0
     """m: a finger closes until an object point lies deeper than this in one of its links."""
-    min_depth: float = 0.0
-    """m: a finger closes until some object point lies at least this deep in one of its links."""
     close: bool = True
     """Also close fingers that do not touch the object (else only open penetrating ones)."""
     max_close: float = 0.4
