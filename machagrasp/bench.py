@@ -425,7 +425,7 @@ def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
 
     from .hand import load_hand
     from .objects import demo_objects_dir, load_object
-    from .predict import MachaGrasp, default_checkpoints
+    from .predict import DecodeMode, MachaGrasp, default_checkpoints
     from .sim import HoldTester, close_hand, propose_wrist_poses
 
     torch.set_num_threads(max(1, args.threads))
@@ -466,7 +466,7 @@ def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
 
     # 1b, 2b) the network alone, without the checkpoint's decode-time refinement
     net_only = MachaGrasp(model.net, model.meta, model.name)
-    net_only.decode_margin, net_only.refine, net_only.per_hand = 0.0, False, {}
+    net_only.use_decode(DecodeMode())
     net_only.predict(hand, obj, Tb)
     lat_net, _ = _median_seconds(lambda: net_only.predict(hand, obj, T1), args.repeats)
     tb_net, _ = _median_seconds(lambda: net_only.predict(hand, obj, Tb), 3)

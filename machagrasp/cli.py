@@ -30,7 +30,7 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
     ("calibrate",): (
         "machagrasp.calibrate",
         "calibrate_main",
-        "choose a checkpoint's decode margin on val data",
+        "choose per-hand decode modes on val data",
     ),
     ("predict",): ("machagrasp.predict", "predict_main", "predict an articulation"),
     ("evaluate",): ("machagrasp.evaluate", "evaluate_main", "success rates and timings"),

@@ -280,7 +280,7 @@ def _flex_open(hand: Any, q: np.ndarray) -> np.ndarray:
 def _evaluate_unit(w: _Worker, unit: _Unit) -> dict[str, Any]:
     from .data import resolve_object
     from .hand import load_hand
-    from .predict import MachaGrasp
+    from .predict import DecodeMode, MachaGrasp
     from .sim import HoldTester, SimConfig, close_hand, propose_wrist_poses
 
     job = w.job
@@ -342,7 +342,7 @@ def _evaluate_unit(w: _Worker, unit: _Unit) -> dict[str, Any]:
         m = w.models[name]
         fresh = MachaGrasp(m.net, m.meta, m.name)  # empty caches: each metric pays its own encoding
         if margin is not None:  # the sweep: this margin alone, for every hand
-            fresh.decode_margin, fresh.refine, fresh.per_hand = margin, False, {}
+            fresh.use_decode(DecodeMode(margin=margin))
         t = time.perf_counter()
         q = fresh.predict(hand, obj, T).q
         return q, time.perf_counter() - t

@@ -186,15 +186,21 @@ class MachaGrasp:
             return self.per_hand[hand.urdf_hash]
         return DecodeMode(self.decode_margin, self.refine, *self.refine_depth)
 
+    def use_decode(self, mode: DecodeMode) -> None:
+        """Decode every hand with ``mode``, ignoring the per-hand calibration (sweeps, benchmarks)."""
+        self.decode_margin, self.refine = mode.margin, mode.refine
+        self.refine_depth = (mode.min_depth, mode.tolerance)
+        self.per_hand = {}
+
     def _finish(self, hand: HandModel, q: torch.Tensor, margin: float) -> np.ndarray:
         qn = q[:, : hand.dof].double().numpy()
         if margin:
             qn = qn - margin * (hand.upper - hand.lower) * hand.closing_direction
         # Joints above the palm (role "wrist", e.g. the real Shadow hand's WRJ1/2) are not articulation: the
         # wrist pose is an input, defined with them at mid-range (as in the proposals' pre-shape).
-        wrist = np.array([r == "wrist" for r in hand.roles], dtype=bool)
+        wrist = hand.wrist_mask
         if wrist.any():
-            qn[:, wrist] = ((hand.lower + hand.upper) / 2)[wrist]
+            qn[:, wrist] = hand.mid_q[wrist]
         return np.clip(qn, hand.lower, hand.upper)
 
     @torch.no_grad()

@@ -73,7 +73,6 @@ class ContactRefiner:
         self.hand = hand
         self.cfg = config or RefineConfig()
         self.kin = hand.kinematics(torch.float32)
-        names = hand.link_names
         finger_of_link = {}
         parent = {j.child: j for j in hand.joints}
         for f, tip in enumerate(hand.fingertips):
@@ -109,7 +108,6 @@ class ContactRefiner:
         self._span = torch.tensor((hand.upper - hand.lower) * hand.closing_direction, dtype=torch.float32)
         self._lower = torch.tensor(hand.lower, dtype=torch.float32)
         self._upper = torch.tensor(hand.upper, dtype=torch.float32)
-        assert len(names) == len(hand.links)
 
     def depth(
         self,

@@ -108,6 +108,11 @@ class HandModel:
     def spread_mask(self) -> np.ndarray:
         return np.array([r != "flex" for r in self.roles])
 
+    @property
+    def wrist_mask(self) -> np.ndarray:
+        """(D,) bool: DoF above the palm (role ``wrist``)."""
+        return np.array([r == "wrist" for r in self.roles], dtype=bool)
+
     def link(self, name: str) -> Link:
         return self._link_map[name]
 
