@@ -1,17 +1,22 @@
-# The two front-door commands (README): `make demo` and `make test`. Both create the virtualenv on first use.
+# The two front-door commands (README): `make demo` and `make test`. Both create the virtualenv on first use,
+# installing exactly the versions in requirements.lock.
 VENV ?= .venv
 PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 PORT ?= 8080
 
-$(VENV)/.installed: pyproject.toml constraints.txt
+$(VENV)/.installed: pyproject.toml requirements.lock
 	python3 -m venv $(VENV)
-	$(PIP) install -q --upgrade pip
-	$(PIP) install -q -c constraints.txt torch==2.13.0
-	$(PIP) install -q -c constraints.txt -e ".[dev]"
+	$(PIP) install -q "$$(grep '^pip==' requirements.lock)"
+	$(PIP) install -q -r requirements.lock
+	$(PIP) install -q --no-deps --no-build-isolation -e .
 	touch $@
 
 install: $(VENV)/.installed
+
+# Re-resolve every dependency on purpose (README: "Dependencies"), then run `make test`.
+lock:
+	tools/lock.sh
 
 demo: $(VENV)/.installed
 	$(VENV)/bin/machagrasp-viewer --hand robotiq3f --port $(PORT)
@@ -22,7 +27,7 @@ test: $(VENV)/.installed
 lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check . && $(VENV)/bin/ruff format --check . && $(VENV)/bin/mypy
 
-.PHONY: install demo test lint
+.PHONY: install lock demo test lint
 
 # --- Reproducing the shipped data sets, checkpoints and model card (hours on 2 CPU cores) ------------------
 TRAIN_FAMILIES := box cylinder sphere ellipsoid superquadric convex_hull torus mug lshape

@@ -108,3 +108,8 @@ class CheckpointError(MachaGraspError):
 
 class ConfigError(MachaGraspError):
     """A run configuration is inconsistent."""
+
+
+# --- warnings ---------------------------------------------------------------------------------------
+class VersionDriftWarning(UserWarning):
+    """Stored data (a data set, a checkpoint) was made with other versions of a mesh- or verdict-making package."""

@@ -9,11 +9,13 @@ import os
 import shutil
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from machagrasp._versions import VERDICT_PACKAGES, package_versions
 from machagrasp.cli import main
 from machagrasp.data import (
     REASONS,
@@ -28,7 +30,7 @@ from machagrasp.data import (
     summarise,
 )
 from machagrasp.data._synth import prepare
-from machagrasp.errors import DataError, MachaGraspError
+from machagrasp.errors import DataError, MachaGraspError, VersionDriftWarning
 from machagrasp.hand import load_hand
 from machagrasp.hand._spatial import quat_wxyz_to_matrix
 from machagrasp.objects import load_object
@@ -119,7 +121,8 @@ def test_manifest(data_dir):
             n_points=POINTS,
         ).to_json()
     )
-    assert {"machagrasp", "mujoco", "torch", "numpy", "python"} <= set(m["versions"])
+    assert {"machagrasp", "python", *VERDICT_PACKAGES} <= set(m["versions"])
+    assert {"trimesh", "numpy", "scipy", "manifold3d", "coacd", "mujoco", "torch"} <= set(VERDICT_PACKAGES)
     assert [h["name"] for h in m["hands"]] == list(HANDS)
     for h in m["hands"]:
         hand = load_hand(h["name"])
@@ -427,3 +430,21 @@ def test_eigengrasps_of_stored_grasps(data_dir):
         assert np.all(np.isfinite(E)) and explained.sum() <= 1.0 + 1e-9
         a = project(q, E)
         assert np.allclose(a @ E, q, atol=1e-6) == (np.linalg.matrix_rank(q) <= 9)
+
+
+def test_data_made_with_other_mesh_making_versions_warns_and_names_them(data_dir, tmp_path):
+    copy = tmp_path / "copy"
+    shutil.copytree(data_dir, copy)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", VersionDriftWarning)
+        read_manifest(copy)  # made here, with these versions: no warning
+    manifest = json.loads((copy / "manifest.json").read_text())
+    manifest["versions"].update(trimesh="4.0.0", manifold3d="2.5.1")
+    manifest["versions"]["torch"] = package_versions()["torch"].split("+")[0]  # a local tag is no drift
+    (copy / "manifest.json").write_text(json.dumps(manifest))
+    with pytest.warns(
+        VersionDriftWarning, match=r"trimesh 4\.0\.0 \(installed .*manifold3d 2\.5\.1"
+    ) as caught:
+        grasps = load_grasps(copy)
+    assert len(grasps) > 0
+    assert "torch" not in str(caught[0].message)

@@ -37,6 +37,17 @@ from machagrasp.objects._make_demo_objects import DEMO_OBJECTS
 from machagrasp.objects._make_demo_objects import main as make_demo_objects
 
 
+def assert_same_surface(a: trimesh.Trimesh, b: trimesh.Trimesh, *, tol: float, what: str) -> None:
+    """Two meshes describe the same surface: every sampled point of each lies within ``tol`` metres of the
+    other, and their volumes and areas agree (a vertex list may differ, e.g. a collinear vertex dropped)."""
+    assert np.isclose(a.volume, b.volume, rtol=1e-4), (what, a.volume, b.volume)
+    assert np.isclose(a.area, b.area, rtol=1e-4), (what, a.area, b.area)
+    for x, y in ((a, b), (b, a)):
+        points = np.concatenate([x.vertices, trimesh.sample.sample_surface(x, 4000, seed=0)[0]])
+        _, distance, _ = trimesh.proximity.closest_point(y, points)
+        assert distance.max() < tol, (what, float(distance.max()))
+
+
 def _contactdb() -> Path | None:
     root = shared_assets()
     folder = None if root is None else root / "objects" / "contactdb"
@@ -418,7 +429,9 @@ def test_demo_objects_are_bundled_small_and_reproducible(tmp_path: Path) -> None
     assert set(DEMO_OBJECTS) <= set(demos)
     assert sum(p.stat().st_size for p in demos.values()) < 1_000_000
     for path in make_demo_objects(tmp_path):
-        assert path.read_bytes() == demos[path.stem].read_bytes(), f"re-run _make_demo_objects: {path.name}"
+        # Geometry, not bytes: another triangulation of the same surface is the same object.
+        fresh, bundled = (trimesh.load(p, process=False, force="mesh") for p in (path, demos[path.stem]))
+        assert_same_surface(fresh, bundled, tol=5e-6, what=f"{path.name} (re-run _make_demo_objects)")
     mug = load_object("mug")
     assert mug.object_id == "mesh:mug" and mug.name == "mug" and mug.mesh.is_volume
     assert np.array_equal(
@@ -661,3 +674,16 @@ def test_hull_of_a_mesh_file_is_reduced_to_the_vertex_limit(
     assert distance.max() < 1e-12
     with pytest.raises(ObjectError, match="flat"):
         convex_module.convex_hull_mesh(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.0]]))
+
+
+def test_surface_comparison_tells_a_moved_surface_from_a_retriangulated_one() -> None:
+    mug = load_object("mug").mesh
+    retriangulated = mug.copy()
+    retriangulated.vertices = np.concatenate([mug.vertices, mug.vertices[mug.faces[:1]].mean(axis=1)])
+    assert_same_surface(mug, retriangulated, tol=5e-6, what="same faces plus an unused vertex")
+    subdivided = mug.subdivide()  # more vertices and faces, the same surface
+    assert_same_surface(mug, subdivided, tol=5e-6, what="subdivided")
+    grown = mug.copy()
+    grown.apply_scale(1.001)  # up to ~50 µm away
+    with pytest.raises(AssertionError):
+        assert_same_surface(mug, grown, tol=5e-6, what="scaled")

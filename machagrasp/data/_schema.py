@@ -42,6 +42,7 @@ from typing import Any
 
 import numpy as np
 
+from .._versions import warn_on_version_drift
 from ..errors import DataError
 
 SCHEMA_VERSION = 1
@@ -105,7 +106,9 @@ def write_manifest(data_dir: Path, manifest: dict[str, Any]) -> None:
     atomic_write_bytes(data_dir / "manifest.json", lambda f: f.write(text.encode()))
 
 
-def read_manifest(data_dir: Path) -> dict[str, Any]:
+def read_manifest(data_dir: Path, *, check_versions: bool = True) -> dict[str, Any]:
+    """The data set's manifest; warns (:class:`~machagrasp.errors.VersionDriftWarning`) when it was made with
+    other versions of a mesh- or verdict-making package than those installed."""
     path = Path(data_dir) / "manifest.json"
     if not path.is_file():
         raise DataError(
@@ -123,6 +126,8 @@ def read_manifest(data_dir: Path) -> dict[str, Any]:
             source=path,
             fix="regenerate the data set with this version",
         )
+    if check_versions:
+        warn_on_version_drift(manifest.get("versions", {}), path)
     return manifest
 
 
