@@ -256,7 +256,8 @@ class PredictArgs:
     hand: str
     """URDF path or bundled hand name."""
     object: str
-    """Mesh file or demo object name (mug, bottle, box, torus, lshape)."""
+    """Mesh file, demo object name (mug, bottle, box, torus, lshape) or object id (``procedural:box:3``,
+    ``mesh:<path>[@<scale>]``)."""
     wrist: tuple[float, float, float, float, float, float, float] | None = None
     """x y z qw qx qy qz: T_object_wrist (metres, wxyz). Default: --proposals 1."""
     proposals: int | None = None

@@ -687,3 +687,81 @@ def test_surface_comparison_tells_a_moved_surface_from_a_retriangulated_one() ->
     grown.apply_scale(1.001)  # up to ~50 µm away
     with pytest.raises(AssertionError):
         assert_same_surface(mug, grown, tol=5e-6, what="scaled")
+
+
+# --- the one resolver: names, paths and ids ----------------------------------------------------------------
+def test_load_object_builds_procedural_ids() -> None:
+    loaded, generated = load_object("procedural:box:3"), procedural.generate("box", 3)
+    assert loaded.object_id == generated.object_id == "procedural:box:3"
+    assert loaded.family == "box" and loaded.name == generated.name
+    assert np.array_equal(loaded.mesh.vertices, generated.mesh.vertices)
+    assert np.array_equal(loaded.mesh.faces, generated.mesh.faces)
+    assert len(loaded.convex_parts()) == len(generated.convex_parts())  # the procedural pieces, no CoACD
+
+
+def test_resolver_takes_every_spelling(tmp_path: Path) -> None:
+    from machagrasp.objects import resolve_object
+
+    box = _write_box(tmp_path / "part_mm.stl", (40.0, 30.0, 20.0))
+    by_path = resolve_object(str(box), scale=0.001)
+    by_id = resolve_object("mesh:part_mm.stl@0.001", root=tmp_path)
+    assert by_path.object_id == mesh_id(str(box), 0.001) and by_id.object_id == "mesh:part_mm.stl@0.001"
+    assert np.array_equal(by_path.mesh.vertices, by_id.mesh.vertices)
+    assert np.array_equal(resolve_object(box, scale=0.001).mesh.vertices, by_path.mesh.vertices)  # a Path
+    demo = resolve_object("mug")
+    assert demo.object_id == "mesh:mug"
+    assert np.array_equal(resolve_object("mesh:mug").mesh.vertices, demo.mesh.vertices)
+    # The data sets' rebuilding is the same resolver restricted to ids.
+    assert np.array_equal(
+        object_from_id("procedural:mug:7").mesh.vertices, resolve_object("procedural:mug:7").mesh.vertices
+    )
+    with pytest.raises(ObjectError, match="unknown object id"):
+        object_from_id("mug")
+
+
+def test_resolver_expands_the_shared_data_token(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from machagrasp.objects import SHARED_TOKEN, resolve_object
+
+    (tmp_path / "objects").mkdir()
+    _write_box(tmp_path / "objects" / "part.stl", (0.04, 0.03, 0.02))
+    monkeypatch.setenv("MACHAGRASP_SHARED_ASSETS", str(tmp_path))
+    object_id = f"mesh:{SHARED_TOKEN}/objects/part.stl"
+    obj = resolve_object(object_id)
+    assert obj.object_id == object_id and np.allclose(np.sort(obj.extent), [0.02, 0.03, 0.04])
+    monkeypatch.setenv("MACHAGRASP_SHARED_ASSETS", str(tmp_path / "absent"))
+    with pytest.raises(ObjectLoadError, match="shared test data") as err:
+        resolve_object(object_id)
+    assert err.value.fix is not None and "MACHAGRASP_SHARED_ASSETS" in err.value.fix
+
+
+@pytest.mark.parametrize(
+    ("spec", "scale", "message", "hint"),
+    [
+        ("procedural:box:x", 1.0, "malformed object id", "procedural:<family>:<seed>"),
+        ("procedural:box", 1.0, "malformed object id", "procedural:<family>:<seed>"),
+        ("procedural:teapot:1", 1.0, "unknown procedural family", "box"),
+        ("procedurl:box:3", 1.0, "unknown object id or missing file", "demo name"),
+        ("mesh:", 1.0, "empty path", "mesh:<path>"),
+        ("procedural:box:3", 0.001, "carries its own scale", "drop the scale"),
+        ("upload:" + "0" * 40, 1.0, "cannot be rebuilt", "save the upload"),
+    ],
+)
+def test_bad_object_spec_is_a_typed_error_with_a_fix(
+    spec: str, scale: float, message: str, hint: str
+) -> None:
+    with pytest.raises(ObjectError, match=message) as err:
+        load_object(spec, scale=scale)
+    assert err.value.fix is not None and hint in err.value.fix
+
+
+def test_cli_predict_takes_a_procedural_id(capsys: pytest.CaptureFixture[str]) -> None:
+    import json
+
+    from machagrasp.cli import main
+
+    assert main(["predict", "--hand", "allegro", "--object", "procedural:box:3", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["object"] == "procedural:box:3" and out["hand"] == "allegro"
+    assert len(out["q"]) == len(out["joint_names"]) == 16 and np.all(np.isfinite(out["q"]))
+    assert main(["predict", "--hand", "allegro", "--object", "procedural:teapot:1", "--json"]) == 2
+    assert "unknown procedural family" in capsys.readouterr().err

@@ -5,6 +5,9 @@
   relative paths are resolved against a root when rebuilding, a bare name may be a demo object), ``scale``
   written with ``repr`` so that it round-trips exactly, omitted when 1.
 - ``upload:<sha1>``: bytes parsed in memory; it names the data but cannot be rebuilt.
+
+A mesh path that starts with ``$SHARED/`` lives in the shared third-party test data
+(:func:`machagrasp._paths.shared_assets`), so that data sets stay portable between machines.
 """
 
 from __future__ import annotations
@@ -13,11 +16,15 @@ import dataclasses
 import math
 from pathlib import Path, PurePath
 
-from ..errors import ObjectError
+from .._paths import shared_assets
+from ..errors import ObjectError, ObjectLoadError
 
 PROCEDURAL_PREFIX = "procedural:"
 MESH_PREFIX = "mesh:"
 UPLOAD_PREFIX = "upload:"
+SHARED_TOKEN = "$SHARED"
+"""A mesh id's path prefix standing for the shared test data folder."""
+ID_FORMS = "'procedural:<family>:<seed>' or 'mesh:<path>[@<scale>]'"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -56,7 +63,7 @@ def mesh_id(path: str | PurePath, scale: float = 1.0) -> str:
 
 def parse_object_id(object_id: str) -> ProceduralId | MeshId | UploadId:
     """Parse an object id; raises :class:`ObjectError` naming the expected forms when it is malformed."""
-    forms = "expected 'procedural:<family>:<seed>' or 'mesh:<path>[@<scale>]'"
+    forms = f"expected {ID_FORMS}"
     if object_id.startswith(PROCEDURAL_PREFIX):
         family, sep, seed_text = object_id[len(PROCEDURAL_PREFIX) :].rpartition(":")
         if not sep or not family or not seed_text.isdigit():
@@ -81,8 +88,27 @@ def parse_object_id(object_id: str) -> ProceduralId | MeshId | UploadId:
     raise ObjectError(f"unknown object id {object_id!r}", fix=forms)
 
 
+def is_object_id(text: str) -> bool:
+    """Whether ``text`` is written as an object id (one of the prefixes above) rather than a path or name."""
+    return text.startswith((PROCEDURAL_PREFIX, MESH_PREFIX, UPLOAD_PREFIX))
+
+
 def resolve_mesh_path(path: str, root: Path | None) -> Path:
-    """A mesh id's path as a file path: relative paths are taken relative to ``root`` (default: as given)."""
+    """A mesh id's path as a file path: ``$SHARED/...`` in the shared test data, other relative paths relative
+    to ``root`` (default: as given).
+
+    Raises:
+        ObjectLoadError: a ``$SHARED/`` path while the shared test data is absent.
+    """
+    if path.startswith(f"{SHARED_TOKEN}/"):
+        shared = shared_assets()
+        if shared is None:
+            raise ObjectLoadError(
+                "the object lives in the shared test data, which is absent",
+                source=path,
+                fix="set MACHAGRASP_SHARED_ASSETS to the shared assets folder",
+            )
+        return shared / path[len(SHARED_TOKEN) + 1 :]
     candidate = Path(path)
     if root is not None and not candidate.is_absolute():
         candidate = Path(root) / candidate

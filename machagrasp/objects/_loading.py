@@ -1,4 +1,7 @@
-"""Loading object meshes from files or in-memory bytes (browser uploads) into :class:`ObjectModel`."""
+"""Parsing object meshes from files or in-memory bytes (browser uploads) into :class:`ObjectModel`.
+
+Which file a name or id means is decided in :mod:`machagrasp.objects._resolve`; this module only reads,
+checks and repairs the bytes."""
 
 from __future__ import annotations
 
@@ -13,41 +16,12 @@ import numpy as np
 import trimesh
 
 from ..errors import MachaGraspError, ObjectLoadError, ObjectScaleError
-from ._demo import MESH_EXTENSIONS, is_bare_name, list_demo_objects
-from ._ids import UPLOAD_PREFIX, mesh_id
+from ._demo import MESH_EXTENSIONS
+from ._ids import UPLOAD_PREFIX
 from ._model import ObjectModel
 from ._repair import check_extent, repair_mesh
 
 _FIX_FORMAT = f"export the mesh as one of {', '.join(MESH_EXTENSIONS)}"
-
-
-def load_object(
-    path: str | Path,
-    *,
-    scale: float = 1.0,
-    name: str | None = None,
-    max_bytes: int | None = None,
-) -> ObjectModel:
-    """Load, repair and centre an object mesh file.
-
-    Args:
-        path: a ``.obj/.stl/.ply/.off/.glb/.gltf`` file (a glTF scene is concatenated into one mesh), or a bare
-            demo name such as ``"mug"`` (see :func:`list_demo_objects`) when no file of that name exists.
-        scale: factor from file units to metres (``0.001`` for millimetres).
-        name: display name (default: the file stem).
-        max_bytes: refuse files larger than this (e.g. for uploads); ``None`` for no limit.
-
-    Returns:
-        ObjectModel with id ``mesh:<path>[@<scale>]``, mesh in metres, centred on its surface centroid.
-
-    Raises:
-        ObjectLoadError: missing file, unknown extension, unreadable or corrupt data, empty mesh, NaN/inf
-            vertices, or nothing left after removing degenerate faces.
-        ObjectScaleError: bad ``scale``, or the scaled mesh is over 1 m or under 5 mm across (the message
-            names the ``--scale`` value to use).
-    """
-    text = path.as_posix() if isinstance(path, Path) else str(path)
-    return _load_path(Path(text), scale=scale, name=name, max_bytes=max_bytes, object_id=mesh_id(text, scale))
 
 
 def load_object_bytes(
@@ -58,7 +32,7 @@ def load_object_bytes(
     name: str | None = None,
     max_bytes: int | None = None,
 ) -> ObjectModel:
-    """Parse an object mesh from memory (a browser upload), with the same checks as :func:`load_object`.
+    """Parse an object mesh from memory (a browser upload), with the same checks as :func:`machagrasp.objects.load_object`.
 
     Args:
         data: the file's bytes.
@@ -67,10 +41,10 @@ def load_object_bytes(
 
     Returns:
         ObjectModel with id ``upload:<sha1 of data>`` (it cannot be rebuilt from the id; save the bytes to a file
-        and use :func:`load_object` for a rebuildable ``mesh:`` id).
+        and use :func:`machagrasp.objects.load_object` for a rebuildable ``mesh:`` id).
 
     Raises:
-        ObjectLoadError, ObjectScaleError: as :func:`load_object`; no other exception escapes.
+        ObjectLoadError, ObjectScaleError: as :func:`machagrasp.objects.load_object`; no other exception escapes.
     """
     ext = _normalise_type(file_type, source=name or "upload")
     source = name or f"upload{ext}"
@@ -82,21 +56,16 @@ def load_object_bytes(
     return _build(data, ext, scale=scale, source=source, name=name or Path(source).stem, object_id=object_id)
 
 
-def _load_path(
+def load_mesh_file(
     path: Path, *, scale: float, name: str | None, max_bytes: int | None, object_id: str
 ) -> ObjectModel:
-    """:func:`load_object` with an explicit id (used by ``object_from_id`` to keep the id as stored)."""
+    """Read, repair and centre the mesh file at ``path``, giving it ``object_id`` (the resolver,
+    :func:`machagrasp.objects.resolve_object`, decides which file and which id).
+
+    Raises:
+        ObjectLoadError, ObjectScaleError: as :func:`machagrasp.objects.load_object`.
+    """
     source = str(path)
-    if not path.exists() and is_bare_name(source):
-        demos = list_demo_objects()
-        if source in demos:
-            path = demos[source]
-        else:
-            raise ObjectLoadError(
-                "no such file, and no demo object of that name",
-                source=source,
-                fix=f"give a path to a mesh file or one of the demo names {sorted(demos)}",
-            )
     if not path.is_file():
         what = "is a directory, not a mesh file" if path.is_dir() else "file not found"
         raise ObjectLoadError(
