@@ -22,7 +22,7 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
     ),
     ("hand", "list"): ("machagrasp.hand._cli", "list_main", "list the bundled hands"),
     ("synth",): ("machagrasp.data._synth_cli", "synth_main", "synthesise grasps with the closing oracle"),
-    ("holdtest",): ("machagrasp.sim._cli", "holdtest_main", "replay stored grasps in the hold test"),
+    ("holdtest",): ("machagrasp.data._replay_cli", "holdtest_main", "replay stored grasps in the hold test"),
     ("stats",): ("machagrasp.data._synth_cli", "stats_main", "counts and yields of a data set"),
     ("pretrain-objects",): ("machagrasp.train", "pretrain_main", "pretrain the PointNet++ autoencoder"),
     ("train",): ("machagrasp.train", "train_main", "train MachaGrasp (KAL or MSE)"),

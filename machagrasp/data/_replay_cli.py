@@ -1,4 +1,8 @@
-"""``machagrasp holdtest --data DATA_DIR``: replay stored grasps in a fresh process."""
+"""``machagrasp holdtest --data DATA_DIR``: replay a data set's stored grasps in a fresh process.
+
+It lives in the data layer because it reads stored data sets; the hold test itself is :mod:`machagrasp.sim`,
+which imports nothing from :mod:`machagrasp.data`.
+"""
 
 from __future__ import annotations
 
@@ -11,6 +15,8 @@ from typing import Annotated, Literal
 
 import numpy as np
 import tyro
+
+from .._io import even_subsample
 
 
 @dataclass(frozen=True)
@@ -38,11 +44,11 @@ def replay(
     """Re-run the hold test on a data set's stored stable grasps; per-hand success rates and reasons."""
     from tqdm import tqdm
 
-    from ..data import load_grasps, resolve_object
-    from ..data import perturb as perturb_grasp
     from ..hand import load_hand
-    from ._config import SimConfig
-    from ._hold import HoldTester
+    from ..sim import HoldTester, SimConfig
+    from ._dataset import load_grasps
+    from ._objects import resolve_object
+    from ._synth import perturb as perturb_grasp
 
     grasps = load_grasps(data)
     cfg = SimConfig(protocol=protocol)  # type: ignore[arg-type]
@@ -50,9 +56,7 @@ def replay(
     out: dict = {"data": str(data), "protocol": protocol, "per_hand": {}}
     total = ok_total = 0
     for h, entry in enumerate(grasps.hands):
-        idx = np.nonzero(grasps.hand_index == h)[0]
-        if limit is not None and len(idx) > limit:
-            idx = idx[np.linspace(0, len(idx) - 1, limit).round().astype(int)]
+        idx = even_subsample(np.nonzero(grasps.hand_index == h)[0], limit)
         hand = load_hand(entry["source"])
         reasons: Counter[str] = Counter()
         ok = ok_p = 0
