@@ -33,7 +33,7 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
         "choose per-hand decode modes on val data",
     ),
     ("predict",): ("machagrasp.predict", "predict_main", "predict an articulation"),
-    ("evaluate",): ("machagrasp.evaluate", "evaluate_main", "success rates and timings"),
+    ("evaluate",): ("machagrasp.evaluation._cli", "evaluate_main", "success rates and timings"),
     ("bench", "hold"): ("machagrasp.bench", "bench_hold_main", "hold tests per second"),
     ("bench", "synth"): ("machagrasp.bench", "bench_synth_main", "stable grasps per CPU-hour"),
     ("bench", "proposals"): ("machagrasp.bench", "bench_proposals_main", "wrist proposals per second"),

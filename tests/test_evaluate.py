@@ -14,11 +14,11 @@ from machagrasp.checkpoint import save_checkpoint
 from machagrasp.cli import main
 from machagrasp.data import load_grasps
 from machagrasp.errors import ConfigError
-from machagrasp.evaluate import (
+from machagrasp.evaluation import (
     HandBaselines,
-    _resolve_hands,
     object_descriptor,
     pose_features,
+    resolve_hands,
     wilson_interval,
 )
 from machagrasp.predict import MachaGrasp
@@ -46,7 +46,7 @@ def _evaluate(setup, name: str, *extra: str) -> tuple[int, Path]:
         [
             *("evaluate", "--checkpoint", str(setup["ckpt"]), "--data", str(setup["test"])),
             *("--train-data", str(setup["train"]), "--train-split", "all", "--no-progress"),
-            *("--json", str(root / "out.json"), "--report", str(root / "out.md")),
+            *("--out", str(root / "out.json"), "--report", str(root / "out.md")),
             *extra,
         ]
     )
@@ -170,10 +170,40 @@ def test_both_protocols_and_margin_sweep(setup):
     assert "(paper)" in md and "Decode-margin sweep" in md
 
 
+def test_json_flag_prints_the_results_alone_on_stdout(setup, strict_run, capsys):
+    """``--json`` is a flag, as in every other command: the results go to stdout as one JSON object (the
+    report is not printed), and no file is written unless asked for."""
+    capsys.readouterr()
+    root = setup["root"] / "json"
+    argv = [
+        *("evaluate", "--checkpoint", str(setup["ckpt"]), "--data", str(setup["test"]), "--hands", "barrett"),
+        *(
+            "--proposals-per-object",
+            "0",
+            "--baselines",
+            "stored",
+            "--max-grasps-per-hand",
+            "2",
+            "--no-progress",
+        ),
+        *("--json", "--report", str(root / "r.md")),
+    ]
+    assert main(argv) == 0
+    captured = capsys.readouterr()
+    lines = captured.out.strip().splitlines()
+    assert len(lines) == 1, "stdout holds the JSON object alone"
+    out = json.loads(lines[0])
+    assert out["per_hand"]["barrett"]["reproduction"]["stored"]["strict"]["n"] == 2
+    assert set(out) >= set(strict_run[0]) - {"command"}
+    assert "# MachaGrasp evaluation" not in captured.out and "wrote" in captured.err
+    assert (root / "r.md").read_text().startswith("# MachaGrasp evaluation")
+    assert sorted(p.name for p in root.iterdir()) == ["r.md"]
+
+
 def test_bad_checkpoints_give_exit_code_2(setup, tmp_path, capsys):
     base = [
         *("evaluate", "--hands", "barrett", "--data", str(setup["test"])),
-        *("--json", str(tmp_path / "x.json"), "--report", str(tmp_path / "x.md")),
+        *("--out", str(tmp_path / "x.json"), "--report", str(tmp_path / "x.md")),
     ]
     assert main([*base, "--checkpoint", str(tmp_path / "missing.safetensors")]) == 2
     err = capsys.readouterr().err
@@ -236,8 +266,8 @@ def test_descriptor_and_pose_features():
 
 def test_resolve_hands_notes_missing_real_hands():
     notes: list[str] = []
-    hands = _resolve_hands(("barrett", "shared:no_such_hand"), notes)
+    hands = resolve_hands(("barrett", "shared:no_such_hand"), notes)
     assert list(hands) == ["barrett"]
     assert notes and "no_such_hand" in notes[0]
     with pytest.raises(ConfigError):
-        _resolve_hands(("shared:no_such_hand",), [])
+        resolve_hands(("shared:no_such_hand",), [])

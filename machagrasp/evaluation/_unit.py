@@ -1,0 +1,196 @@
+"""One (hand, object) unit: every method's articulations at the unit's wrist poses, hold-tested.
+
+For reproduction the poses are the stored grasps' (the oracle closes from the open pre-shape with the
+stored spread joints); for proposals they come from :func:`machagrasp.sim.propose_wrist_poses`, seeded by
+(seed, hand, object) so that every method sees the same poses.
+"""
+
+from __future__ import annotations
+
+import time
+import zlib
+from typing import Any
+
+import numpy as np
+
+from ..errors import ConfigError
+from ._baselines import object_descriptor
+from ._names import NN, ORACLE, PCA_MEAN, STORED
+from ._workers import Unit, Worker
+
+Holds = dict[str, tuple[np.ndarray, list[str], float]]
+"""protocol -> (success per grasp, reason per grasp, hold-test seconds)."""
+
+
+def flex_open(hand: Any, q: np.ndarray) -> np.ndarray:
+    """(n, D) -> the open pre-shape at q: flex joints at their opening limit, spread joints kept."""
+    out = np.array(q, dtype=np.float64, copy=True)
+    flex = hand.closing_direction != 0
+    opening_limit = np.where(hand.closing_direction > 0, hand.lower, hand.upper)
+    out[:, flex] = opening_limit[flex]
+    return out
+
+
+class UnitRun:
+    """The methods run on one unit; :attr:`out` collects their hold-test records."""
+
+    def __init__(self, w: Worker, unit: Unit) -> None:
+        from ..data import resolve_object
+        from ..sim import HoldTester, SimConfig
+
+        self.job, self.models, self.unit = w.job, w.models, unit
+        self.hand = hand = w.hand(unit.hand)
+        t0 = time.perf_counter()
+        self.obj = resolve_object(unit.object_id)
+        self.tester = HoldTester(hand, self.obj, SimConfig())
+        self.out: dict[str, Any] = {
+            "hand": unit.hand,
+            "object": unit.object_id,
+            "error": None,
+            "setup_seconds": time.perf_counter() - t0,
+            "records": [],
+            "sweep": [],
+            "model_errors": {},
+        }
+        self.base = self.job.baselines.get(unit.hand)
+        self.flex_squeeze = (self.tester.config.squeeze * (hand.upper - hand.lower))[
+            hand.closing_direction != 0
+        ]
+
+    def hold(self, T: np.ndarray, q: np.ndarray) -> Holds:
+        """Hold-test the grasps (T[i], q[i]) under every protocol of the job."""
+        res = {}
+        for p in self.job.protocols:
+            t = time.perf_counter()
+            rs = [self.tester.run(T[i], q[i], protocol=p) for i in range(len(q))]  # type: ignore[arg-type]
+            res[p] = (
+                np.array([r.success for r in rs], dtype=bool),
+                [r.reason for r in rs],
+                time.perf_counter() - t,
+            )
+        return res
+
+    def record(
+        self, metric: str, method: str, T: np.ndarray, q: np.ndarray, seconds: float, q_gt: np.ndarray | None
+    ) -> None:
+        """Hold-test a method's articulations and record them, with joint errors where q_gt is known."""
+        hand = self.hand
+        err = clos = None
+        if q_gt is not None and len(q):
+            err = np.abs(q - q_gt)
+            clos = ((q - q_gt) * hand.closing_direction)[:, hand.closing_direction != 0]
+        for p, (ok, reasons, hold_s) in self.hold(T, q).items():
+            self.out["records"].append(
+                {
+                    "metric": metric,
+                    "method": method,
+                    "protocol": p,
+                    "success": ok,
+                    "reasons": reasons,
+                    "method_seconds": seconds,
+                    "hold_seconds": hold_s,
+                    "abs_error": err,
+                    "closing_error": clos,
+                    "over_closed": None if clos is None else np.any(clos > self.flex_squeeze + 1e-9, axis=1),
+                }
+            )
+
+    def predict(self, name: str, T: np.ndarray, margin: float | None = None) -> tuple[np.ndarray, float]:
+        """Model ``name``'s articulations at T and the seconds it took, encodings not cached."""
+        from ..predict import DecodeMode, MachaGrasp
+
+        m = self.models[name]
+        fresh = MachaGrasp(m.net, m.meta, m.name)  # empty caches: each metric pays its own encoding
+        if margin is not None:  # the sweep: this margin alone, for every hand
+            fresh.use_decode(DecodeMode(margin=margin))
+        t = time.perf_counter()
+        q = fresh.predict(self.hand, self.obj, T).q
+        return q, time.perf_counter() - t
+
+    def run_methods(self, metric: str, T: np.ndarray, q_open: np.ndarray, q_gt: np.ndarray | None) -> None:
+        """Every checkpoint and enabled baseline at the poses T."""
+        for name in self.models:
+            try:
+                q, dt = self.predict(name, T)
+            except ConfigError as e:  # e.g. more DoF than the model's d_max
+                self.out["model_errors"][name] = str(e)
+                continue
+            self.record(metric, name, T, q, dt, q_gt)
+        if ORACLE in self.job.methods:
+            self.run_oracle(metric, T, q_open, q_gt)
+        if self.base is not None and PCA_MEAN in self.job.methods:
+            t = time.perf_counter()
+            q = np.tile(self.base.mean_q, (len(T), 1))
+            self.record(metric, PCA_MEAN, T, q, time.perf_counter() - t, q_gt)
+        if self.base is not None and NN in self.job.methods:
+            t = time.perf_counter()
+            pts, _ = self.obj.sample_surface(2048, seed=0)
+            q = self.base.nearest(T, object_descriptor(pts[:1024]))
+            self.record(metric, NN, T, q, time.perf_counter() - t, q_gt)
+
+    def run_oracle(self, metric: str, T: np.ndarray, q_open: np.ndarray, q_gt: np.ndarray | None) -> None:
+        """The closing oracle from q_open, hold-tested at the wrist pose as simulated."""
+        from ..sim import close_hand
+
+        hand = self.hand
+        t = time.perf_counter()
+        qs, Ts = [], []
+        for i in range(len(T)):
+            qc, Tc, _ = close_hand(self.tester, T[i], q_open[i])
+            qs.append(np.clip(qc, hand.lower, hand.upper))
+            Ts.append(Tc)
+        dt = time.perf_counter() - t
+        self.record(
+            metric, ORACLE, np.array(Ts).reshape(-1, 4, 4), np.array(qs).reshape(-1, hand.dof), dt, q_gt
+        )
+
+    def reproduction(self) -> None:
+        """The methods at the stored wrist poses, the stored q itself, and the margin sweep."""
+        unit, job = self.unit, self.job
+        if not len(unit.q):
+            return
+        q_gt = np.asarray(unit.q, dtype=np.float64)
+        self.run_methods("reproduction", unit.T, flex_open(self.hand, q_gt), q_gt)
+        if STORED in job.methods:
+            self.record("reproduction", STORED, unit.T, q_gt, 0.0, q_gt)
+        if job.margins and job.checkpoints:
+            self.margin_sweep(job.checkpoints[0][0])
+
+    def margin_sweep(self, name: str) -> None:
+        """Reproduction success of model ``name`` with each decode margin alone."""
+        for margin in self.job.margins:
+            try:
+                q, _ = self.predict(name, self.unit.T, margin)
+            except ConfigError:
+                break
+            for p, (ok, _, hold_s) in self.hold(self.unit.T, q).items():
+                self.out["sweep"].append(
+                    {"margin": margin, "protocol": p, "success": ok, "hold_seconds": hold_s}
+                )
+
+    def proposals(self) -> None:
+        """The methods at seeded wrist proposals on the object (the same poses for every method)."""
+        from ..sim import propose_wrist_poses
+
+        unit, job = self.unit, self.job
+        if not unit.proposals or job.proposals_per_object <= 0:
+            return
+        rng = np.random.default_rng(
+            [job.seed, zlib.crc32(self.hand.urdf_hash.encode()), zlib.crc32(unit.object_id.encode())]
+        )
+        t = time.perf_counter()
+        pts, nrm = self.obj.sample_surface(2048, seed=0)
+        props = propose_wrist_poses(self.tester.scene, pts, nrm, job.proposals_per_object, rng)
+        self.out["proposal_seconds"] = time.perf_counter() - t
+        self.out["n_proposals"] = len(props.T_object_wrist)
+        self.out["proposal_attempts"] = props.attempts
+        if len(props.T_object_wrist):
+            self.run_methods("proposal", props.T_object_wrist, props.q_open, None)
+
+
+def evaluate_unit(w: Worker, unit: Unit) -> dict[str, Any]:
+    """One unit's records: reproduction first, then proposals."""
+    run = UnitRun(w, unit)
+    run.reproduction()
+    run.proposals()
+    return run.out
