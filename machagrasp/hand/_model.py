@@ -1,8 +1,9 @@
 """Any hand URDF -> an immutable :class:`HandModel`.
 
 Loading parses and validates the URDF, fits a primitive to every link, finds the wrist frame, the
-fingertips, the palm, each DoF's closing direction and role, and the approach axis (DESIGN.md,
-Conventions). Everything the model, the simulator and the viewer need about a hand lives here.
+fingertips, the palm, each DoF's closing direction and role, and the approach axis (frames and the
+DoF vector ``q``: see :class:`HandModel`). Everything the model, the simulator and the viewer need about a
+hand lives here.
 """
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Literal
@@ -23,7 +24,7 @@ from ._config import HandConfig, config_path_for
 from ._kinematics import HandKinematics
 from ._spatial import axis_angle_to_matrix, make_transform, matrix_to_rpy
 from ._types import BOX, CYLINDER, SPHERE, Joint, Link, Primitive, frozen_array
-from ._urdf import parse_urdf
+from ._urdf import ParsedURDF, parse_urdf
 
 Role = Literal["flex", "spread", "wrist"]
 PARALLEL_COS = math.cos(math.radians(30.0))  # axes within 30 degrees count as parallel
@@ -105,10 +106,6 @@ class HandModel:
         return (self.lower + self.upper) / 2
 
     @property
-    def spread_mask(self) -> np.ndarray:
-        return np.array([r != "flex" for r in self.roles])
-
-    @property
     def wrist_mask(self) -> np.ndarray:
         """(D,) bool: DoF above the palm (role ``wrist``)."""
         return np.array([r == "wrist" for r in self.roles], dtype=bool)
@@ -174,79 +171,6 @@ class HandModel:
 # -----------------------------------------------------------------------------------------------------
 # Loading
 # -----------------------------------------------------------------------------------------------------
-def _sha1(text: str | bytes) -> str:
-    return hashlib.sha1(text if isinstance(text, bytes) else text.encode()).hexdigest()
-
-
-def _lock_joint(j: Joint, value: float) -> Joint:
-    """A movable joint held at ``value`` becomes a fixed joint with the motion folded into its origin."""
-    if j.type == "prismatic":
-        motion = make_transform(t=j.axis * value)
-    else:
-        motion = make_transform(axis_angle_to_matrix(j.axis, value))
-    T = j.T_parent_joint @ motion
-    return replace(
-        j,
-        type="fixed",
-        axis=frozen_array(np.zeros(3)),
-        lower=0.0,
-        upper=0.0,
-        mimic=None,
-        origin_xyz=frozen_array(T[:3, 3]),
-        origin_rpy=frozen_array(matrix_to_rpy(T[:3, :3])),
-        T_parent_joint=frozen_array(T),
-    )
-
-
-def _tip_point(link: Link, has_empty_child: np.ndarray | None) -> np.ndarray:
-    """The contact end of a fingertip link, in its frame."""
-    if has_empty_child is not None:
-        return has_empty_child
-    prim = link.primitive
-    c = prim.T_link_prim[:3, 3]
-    n = float(np.linalg.norm(c))
-    if prim.code == 3 or n < 1e-6:
-        return c.copy()
-    d = c / n
-    R = prim.T_link_prim[:3, :3]
-    if prim.code == BOX:
-        half = np.abs(R.T @ d) @ (prim.size / 2)
-    elif prim.code == CYLINDER:
-        dl = R.T @ d
-        half = abs(dl[2]) * prim.size[0] / 2 + math.hypot(dl[0], dl[1]) * prim.size[1]
-    else:
-        half = prim.size[0]
-    return c + d * half
-
-
-def _ray_exit(prim: Primitive, T_wrist_link: np.ndarray, origin: np.ndarray, direction: np.ndarray) -> float:
-    """Distance along ``direction`` from ``origin`` (inside the primitive) to where the ray leaves it."""
-    T = T_wrist_link @ prim.T_link_prim
-    R, t = T[:3, :3], T[:3, 3]
-    o, d = R.T @ (origin - t), R.T @ direction
-    if prim.code == BOX:
-        half = prim.size / 2
-        ok = np.abs(d) > 1e-12
-        ts = np.full(3, np.inf)
-        ts[ok] = (np.sign(d[ok]) * half[ok] - o[ok]) / d[ok]
-        return float(max(0.0, ts.min()))
-    if prim.code == CYLINDER:
-        length, r = prim.size[0], prim.size[1]
-        t_cap = ((np.sign(d[2]) * length / 2 - o[2]) / d[2]) if abs(d[2]) > 1e-12 else np.inf
-        a = d[0] ** 2 + d[1] ** 2
-        t_side = np.inf
-        if a > 1e-12:
-            bq = 2 * (o[0] * d[0] + o[1] * d[1])
-            cq = o[0] ** 2 + o[1] ** 2 - r * r
-            t_side = (-bq + math.sqrt(max(bq * bq - 4 * a * cq, 0.0))) / (2 * a)
-        return float(max(0.0, min(t_cap, t_side)))
-    if prim.code == SPHERE:
-        r = prim.size[0]
-        bq = float(o @ d)
-        return float(max(0.0, -bq + math.sqrt(max(bq * bq - (o @ o - r * r), 0.0))))
-    return 0.0
-
-
 def load_hand(hand: str | Path, *, config: HandConfig | Path | None = None) -> HandModel:
     """Load a hand by URDF path or bundled name (``"allegro"``, ``"robotiq3f.urdf"`` ...).
 
@@ -286,12 +210,98 @@ def load_hand_from_string(
     urdf_dir: Path | None = None,
     config: HandConfig | None = None,
 ) -> HandModel:
+    """Load a hand from URDF text; ``source`` names it in errors, ``urdf_dir`` resolves relative mesh paths.
+
+    The steps: parse, find the wrist, apply the config's locks, keep the links below the wrist, map the DoF,
+    find the fingertips and the palm, analyse the hand at its mid-range pose, apply the config's closing
+    overrides.
+    """
     cfg = config or HandConfig()
     parsed = parse_urdf(text, source=source, urdf_dir=urdf_dir)
+    wrist, T_base_wrist, joints = _find_wrist(parsed)
+    joints = _apply_locks(joints, cfg)
+    tree = _Tree.of(joints)
+    below = tree.below(wrist)
+    links = tuple(lk for lk in parsed.links if lk.name in below)
+    link_by = {lk.name: lk for lk in links}
+    dofs = _map_dofs(joints, source)
+    tips = _fingertips(cfg, tree, links, link_by, wrist, source)
+    tip_points = np.array([_tip_point(link_by[t], _tip_marker(tree, link_by, t)) for t in tips])
+    palm = _palm(cfg, tree, tips, link_by)
+    finger_paths = [tree.path_joints(t, palm) for t in tips]
+    finger_dofs = _finger_dofs(finger_paths, dofs)
+    kin = _kinematics(joints, wrist, links, dofs, tips, tip_points)
+    movable_paths = [[j for j in path if j.movable] for path in finger_paths]
+    analysis = _analyse(kin, links, palm, dofs, finger_dofs, movable_paths, joints)
+    closing, roles = _apply_closing_config(cfg, analysis, dofs)
+    approach = analysis.approach
+    return HandModel(
+        name=Path(source).stem if source != "<string>" else parsed.name,
+        robot_name=parsed.name,
+        source=source,
+        urdf_hash=_sha1(text),
+        links=links,
+        joints=tuple(joints),
+        wrist_link=wrist,
+        T_base_wrist=frozen_array(T_base_wrist),
+        dof_names=dofs.names,
+        lower=frozen_array(dofs.lower),
+        upper=frozen_array(dofs.upper),
+        movable_names=tuple(j.name for j in dofs.movable),
+        mimic_A=frozen_array(dofs.A),
+        mimic_b=frozen_array(dofs.b),
+        fingertips=tuple(tips),
+        tip_points=frozen_array(tip_points),
+        palm_link=palm,
+        finger_dofs=tuple(finger_dofs),
+        closing_direction=frozen_array(closing),
+        roles=tuple(roles),
+        closing_auto=frozen_array(analysis.closing),
+        sign_stability=frozen_array(analysis.stability),
+        palm_centre=frozen_array(approach.palm_centre),
+        palm_surface=frozen_array(approach.palm_surface),
+        grasp_centre=frozen_array(approach.grasp_centre),
+        approach_axis=frozen_array(approach.axis),
+        standoff_scale=float(approach.standoff),
+        config=cfg,
+    )
+
+
+def _kinematics(
+    joints: Sequence[Joint],
+    wrist: str,
+    links: Sequence[Link],
+    dofs: _Dofs,
+    tips: Sequence[str],
+    tip_points: np.ndarray,
+) -> HandKinematics:
+    """float64 kinematics of the hand being loaded, for its analysis (``tip_points``: (n_tips, 3))."""
+    return HandKinematics(
+        joints,
+        wrist,
+        [lk.name for lk in links],
+        dofs.names,
+        dofs.A,
+        dofs.b,
+        [j.name for j in dofs.movable],
+        tips,
+        tip_points,
+        torch.float64,
+    )
+
+
+def _sha1(text: str | bytes) -> str:
+    """Hex sha1 of the URDF text (a ``str`` is hashed as UTF-8)."""
+    return hashlib.sha1(text if isinstance(text, bytes) else text.encode()).hexdigest()
+
+
+def _find_wrist(parsed: ParsedURDF) -> tuple[str, np.ndarray, list[Joint]]:
+    """The wrist link, its (4, 4) pose in the URDF root's frame, and the joints below it.
+
+    Geometry-less roots that hang on a single fixed joint (``world`` -> forearm) are skipped.
+    """
     joints = list(parsed.joints)
     link_by = {lk.name: lk for lk in parsed.links}
-
-    # Wrist frame: skip geometry-less roots that hang on a single fixed joint ('world' -> forearm).
     wrist = parsed.root
     T_base_wrist = np.eye(4)
     while True:
@@ -301,38 +311,125 @@ def load_hand_from_string(
         T_base_wrist = T_base_wrist @ out[0].T_parent_joint
         joints.remove(out[0])
         wrist = out[0].child
+    return wrist, T_base_wrist, joints
 
-    # Locks from the config.
+
+def _apply_locks(joints: list[Joint], cfg: HandConfig) -> list[Joint]:
+    """The joints with the config's locked joints (and the mimic followers of locked leaders) made fixed."""
     jnames = {j.name for j in joints}
     for name in cfg.lock:
         if name not in jnames:
             raise HandConfigError(f"lock names unknown joint {name!r}", source=cfg.source, element="lock")
-    if cfg.lock:
-        joints = [
-            _lock_joint(j, cfg.lock[j.name])
-            if j.name in cfg.lock
-            else (
-                _lock_joint(j, cfg.lock[j.mimic.joint] * j.mimic.multiplier + j.mimic.offset)
-                if j.mimic and j.mimic.joint in cfg.lock
-                else j
-            )
-            for j in joints
-        ]
+    if not cfg.lock:
+        return joints
+    return [
+        _lock_joint(j, cfg.lock[j.name])
+        if j.name in cfg.lock
+        else (
+            _lock_joint(j, cfg.lock[j.mimic.joint] * j.mimic.multiplier + j.mimic.offset)
+            if j.mimic and j.mimic.joint in cfg.lock
+            else j
+        )
+        for j in joints
+    ]
 
-    children: dict[str, list[Joint]] = {}
-    parent_joint: dict[str, Joint] = {}
-    for j in joints:
-        children.setdefault(j.parent, []).append(j)
-        parent_joint[j.child] = j
-    below = {wrist}
-    stack = [wrist]
-    while stack:
-        for j in children.get(stack.pop(), []):
-            below.add(j.child)
-            stack.append(j.child)
-    links = tuple(lk for lk in parsed.links if lk.name in below)
-    link_by = {lk.name: lk for lk in links}
 
+def _lock_joint(j: Joint, value: float) -> Joint:
+    """A movable joint held at ``value`` becomes a fixed joint with the motion folded into its origin."""
+    if j.type == "prismatic":
+        motion = make_transform(t=j.axis * value)
+    else:
+        motion = make_transform(axis_angle_to_matrix(j.axis, value))
+    T = j.T_parent_joint @ motion
+    return replace(
+        j,
+        type="fixed",
+        axis=frozen_array(np.zeros(3)),
+        lower=0.0,
+        upper=0.0,
+        mimic=None,
+        origin_xyz=frozen_array(T[:3, 3]),
+        origin_rpy=frozen_array(matrix_to_rpy(T[:3, :3])),
+        T_parent_joint=frozen_array(T),
+    )
+
+
+@dataclass(frozen=True)
+class _Tree:
+    """The joint tree below the wrist: which joints hang below which link."""
+
+    children: dict[str, list[Joint]]
+    """Link name -> the joints that have it as parent, in file order."""
+    parent_joint: dict[str, Joint]
+    """Link name -> the joint that has it as child (the wrist has none)."""
+
+    @staticmethod
+    def of(joints: Sequence[Joint]) -> _Tree:
+        """The tree of ``joints``."""
+        children: dict[str, list[Joint]] = {}
+        parent_joint: dict[str, Joint] = {}
+        for j in joints:
+            children.setdefault(j.parent, []).append(j)
+            parent_joint[j.child] = j
+        return _Tree(children, parent_joint)
+
+    def below(self, link: str) -> set[str]:
+        """``link`` and every link below it."""
+        below = {link}
+        stack = [link]
+        while stack:
+            for j in self.children.get(stack.pop(), []):
+                below.add(j.child)
+                stack.append(j.child)
+        return below
+
+    def ancestors(self, link: str) -> list[str]:
+        """The links above ``link``, nearest first, ending at the wrist."""
+        out = []
+        while link in self.parent_joint:
+            link = self.parent_joint[link].parent
+            out.append(link)
+        return out
+
+    def moves(self, link: str) -> bool:
+        """Whether a movable joint lies between the wrist and ``link``."""
+        chain = [link, *self.ancestors(link)[:-1]]
+        return any(self.parent_joint[x].movable for x in chain if x in self.parent_joint)
+
+    def path_joints(self, tip: str, palm: str) -> list[Joint]:
+        """The joints on the chain ``palm`` -> ``tip``, palm first."""
+        out, node = [], tip
+        while node != palm and node in self.parent_joint:
+            out.append(self.parent_joint[node])
+            node = self.parent_joint[node].parent
+        return out[::-1]
+
+
+@dataclass(frozen=True)
+class _Dofs:
+    """The hand's degrees of freedom: the independent movable joints and the mimic map onto all movable ones."""
+
+    movable: tuple[Joint, ...]
+    """(n_movable,) every movable joint (mimic followers included), URDF order."""
+    names: tuple[str, ...]
+    """(D,) the independent movable joints, URDF order."""
+    A: np.ndarray
+    """(n_movable, D) with ``b``: ``q_movable = A @ q + b``."""
+    b: np.ndarray
+    """(n_movable,)"""
+    lower: np.ndarray
+    """(D,) lower limits."""
+    upper: np.ndarray
+    """(D,) upper limits."""
+
+    @functools.cached_property
+    def index(self) -> dict[str, int]:
+        """DoF name -> its index in ``q``."""
+        return {n: i for i, n in enumerate(self.names)}
+
+
+def _map_dofs(joints: Sequence[Joint], source: str) -> _Dofs:
+    """The :class:`_Dofs` of ``joints``; a hand needs at least one independent movable joint."""
     movable = [j for j in joints if j.movable]
     independent = [j for j in movable if j.mimic is None]
     if not independent:
@@ -354,55 +451,88 @@ def load_hand_from_string(
             b[r] = j.mimic.offset
     lower = np.array([j.lower for j in independent])
     upper = np.array([j.upper for j in independent])
+    return _Dofs(tuple(movable), dof_names, A, b, lower, upper)
 
-    def ancestors(link: str) -> list[str]:
-        out = []
-        while link in parent_joint:
-            link = parent_joint[link].parent
-            out.append(link)
-        return out
 
-    def moves(link: str) -> bool:
-        return any(parent_joint[x].movable for x in [link, *ancestors(link)[:-1]] if x in parent_joint)
-
-    # Fingertips: from every leaf, walk up past geometry-less links; keep moving, non-ancestor candidates.
-    if cfg.fingertips:
-        for t in cfg.fingertips:
-            if t not in link_by:
-                raise HandConfigError(
-                    f"fingertip {t!r} is not a link of the hand", source=cfg.source, element="fingertips"
-                )
-        tips = list(cfg.fingertips)
-    else:
-        cands: list[str] = []
-        for lk in links:
-            if children.get(lk.name):
-                continue
-            node = lk.name
-            while not link_by[node].has_geometry and node in parent_joint and node != wrist:
-                node = parent_joint[node].parent
-            if link_by[node].has_geometry and node != wrist and moves(node) and node not in cands:
-                cands.append(node)
-        anc_sets = {c: set(ancestors(c)) for c in cands}
-        tips = [c for c in cands if not any(c in anc_sets[o] for o in cands if o != c)]
-        if not tips:
-            raise HandError(
-                "no fingertip found: no link with geometry is moved by a joint",
-                source=source,
-                element="robot",
-                fix="give the finger links collision geometry, or list fingertips in a .hand.toml config",
+def _fingertips(
+    cfg: HandConfig,
+    tree: _Tree,
+    links: Sequence[Link],
+    link_by: dict[str, Link],
+    wrist: str,
+    source: str,
+) -> list[str]:
+    """The config's fingertips (each a link of the hand), or else the automatic ones."""
+    if not cfg.fingertips:
+        return _auto_fingertips(tree, links, link_by, wrist, source)
+    for t in cfg.fingertips:
+        if t not in link_by:
+            raise HandConfigError(
+                f"fingertip {t!r} is not a link of the hand", source=cfg.source, element="fingertips"
             )
-    # The tip point: an empty child link on a fixed joint marks the tip (shadowhand's *tip links).
-    tip_points = []
-    for t in tips:
-        empty = [
-            j
-            for j in children.get(t, [])
-            if not j.movable and not link_by[j.child].has_geometry and not children.get(j.child)
-        ]
-        tip_points.append(_tip_point(link_by[t], empty[0].origin_xyz.copy() if len(empty) == 1 else None))
+    return list(cfg.fingertips)
 
-    # Palm: the lowest common ancestor of the fingertips (with geometry).
+
+def _auto_fingertips(
+    tree: _Tree, links: Sequence[Link], link_by: dict[str, Link], wrist: str, source: str
+) -> list[str]:
+    """From every leaf, walk up past geometry-less links; keep the moving candidates that are no other
+    candidate's ancestor."""
+    cands: list[str] = []
+    for lk in links:
+        if tree.children.get(lk.name):
+            continue
+        node = lk.name
+        while not link_by[node].has_geometry and node in tree.parent_joint and node != wrist:
+            node = tree.parent_joint[node].parent
+        if link_by[node].has_geometry and node != wrist and tree.moves(node) and node not in cands:
+            cands.append(node)
+    anc_sets = {c: set(tree.ancestors(c)) for c in cands}
+    tips = [c for c in cands if not any(c in anc_sets[o] for o in cands if o != c)]
+    if not tips:
+        raise HandError(
+            "no fingertip found: no link with geometry is moved by a joint",
+            source=source,
+            element="robot",
+            fix="give the finger links collision geometry, or list fingertips in a .hand.toml config",
+        )
+    return tips
+
+
+def _tip_marker(tree: _Tree, link_by: dict[str, Link], tip: str) -> np.ndarray | None:
+    """(3,) the origin of the one empty child link on a fixed joint that marks the tip point (shadowhand's
+    ``*tip`` links), or ``None``."""
+    empty = [
+        j
+        for j in tree.children.get(tip, [])
+        if not j.movable and not link_by[j.child].has_geometry and not tree.children.get(j.child)
+    ]
+    return empty[0].origin_xyz.copy() if len(empty) == 1 else None
+
+
+def _tip_point(link: Link, has_empty_child: np.ndarray | None) -> np.ndarray:
+    """The contact end of a fingertip link, in its frame."""
+    if has_empty_child is not None:
+        return has_empty_child
+    prim = link.primitive
+    c = prim.T_link_prim[:3, 3]
+    n = float(np.linalg.norm(c))
+    if prim.code == 3 or n < 1e-6:
+        return c.copy()
+    d = c / n
+    R = prim.T_link_prim[:3, :3]
+    if prim.code == BOX:
+        half = np.abs(R.T @ d) @ (prim.size / 2)
+    elif prim.code == CYLINDER:
+        dl = R.T @ d
+        half = abs(dl[2]) * prim.size[0] / 2 + math.hypot(dl[0], dl[1]) * prim.size[1]
+    else:
+        half = prim.size[0]
+    return c + d * half
+
+
+def _palm(cfg: HandConfig, tree: _Tree, tips: Sequence[str], link_by: dict[str, Link]) -> str:
+    """The config's palm link, or else the lowest common ancestor of the fingertips that has geometry."""
     if cfg.palm_link:
         if cfg.palm_link not in link_by:
             raise HandConfigError(
@@ -410,106 +540,122 @@ def load_hand_from_string(
                 source=cfg.source,
                 element="palm_link",
             )
-        palm = cfg.palm_link
-    else:
-        chains = [[t, *ancestors(t)] for t in tips]
-        common = set(chains[0]).intersection(*chains[1:]) if len(chains) > 1 else set(chains[0][1:])
-        palm = next(x for x in chains[0] if x in common)
-        while not link_by[palm].has_geometry and palm in parent_joint:
-            palm = parent_joint[palm].parent
+        return cfg.palm_link
+    chains = [[t, *tree.ancestors(t)] for t in tips]
+    common = set(chains[0]).intersection(*chains[1:]) if len(chains) > 1 else set(chains[0][1:])
+    palm = next(x for x in chains[0] if x in common)
+    while not link_by[palm].has_geometry and palm in tree.parent_joint:
+        palm = tree.parent_joint[palm].parent
+    return palm
 
-    def path_joints(tip: str) -> list[Joint]:
-        out, node = [], tip
-        while node != palm and node in parent_joint:
-            out.append(parent_joint[node])
-            node = parent_joint[node].parent
-        return out[::-1]
 
-    mov_row = {j.name: r for r, j in enumerate(movable)}
-    finger_dofs = []
-    for t in tips:
-        idx = sorted({int(d) for j in path_joints(t) if j.movable for d in np.nonzero(A[mov_row[j.name]])[0]})
-        finger_dofs.append(tuple(idx))
+def _finger_dofs(finger_paths: Sequence[list[Joint]], dofs: _Dofs) -> list[tuple[int, ...]]:
+    """For each finger (its joints palm -> tip), the sorted DoF indices that move a joint on it."""
+    mov_row = {j.name: r for r, j in enumerate(dofs.movable)}
+    return [
+        tuple(sorted({int(d) for j in path if j.movable for d in np.nonzero(dofs.A[mov_row[j.name]])[0]}))
+        for path in finger_paths
+    ]
 
-    kin = HandKinematics(
-        joints,
-        wrist,
-        [lk.name for lk in links],
-        dof_names,
-        A,
-        b,
-        [j.name for j in movable],
-        tips,
-        np.array(tip_points),
-        torch.float64,
-    )
-    mid = (lower + upper) / 2
-    finger_paths = [[j for j in path_joints(t) if j.movable] for t in tips]
-    analysis = _analyse(kin, links, palm, mid, lower, upper, finger_dofs, finger_paths, joints, dof_names)
 
-    closing = analysis["closing"].copy()
-    roles = list(analysis["roles"])
+def _apply_closing_config(cfg: HandConfig, analysis: _Analysis, dofs: _Dofs) -> tuple[np.ndarray, list[Role]]:
+    """(D,) closing directions and (D,) roles after the config's ``closing`` overrides: a non-zero sign makes
+    a DoF ``flex``, a zero one turns a ``flex`` DoF into ``spread``."""
+    closing = analysis.closing.copy()
+    roles = list(analysis.roles)
     for name, sign in cfg.closing.items():
-        if name not in dof_idx:
+        if name not in dofs.index:
             raise HandConfigError(
                 f"closing names {name!r}, which is not an independent DoF",
                 source=cfg.source,
                 element="closing",
-                fix=f"use one of {', '.join(dof_names)}",
+                fix=f"use one of {', '.join(dofs.names)}",
             )
-        closing[dof_idx[name]] = sign
-        roles[dof_idx[name]] = (
-            "flex" if sign != 0 else ("spread" if roles[dof_idx[name]] == "flex" else roles[dof_idx[name]])
-        )
+        d = dofs.index[name]
+        closing[d] = sign
+        roles[d] = "flex" if sign != 0 else ("spread" if roles[d] == "flex" else roles[d])
+    return closing, roles
 
-    return HandModel(
-        name=Path(source).stem if source != "<string>" else parsed.name,
-        robot_name=parsed.name,
-        source=source,
-        urdf_hash=_sha1(text),
-        links=links,
-        joints=tuple(joints),
-        wrist_link=wrist,
-        T_base_wrist=frozen_array(T_base_wrist),
-        dof_names=dof_names,
-        lower=frozen_array(lower),
-        upper=frozen_array(upper),
-        movable_names=tuple(j.name for j in movable),
-        mimic_A=frozen_array(A),
-        mimic_b=frozen_array(b),
-        fingertips=tuple(tips),
-        tip_points=frozen_array(np.array(tip_points)),
-        palm_link=palm,
-        finger_dofs=tuple(finger_dofs),
-        closing_direction=frozen_array(closing),
-        roles=tuple(roles),
-        closing_auto=frozen_array(analysis["closing"]),
-        sign_stability=frozen_array(analysis["stability"]),
-        palm_centre=frozen_array(analysis["palm_centre"]),
-        palm_surface=frozen_array(analysis["palm_surface"]),
-        grasp_centre=frozen_array(analysis["grasp_centre"]),
-        approach_axis=frozen_array(analysis["approach"]),
-        standoff_scale=float(analysis["D"]),
-        config=cfg,
-    )
+
+# -----------------------------------------------------------------------------------------------------
+# Analysis at the mid-range pose
+# -----------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class _Approach:
+    """Where the hand approaches an object from, at the mid-range pose (wrist frame)."""
+
+    palm_centre: np.ndarray
+    """(3,) centre of the palm primitive."""
+    palm_surface: np.ndarray
+    """(3,) where the approach axis leaves the palm primitive."""
+    grasp_centre: np.ndarray
+    """(3,) centre of the fingertips' bounding box."""
+    axis: np.ndarray
+    """(3,) unit vector palm centre -> grasp centre."""
+    standoff: float
+    """Distance palm surface -> grasp centre (m)."""
+
+
+@dataclass(frozen=True)
+class _Analysis:
+    """The automatic closing rule and the approach geometry of a hand."""
+
+    closing: np.ndarray
+    """(D,) +1 closes towards the upper limit, -1 towards the lower, 0 for spread and wrist DoF."""
+    roles: tuple[Role, ...]
+    """(D,) the role of each DoF."""
+    stability: np.ndarray
+    """(D,) share of random poses at which the closing gradient's sign agrees with the mid-range one."""
+    approach: _Approach
 
 
 def _analyse(
     kin: HandKinematics,
     links: Sequence[Link],
     palm: str,
-    mid: np.ndarray,
-    lower: np.ndarray,
-    upper: np.ndarray,
+    dofs: _Dofs,
     finger_dofs: Sequence[tuple[int, ...]],
     finger_paths: Sequence[list[Joint]],
     joints: Sequence[Joint],
-    dof_names: Sequence[str],
-) -> dict:
-    """Closing directions, roles and the approach geometry, from kinematics at the mid-range pose."""
-    D = len(dof_names)
+) -> _Analysis:
+    """Closing directions, roles and the approach geometry, from kinematics at the mid-range pose.
+
+    ``finger_paths``: for each finger, its movable joints palm -> tip.
+    """
+    mid = (dofs.lower + dofs.upper) / 2
     names = [lk.name for lk in links]
     poses = kin.link_poses(torch.as_tensor(mid))[0].numpy()
+    approach = _approach_geometry(kin, links, names, poses, palm, mid)
+    g_mid = _closing_gradient(kin, approach.grasp_centre, mid[None])[0]
+    rng = np.random.default_rng(0)
+    signs = np.sign(
+        _closing_gradient(
+            kin, approach.grasp_centre, rng.uniform(dofs.lower, dofs.upper, size=(16, len(dofs.lower)))
+        )
+    )
+    stability = (signs == np.sign(g_mid)[None]).mean(axis=0)
+    by_name = {j.name: j for j in joints}
+
+    def axis_of(jname: str) -> np.ndarray:
+        """(3,) the axis of joint ``jname`` in the wrist frame at mid-range."""
+        j = by_name[jname]
+        T = poses[names.index(j.parent)] @ j.T_parent_joint
+        return T[:3, :3] @ j.axis
+
+    closing, roles = _closing_rule(g_mid, axis_of, dofs.names, finger_dofs, finger_paths)
+    return _Analysis(closing, tuple(roles), stability, approach)
+
+
+def _approach_geometry(
+    kin: HandKinematics,
+    links: Sequence[Link],
+    names: Sequence[str],
+    poses: np.ndarray,
+    palm: str,
+    mid: np.ndarray,
+) -> _Approach:
+    """The approach from the palm primitive's centre towards the fingertips' centre; ``poses`` (n_links, 4, 4)
+    are the links' poses (order ``names``) at the mid-range pose ``mid`` (D,)."""
     T_palm = poses[names.index(palm)]
     palm_prim = next(lk for lk in links if lk.name == palm).primitive
     palm_centre = (T_palm @ palm_prim.T_link_prim)[:3, 3]
@@ -520,36 +666,38 @@ def _analyse(
     exit_dist = _ray_exit(palm_prim, T_palm, palm_centre, approach)
     palm_surface = palm_centre + approach * exit_dist
     standoff = float(np.linalg.norm(grasp_centre - palm_surface))
+    return _Approach(palm_centre, palm_surface, grasp_centre, approach, standoff)
 
-    def closing_gradient(q: np.ndarray) -> np.ndarray:
-        """(B, D) poses -> (B, D) d(sum over tips of distance tip -> grasp centre)/dq."""
-        qt = torch.as_tensor(q)
-        p = kin.tip_positions(qt).numpy()  # (B, T, 3)
-        J = kin.tip_jacobians(qt).numpy()  # (B, T, 6, D)
-        u = p - grasp_centre
-        u = u / np.maximum(np.linalg.norm(u, axis=-1, keepdims=True), 1e-9)
-        return np.einsum("bti,btid->bd", u, J[:, :, :3, :])
 
-    g_mid = closing_gradient(mid[None])[0]
-    rng = np.random.default_rng(0)
-    signs = np.sign(closing_gradient(rng.uniform(lower, upper, size=(16, len(lower)))))
-    stability = (signs == np.sign(g_mid)[None]).mean(axis=0)
+def _closing_gradient(kin: HandKinematics, grasp_centre: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """(B, D) poses -> (B, D) d(sum over tips of distance tip -> grasp centre)/dq."""
+    qt = torch.as_tensor(q)
+    p = kin.tip_positions(qt).numpy()  # (B, T, 3)
+    J = kin.tip_jacobians(qt).numpy()  # (B, T, 6, D)
+    u = p - grasp_centre
+    u = u / np.maximum(np.linalg.norm(u, axis=-1, keepdims=True), 1e-9)
+    return np.einsum("bti,btid->bd", u, J[:, :, :3, :])
 
-    # Axis of every DoF in the wrist frame at mid-range (a mimic leader: its own joint's axis).
-    by_name = {j.name: j for j in joints}
 
-    def world_axis(jname: str) -> np.ndarray:
-        j = by_name[jname]
-        T = poses[names.index(j.parent)] @ j.T_parent_joint
-        return T[:3, :3] @ j.axis
+def _closing_rule(
+    g_mid: np.ndarray,
+    axis_of: Callable[[str], np.ndarray],
+    dof_names: Sequence[str],
+    finger_dofs: Sequence[tuple[int, ...]],
+    finger_paths: Sequence[list[Joint]],
+) -> tuple[np.ndarray, list[Role]]:
+    """(D,) closing directions and (D,) roles from the mid-range closing gradient ``g_mid`` (D,).
 
+    A DoF on no finger is ``wrist``. One whose axis (a mimic leader: its own joint's axis) is parallel to the
+    most distal movable joint of one of its fingers, and that moves the tips, is ``flex`` and closes against
+    the gradient; any other is ``spread``.
+    """
+    D = len(dof_names)
     dof_fingers: dict[int, list[int]] = {d: [] for d in range(D)}
     for f, dofs in enumerate(finger_dofs):
         for d in dofs:
             dof_fingers[d].append(f)
-    # The most distal movable joint of each finger (paths run palm -> tip).
-    distal_axis = [world_axis(path[-1].name) if path else None for path in finger_paths]
-
+    distal_axis = [axis_of(path[-1].name) if path else None for path in finger_paths]
     closing = np.zeros(D)
     roles: list[Role] = []
     for d in range(D):
@@ -557,7 +705,7 @@ def _analyse(
         if not fingers:
             roles.append("wrist")
             continue
-        ax = world_axis(dof_names[d])
+        ax = axis_of(dof_names[d])
         parallel = any(
             distal_axis[f] is not None and abs(float(ax @ distal_axis[f])) >= PARALLEL_COS for f in fingers
         )
@@ -566,13 +714,35 @@ def _analyse(
             continue
         roles.append("flex")
         closing[d] = -np.sign(g_mid[d])
-    return {
-        "closing": closing,
-        "roles": roles,
-        "stability": stability,
-        "palm_centre": palm_centre,
-        "palm_surface": palm_surface,
-        "grasp_centre": grasp_centre,
-        "approach": approach,
-        "D": standoff,
-    }
+    return closing, roles
+
+
+# -----------------------------------------------------------------------------------------------------
+# Geometry helpers
+# -----------------------------------------------------------------------------------------------------
+def _ray_exit(prim: Primitive, T_wrist_link: np.ndarray, origin: np.ndarray, direction: np.ndarray) -> float:
+    """Distance along ``direction`` from ``origin`` (inside the primitive) to where the ray leaves it."""
+    T = T_wrist_link @ prim.T_link_prim
+    R, t = T[:3, :3], T[:3, 3]
+    o, d = R.T @ (origin - t), R.T @ direction
+    if prim.code == BOX:
+        half = prim.size / 2
+        ok = np.abs(d) > 1e-12
+        ts = np.full(3, np.inf)
+        ts[ok] = (np.sign(d[ok]) * half[ok] - o[ok]) / d[ok]
+        return float(max(0.0, ts.min()))
+    if prim.code == CYLINDER:
+        length, r = prim.size[0], prim.size[1]
+        t_cap = ((np.sign(d[2]) * length / 2 - o[2]) / d[2]) if abs(d[2]) > 1e-12 else np.inf
+        a = d[0] ** 2 + d[1] ** 2
+        t_side = np.inf
+        if a > 1e-12:
+            bq = 2 * (o[0] * d[0] + o[1] * d[1])
+            cq = o[0] ** 2 + o[1] ** 2 - r * r
+            t_side = (-bq + math.sqrt(max(bq * bq - 4 * a * cq, 0.0))) / (2 * a)
+        return float(max(0.0, min(t_cap, t_side)))
+    if prim.code == SPHERE:
+        r = prim.size[0]
+        bq = float(o @ d)
+        return float(max(0.0, -bq + math.sqrt(max(bq * bq - (o @ o - r * r), 0.0))))
+    return 0.0

@@ -1,4 +1,8 @@
-"""Small rigid-transform helpers in numpy (float64). Conventions: see DESIGN.md (quaternions wxyz)."""
+"""Small rigid-transform helpers in numpy (float64).
+
+Conventions: transforms are (4, 4) homogeneous matrices acting on column vectors (``T_a_b`` maps frame ``b``
+coordinates into frame ``a``); quaternions are (4,) ``wxyz`` (MuJoCo's order).
+"""
 
 from __future__ import annotations
 
@@ -81,11 +85,3 @@ def matrix_to_quat_wxyz(R: np.ndarray) -> np.ndarray:
         q = np.array([(m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s])
     q = q / np.linalg.norm(q)
     return q if q[0] >= 0 else -q
-
-
-def invert_transform(T: np.ndarray) -> np.ndarray:
-    out = np.eye(4)
-    R = T[:3, :3]
-    out[:3, :3] = R.T
-    out[:3, 3] = -R.T @ T[:3, 3]
-    return out
