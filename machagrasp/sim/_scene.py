@@ -14,7 +14,9 @@ The world frame is the object frame, so a wrist pose ``T_object_wrist`` is the h
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
@@ -22,9 +24,12 @@ import numpy as np
 from ..errors import SimulationError
 from ..hand import HandModel
 from ..hand._spatial import matrix_to_quat_wxyz
-from ..hand._types import Geometry
+from ..hand._types import Geometry, Joint, Link
 from ..objects import ObjectModel
 from ._config import SimConfig
+
+if TYPE_CHECKING:
+    import trimesh
 
 
 def _balanced_inertia(mass: float, inertia: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -201,8 +206,28 @@ def _add_geom(body: mujoco.MjsBody, spec: mujoco.MjSpec, g: Geometry, name: str,
 
 
 def build_scene(hand: HandModel, obj: ObjectModel, config: SimConfig | None = None) -> Scene:
-    """Compile the MuJoCo model of ``hand`` around ``obj``."""
+    """Compile the MuJoCo model of ``hand`` around ``obj``.
+
+    The steps, in the order that fixes MuJoCo's ids: the options, the wrist mocap body and the hand's bodies,
+    the equalities, the actuators, the object; then the compile, the indices of :class:`Scene`, and the
+    exclusion of the hand's structural self-contacts (which compiles once more).
+    """
     cfg = config or SimConfig()
+    spec = _new_spec(hand, obj, cfg)
+    spec.worldbody.add_body(name="wrist_mocap", mocap=True)
+    _add_hand_bodies(spec, hand, cfg)
+    _add_equalities(spec, hand, cfg)
+    _add_actuators(spec, hand, cfg)
+    _add_object(spec, obj, cfg)
+    model = _compile(spec, hand, obj)
+    scene = _make_scene(hand, obj, cfg, model)
+    _exclude_structural_contacts(scene, spec)
+    return scene
+
+
+def _new_spec(hand: HandModel, obj: ObjectModel, cfg: SimConfig) -> mujoco.MjSpec:
+    """An empty spec with the compiler settings and physics options of every scene (no gravity: the hold
+    test applies its pulls as forces)."""
     spec = mujoco.MjSpec()
     spec.compiler.degree = False
     spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
@@ -213,59 +238,81 @@ def build_scene(hand: HandModel, obj: ObjectModel, config: SimConfig | None = No
     opt.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     opt.impratio = cfg.impratio
     opt.gravity = [0.0, 0.0, 0.0]
+    return spec
 
-    world = spec.worldbody
-    world.add_body(name="wrist_mocap", mocap=True)
+
+def _add_hand_bodies(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> None:
+    """The wrist link as a free body (joint ``hand_root``) and, depth first, one body per link below it with
+    its joint."""
     links = {lk.name: lk for lk in hand.links}
     bodies: dict[str, mujoco.MjsBody] = {}
-
-    def add_link_body(parent: mujoco.MjsBody, name: str, T: np.ndarray) -> mujoco.MjsBody:
-        body = parent.add_body(name=f"h_{name}", pos=T[:3, 3], quat=matrix_to_quat_wxyz(T[:3, :3]))
-        lk = links[name]
-        if lk.inertial is not None and lk.inertial.mass > 0:
-            mass = max(lk.inertial.mass, 1e-3)
-            diag, iquat = _balanced_inertia(mass, lk.inertial.inertia, lk.inertial.T_link_com[:3, :3])
-            ipos = lk.inertial.T_link_com[:3, 3]
-        else:  # no inertial: a light box the size of the link's primitive
-            mass = 0.02
-            diag, iquat = _balanced_inertia(
-                mass, _box_inertia(mass, lk.primitive.size), lk.primitive.T_link_prim[:3, :3]
-            )
-            ipos = lk.primitive.T_link_prim[:3, 3]
-        body.explicitinertial = True
-        body.mass = mass
-        body.ipos = ipos
-        body.iquat = iquat
-        body.inertia = diag
-        for k, g in enumerate(lk.collisions):
-            _add_geom(body, spec, g, f"h_{name}_c{k}", cfg)
-        bodies[name] = body
-        return body
-
-    root = add_link_body(world, hand.wrist_link, np.eye(4))
-    root.add_freejoint(name="hand_root")
-    children: dict[str, list] = {}
+    bodies[hand.wrist_link] = _add_link_body(spec, spec.worldbody, links[hand.wrist_link], np.eye(4), cfg)
+    bodies[hand.wrist_link].add_freejoint(name="hand_root")
+    children: dict[str, list[Joint]] = {}
     for j in hand.joints:
         children.setdefault(j.parent, []).append(j)
     stack = [hand.wrist_link]
     while stack:
         parent = stack.pop()
         for j in children.get(parent, []):
-            body = add_link_body(bodies[parent], j.child, j.T_parent_joint)
+            body = _add_link_body(spec, bodies[parent], links[j.child], j.T_parent_joint, cfg)
+            bodies[j.child] = body
             if j.movable:
-                jt = mujoco.mjtJoint.mjJNT_SLIDE if j.type == "prismatic" else mujoco.mjtJoint.mjJNT_HINGE
-                joint = body.add_joint(
-                    name=j.name,
-                    type=jt,
-                    axis=j.axis,
-                    damping=[cfg.joint_damping, 0, 0],
-                    armature=cfg.joint_armature,
-                )
-                if j.type != "continuous":
-                    joint.range = [j.lower, j.upper]
-                    joint.limited = mujoco.mjtLimited.mjLIMITED_TRUE
+                _add_joint(body, j, cfg)
             stack.append(j.child)
 
+
+def _add_link_body(
+    spec: mujoco.MjSpec, parent: mujoco.MjsBody, lk: Link, T: np.ndarray, cfg: SimConfig
+) -> mujoco.MjsBody:
+    """The body ``h_<link>`` at pose ``T`` (4, 4) in ``parent``, with its inertia and collision geoms."""
+    body = parent.add_body(name=f"h_{lk.name}", pos=T[:3, 3], quat=matrix_to_quat_wxyz(T[:3, :3]))
+    mass, ipos, iquat, diag = _link_inertia(lk)
+    body.explicitinertial = True
+    body.mass = mass
+    body.ipos = ipos
+    body.iquat = iquat
+    body.inertia = diag
+    for k, g in enumerate(lk.collisions):
+        _add_geom(body, spec, g, f"h_{lk.name}_c{k}", cfg)
+    return body
+
+
+def _link_inertia(lk: Link) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
+    """``(mass, ipos (3,), iquat (4,), diagonal inertia (3,))`` of a link: its URDF inertial (at least 1 g),
+    or, without one, a 20 g box the size of the link's primitive."""
+    if lk.inertial is not None and lk.inertial.mass > 0:
+        mass = max(lk.inertial.mass, 1e-3)
+        diag, iquat = _balanced_inertia(mass, lk.inertial.inertia, lk.inertial.T_link_com[:3, :3])
+        ipos = lk.inertial.T_link_com[:3, 3]
+    else:
+        mass = 0.02
+        diag, iquat = _balanced_inertia(
+            mass, _box_inertia(mass, lk.primitive.size), lk.primitive.T_link_prim[:3, :3]
+        )
+        ipos = lk.primitive.T_link_prim[:3, 3]
+    return mass, ipos, iquat, diag
+
+
+def _add_joint(body: mujoco.MjsBody, j: Joint, cfg: SimConfig) -> None:
+    """The hinge or slide joint of the movable URDF joint ``j`` at ``body``'s origin (limited unless
+    continuous)."""
+    jt = mujoco.mjtJoint.mjJNT_SLIDE if j.type == "prismatic" else mujoco.mjtJoint.mjJNT_HINGE
+    joint = body.add_joint(
+        name=j.name,
+        type=jt,
+        axis=j.axis,
+        damping=[cfg.joint_damping, 0, 0],
+        armature=cfg.joint_armature,
+    )
+    if j.type != "continuous":
+        joint.range = [j.lower, j.upper]
+        joint.limited = mujoco.mjtLimited.mjLIMITED_TRUE
+
+
+def _add_equalities(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> None:
+    """The weld of the hand to the wrist mocap, one joint equality per mimic follower, and the (inactive)
+    weld ``object_hold`` that holds the object in place while the closing oracle closes the hand."""
     spec.add_equality(
         type=mujoco.mjtEq.mjEQ_WELD,
         objtype=mujoco.mjtObj.mjOBJ_BODY,
@@ -284,7 +331,6 @@ def build_scene(hand: HandModel, obj: ObjectModel, config: SimConfig | None = No
                 name2=j.mimic.joint,
                 data=[j.mimic.offset, j.mimic.multiplier, *[0.0] * 10],
             )
-    # Holds the object in place while the closing oracle closes the hand (inactive otherwise).
     hold = spec.add_equality(
         type=mujoco.mjtEq.mjEQ_WELD,
         objtype=mujoco.mjtObj.mjOBJ_BODY,
@@ -296,6 +342,10 @@ def build_scene(hand: HandModel, obj: ObjectModel, config: SimConfig | None = No
     )
     hold.name = "object_hold"
     hold.active = False
+
+
+def _add_actuators(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> None:
+    """One force-limited position actuator ``act_<dof>`` per independent DoF, its control range the limits."""
     for d, name in enumerate(hand.dof_names):
         act = spec.add_actuator(name=f"act_{name}", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
         act.set_to_position(kp=cfg.kp)
@@ -304,25 +354,14 @@ def build_scene(hand: HandModel, obj: ObjectModel, config: SimConfig | None = No
         act.forcerange = [-cfg.force_limit, cfg.force_limit]
         act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
 
-    ob = world.add_body(name="object")
+
+def _add_object(spec: mujoco.MjSpec, obj: ObjectModel, cfg: SimConfig) -> None:
+    """The free body ``object`` (joint ``object_root``): one mesh geom per convex part, mass
+    ``cfg.object_mass``."""
+    ob = spec.worldbody.add_body(name="object")
     ob.add_freejoint(name="object_root")
     parts = obj.convex_parts()
-    vols = np.array([max(abs(float(p.volume)), 1e-9) for p in parts])
-    masses = cfg.object_mass * vols / vols.sum()
-    com = (
-        sum(m * np.asarray(p.center_mass if p.is_volume else p.centroid) for m, p in zip(masses, parts))
-        / cfg.object_mass
-    )
-    inertia = np.zeros((3, 3))
-    for m, p in zip(masses, parts):
-        c = np.asarray(p.center_mass if p.is_volume else p.centroid)
-        if p.is_volume and p.volume > 1e-12:
-            I_p = np.asarray(p.moment_inertia) * (m / p.mass if p.mass > 0 else 0.0)
-        else:
-            I_p = _box_inertia(m, np.asarray(p.extents))
-        d = c - com
-        inertia += I_p + m * (d @ d * np.eye(3) - np.outer(d, d))
-    diag, iquat = _balanced_inertia(cfg.object_mass, inertia, np.eye(3))
+    com, diag, iquat = _object_inertia(parts, cfg.object_mass)
     ob.explicitinertial = True
     ob.mass = cfg.object_mass
     ob.ipos = com
@@ -348,8 +387,35 @@ def build_scene(hand: HandModel, obj: ObjectModel, config: SimConfig | None = No
             conaffinity=OBJECT_AFFINITY,
         )
 
+
+def _object_inertia(
+    parts: Sequence[trimesh.Trimesh], mass: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(centre of mass (3,), diagonal inertia (3,), its frame quaternion (4,))`` of convex parts sharing
+    ``mass`` by volume (a part that is no volume counts as a box of its extents)."""
+    vols = np.array([max(abs(float(p.volume)), 1e-9) for p in parts])
+    masses = mass * vols / vols.sum()
+    com = (
+        sum(m * np.asarray(p.center_mass if p.is_volume else p.centroid) for m, p in zip(masses, parts))
+        / mass
+    )
+    inertia = np.zeros((3, 3))
+    for m, p in zip(masses, parts):
+        c = np.asarray(p.center_mass if p.is_volume else p.centroid)
+        if p.is_volume and p.volume > 1e-12:
+            I_p = np.asarray(p.moment_inertia) * (m / p.mass if p.mass > 0 else 0.0)
+        else:
+            I_p = _box_inertia(m, np.asarray(p.extents))
+        d = c - com
+        inertia += I_p + m * (d @ d * np.eye(3) - np.outer(d, d))
+    diag, iquat = _balanced_inertia(mass, inertia, np.eye(3))
+    return com, diag, iquat
+
+
+def _compile(spec: mujoco.MjSpec, hand: HandModel, obj: ObjectModel) -> mujoco.MjModel:
+    """The compiled model; MuJoCo's refusal becomes a :class:`SimulationError`."""
     try:
-        model = spec.compile()
+        return spec.compile()
     except Exception as e:
         raise SimulationError(
             f"MuJoCo could not compile the scene ({e})",
@@ -357,22 +423,26 @@ def build_scene(hand: HandModel, obj: ObjectModel, config: SimConfig | None = No
             element=obj.object_id,
             fix="check the hand's geometry and inertials",
         ) from None
-    data = mujoco.MjData(model)
+
+
+def _make_scene(hand: HandModel, obj: ObjectModel, cfg: SimConfig, model: mujoco.MjModel) -> Scene:
+    """The :class:`Scene` of a compiled model: fresh data and the addresses of its joints, bodies and geoms."""
 
     def jid(name: str) -> int:
         return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
 
+    def bid(name: str) -> int:
+        return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)
+
     geom_body = model.geom_bodyid.copy()
-    object_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "object")
-    hand_bodies = {mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"h_{n}") for n in links}
-    hand_geom = np.array([b in hand_bodies for b in geom_body])
-    object_geom = geom_body == object_body
-    scene = Scene(
+    object_body = bid("object")
+    hand_bodies = {bid(f"h_{lk.name}") for lk in hand.links}
+    return Scene(
         hand=hand,
         obj=obj,
         config=cfg,
         model=model,
-        data=data,
+        data=mujoco.MjData(model),
         dof_qpos=np.array([model.jnt_qposadr[jid(n)] for n in hand.dof_names]),
         movable_qpos=np.array([model.jnt_qposadr[jid(n)] for n in hand.movable_names]),
         dof_qvel=np.array([model.jnt_dofadr[jid(n)] for n in hand.dof_names]),
@@ -380,15 +450,13 @@ def build_scene(hand: HandModel, obj: ObjectModel, config: SimConfig | None = No
         object_qpos=int(model.jnt_qposadr[jid("object_root")]),
         object_dof=int(model.jnt_dofadr[jid("object_root")]),
         object_body=object_body,
-        palm_body=mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"h_{hand.palm_link}"),
-        mocap_id=int(model.body_mocapid[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "wrist_mocap")]),
+        palm_body=bid(f"h_{hand.palm_link}"),
+        mocap_id=int(model.body_mocapid[bid("wrist_mocap")]),
         object_hold_eq=mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, "object_hold"),
-        hand_geom=hand_geom,
-        object_geom=object_geom,
+        hand_geom=np.array([b in hand_bodies for b in geom_body]),
+        object_geom=geom_body == object_body,
         geom_body=geom_body,
     )
-    _exclude_structural_contacts(scene, spec)
-    return scene
 
 
 def _exclude_structural_contacts(scene: Scene, spec: mujoco.MjSpec) -> None:
