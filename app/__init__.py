@@ -16,6 +16,6 @@ from ._panels import MODE_LIVE as MODE_LIVE
 from ._panels import MODE_MANUAL as MODE_MANUAL
 from ._predictor import Predictor as Predictor
 from ._predictor import load_predictor as load_predictor
-from ._viewer import COMPARE as COMPARE
-from ._viewer import PRIMARY as PRIMARY
+from ._state import COMPARE as COMPARE
+from ._state import PRIMARY as PRIMARY
 from ._viewer import GraspViewer as GraspViewer

@@ -1,6 +1,6 @@
 """The GUI panels: widget handles in dataclasses, built once on the server's (shared) GUI.
 
-Only widgets live here; what they do is wired in :mod:`app._viewer`.
+Only widgets live here; what they do is wired in :mod:`app._wiring`.
 """
 
 from __future__ import annotations
@@ -107,11 +107,29 @@ def build_panels(
     max_upload_mb: float,
 ) -> Panels:
     """Every panel, top to bottom. ``hands`` / ``objects``: the dropdown choices (bundled ones)."""
+    return Panels(
+        hand_object=_hand_object_panel(gui, hands, hand, objects, object_name, max_upload_mb),
+        wrist=_wrist_panel(gui),
+        model=_model_panel(gui),
+        eigengrasps=_eigengrasp_panel(gui, n_sliders),
+        compare=_compare_panel(gui),
+        hold=_hold_panel(gui),
+        kal=_kal_panel(gui),
+    )
+
+
+def _hand_object_panel(
+    gui: viser.GuiApi,
+    hands: Sequence[str],
+    hand: str,
+    objects: Sequence[str],
+    object_name: str,
+    max_upload_mb: float,
+) -> HandObjectPanel:
     hand_choices = list(hands) if hand in hands else [*hands, hand]
     object_choices = list(objects) if object_name in objects else [*objects, object_name]
-
     with gui.add_folder("Hand & object"):
-        ho = HandObjectPanel(
+        return HandObjectPanel(
             hand=gui.add_dropdown("Hand", hand_choices, initial_value=hand),
             hand_path=gui.add_text("Hand URDF path", "", hint="a .urdf file on the server"),
             load_hand=gui.add_button("Load hand from path"),
@@ -129,22 +147,31 @@ def build_panels(
             show_points=gui.add_checkbox("Show point cloud", True),
             show_primitives=gui.add_checkbox("Show collision primitives", False),
         )
+
+
+def _wrist_panel(gui: viser.GuiApi) -> WristPanel:
     with gui.add_folder("Wrist"):
-        wrist = WristPanel(
+        return WristPanel(
             next_proposal=gui.add_button("Next proposal", icon=viser.Icon.ARROW_RIGHT),
             reset=gui.add_button("Reset wrist"),
             readout=gui.add_markdown(""),
         )
+
+
+def _model_panel(gui: viser.GuiApi) -> ModelPanel:
     with gui.add_folder("Model"):
-        model = ModelPanel(
+        return ModelPanel(
             mode=gui.add_dropdown("Mode", (MODE_LIVE, MODE_MANUAL), initial_value=MODE_LIVE),
             predict=gui.add_button("Predict now"),
             checkpoint=gui.add_text("Checkpoint", "", hint="path of the main checkpoint"),
             load_checkpoint=gui.add_button("Load checkpoint"),
             info=gui.add_markdown(""),
         )
+
+
+def _eigengrasp_panel(gui: viser.GuiApi, n_sliders: int) -> EigengraspPanel:
     with gui.add_folder("Eigengrasps"):
-        eig = EigengraspPanel(
+        return EigengraspPanel(
             sliders=[
                 gui.add_slider(
                     f"a{k + 1}",
@@ -159,16 +186,22 @@ def build_panels(
             zero=gui.add_button("Zero amplitudes"),
             joints=gui.add_markdown(""),
         )
+
+
+def _compare_panel(gui: viser.GuiApi) -> ComparePanel:
     with gui.add_folder("Compare"):
-        cmp = ComparePanel(
+        return ComparePanel(
             show=gui.add_checkbox("Show compare hand", True),
             layout=gui.add_dropdown("Layout", (LAYOUT_OVERLAID, LAYOUT_SIDE), initial_value=LAYOUT_OVERLAID),
             checkpoint=gui.add_text("Compare checkpoint", "", hint="path of the second checkpoint"),
             load=gui.add_button("Load compare checkpoint"),
             amplitudes=gui.add_markdown(""),
         )
+
+
+def _hold_panel(gui: viser.GuiApi) -> HoldPanel:
     with gui.add_folder("Hold test"):
-        hold = HoldPanel(
+        return HoldPanel(
             run=gui.add_button("Run hold test", icon=viser.Icon.PLAYER_PLAY),
             progress=gui.add_progress_bar(0.0, visible=False),
             status=gui.add_markdown(""),
@@ -177,12 +210,14 @@ def build_panels(
             play=gui.add_button("Play simulation", disabled=True),
             frame=gui.add_slider("Frame", min=0, max=1, step=1, initial_value=0, disabled=True),
         )
+
+
+def _kal_panel(gui: viser.GuiApi) -> KalPanel:
     with gui.add_folder("KAL weights", expand_by_default=False):
-        kal = KalPanel(
+        return KalPanel(
             enabled=gui.add_checkbox("Colour links by KAL weight", False),
             legend=gui.add_markdown(""),
         )
-    return Panels(ho, wrist, model, eig, cmp, hold, kal)
 
 
 def set_value(handle: Any, value: object) -> None:

@@ -2,41 +2,37 @@
 
 ``measure_update_latency(n)`` starts a :class:`~app.GraspViewer` on a free port (no browser), moves the wrist
 ``n`` times through the same path the gizmo callback takes, and reports the time from each wrist update to
-the primary hand's articulation being flushed to the websocket (p50 / p95 / max, ms) and the process's
-peak RSS. ``python -m app.bench --n 50`` prints it as JSON; ``machagrasp bench viewer`` wraps it.
+the primary hand's articulation being flushed to the websocket (p50 / p95 / max, ms) and the server
+process's peak RSS. ``machagrasp-viewer --bench [--n 50] [--json]`` prints the figures (``python -m
+app.bench`` is the same command).
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import socket
+import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 import numpy as np
+import tyro
+
+from machagrasp._procs import peak_rss_mb
 
 from ._config import ViewerConfig
 from ._predictor import Predictor, default_checkpoints
 
+PROG = "machagrasp-viewer --bench"
+
 
 def free_port(host: str = "127.0.0.1") -> int:
+    """A TCP port free on ``host`` right now (for a test or benchmark server)."""
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind((host, 0))
         return int(s.getsockname()[1])
-
-
-def peak_rss_mb() -> float:
-    """Peak resident set size of this process (``VmHWM``), MB."""
-    try:
-        for line in Path("/proc/self/status").read_text().splitlines():
-            if line.startswith("VmHWM:"):
-                return float(line.split()[1]) / 1024.0
-    except OSError:
-        pass
-    import resource
-
-    return float(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss) / 1024.0
 
 
 def _wrist_path(T0: np.ndarray, n: int) -> list[np.ndarray]:
@@ -111,7 +107,7 @@ def measure_update_latency(
         "p95_ms": round(float(np.percentile(lat, 95)), 2),
         "max_ms": round(float(lat.max()), 2),
         "mean_ms": round(float(lat.mean()), 2),
-        "peak_rss_mb": round(peak_rss_mb(), 1),
+        "peak_rss_mb": peak_rss_mb(),
         "hand": hand,
         "object": object,
         "models": f"{' + '.join(models)} from {source}",
@@ -122,24 +118,55 @@ def measure_update_latency(
 
 @dataclass(frozen=True)
 class BenchArgs:
+    """Options of ``machagrasp-viewer --bench``."""
+
     n: int = 50
     """Wrist moves to time."""
     hand: str = "robotiq3f"
+    """A URDF path or a bundled hand name."""
     object: str = "mug"
+    """An object mesh path, a demo object name or an object id (``procedural:<family>:<seed>``)."""
     checkpoint: Path | None = None
+    """The main model (default: the hand's KAL checkpoint, or an untrained model where none is shipped)."""
     compare: Path | None = None
+    """The compare model (default: the hand's MSE checkpoint, or an untrained model)."""
+    warmup: int = 5
+    """Untimed wrist moves first (model caches, websocket)."""
+    json: Annotated[bool, tyro.conf.arg(name="json")] = False
+    """Print one JSON object instead of the text lines."""
+
+
+def figure_lines(result: dict[str, Any]) -> list[str]:
+    """The figures of :func:`measure_update_latency` as text: latency p50 / p95 / max and peak RSS."""
+    r = result
+    return [
+        f"bench viewer: {r['hand']} / {r['object']}, {r['n']} wrist moves ({r['models']})",
+        f"  update latency p50 {r['p50_ms']} ms, p95 {r['p95_ms']} ms, max {r['max_ms']} ms",
+        f"  server peak RSS {r['peak_rss_mb']} MB",
+    ]
 
 
 def main(argv: list[str] | None = None) -> int:
-    import tyro
-
+    """``machagrasp-viewer --bench [options]``: time the viewer's wrist updates and print the figures."""
     args = tyro.cli(
-        BenchArgs, args=argv, description="Viewer update latency (wrist move -> articulation sent)."
+        BenchArgs,
+        args=argv,
+        prog=PROG,
+        description="Viewer update latency (wrist move -> articulation sent) and the server's peak RSS.",
     )
-    result = measure_update_latency(
-        args.n, hand=args.hand, object=args.object, checkpoint=args.checkpoint, compare=args.compare
-    )
-    print(json.dumps(result))
+    with contextlib.redirect_stdout(sys.stderr):  # the server's banner must not mix with the figures
+        result = measure_update_latency(
+            args.n,
+            hand=args.hand,
+            object=args.object,
+            checkpoint=args.checkpoint,
+            compare=args.compare,
+            warmup=args.warmup,
+        )
+    if args.json:
+        print(json.dumps({"bench": "viewer", **result}))
+    else:
+        print("\n".join(figure_lines(result)))
     return 0
 
 

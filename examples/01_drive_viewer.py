@@ -6,7 +6,8 @@ KAL and MSE models, hold-test both hands in MuJoCo, and save a screenshot of the
     python examples/01_drive_viewer.py --hand robotiq3f --object mug --out test-artifacts/01_drive_viewer.png
 
 The screenshot needs a browser: Debian's chromium, driven headless by Playwright (skipped when absent).
-Until the shipped checkpoints exist, ``--untrained-if-missing`` (default) uses randomly initialised models.
+Where the hand's default checkpoints are not shipped, ``--untrained-if-missing`` (default) uses randomly
+initialised models.
 """
 
 from __future__ import annotations

@@ -2,12 +2,13 @@
 
 The models are tiny untrained checkpoints written to a temporary folder (the tests check the wiring, not
 grasp quality), loaded through the same ``--checkpoint`` / ``--compare`` path the command line uses.
-The module starts one server (and later the latency benchmark's, after the first has stopped), never two
-at once. Screenshots go to ``test-artifacts/``.
+The module starts one server (and later the latency benchmark's, ``machagrasp-viewer --bench``, after the
+first has stopped), never two at once. Screenshots go to ``test-artifacts/``.
 """
 
 from __future__ import annotations
 
+import json
 import socket
 import time
 import urllib.request
@@ -20,7 +21,8 @@ import pytest
 
 from app import LAYOUT_OVERLAID, LAYOUT_SIDE, MODE_LIVE, MODE_MANUAL, GraspViewer, ViewerConfig
 from app._panels import set_value
-from app.bench import free_port, measure_update_latency
+from app.bench import figure_lines, free_port
+from app.main import main as viewer_main
 
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = [
@@ -211,7 +213,7 @@ def test_hold_test_shows_result(tab: Page, viewer: GraspViewer) -> None:
     recorded = [o for o in viewer.hold_outcomes if o.result is not None and o.result.trajectory]
     if recorded:
         viewer.play(recorded[0].task.slot, wait=True, fps=500.0)
-        obj = viewer._object_drawing
+        obj = viewer.scene.object_drawing
         assert obj is not None and np.allclose(obj.root.position, 0.0)  # back at rest afterwards
 
 
@@ -310,10 +312,22 @@ def test_port_is_free_after_stop(tab: Page, viewer: GraspViewer) -> None:
         s.listen()
 
 
-def test_update_latency_benchmark() -> None:
-    """Runs after the browser tests' server has stopped (one server at a time)."""
-    result = measure_update_latency(8, object="box", warmup=2)
-    assert result["n"] == 8
+def test_update_latency_benchmark(capsys: pytest.CaptureFixture[str]) -> None:
+    """``machagrasp-viewer --bench``; runs after the browser tests' server has stopped (one server at a time)."""
+    assert viewer_main(["--bench", "--n", "8", "--object", "box", "--warmup", "2", "--json"]) == 0
+    out = capsys.readouterr().out.strip().splitlines()
+    assert len(out) == 1, out  # the figures only: the server's banner goes to stderr
+    result = json.loads(out[0])
+    assert result["bench"] == "viewer" and result["n"] == 8
     assert result["predictions"] == 16  # both hands, every move
-    assert 0.0 < result["p50_ms"] <= result["p95_ms"]
-    assert result["peak_rss_mb"] < 1500.0
+    assert 0.0 < result["p50_ms"] <= result["p95_ms"] <= result["max_ms"]
+    assert 0.0 < result["peak_rss_mb"] < 1500.0
+    lines = figure_lines(result)
+    assert f"p50 {result['p50_ms']} ms" in lines[1] and f"max {result['max_ms']} ms" in lines[1]
+    assert f"server peak RSS {result['peak_rss_mb']} MB" in lines[2]
+
+
+def test_bench_bad_object_is_a_one_line_error(capsys: pytest.CaptureFixture[str]) -> None:
+    assert viewer_main(["--bench", "--n", "2", "--object", "procedural:teapot:1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("error: unknown procedural family 'teapot'") and "Traceback" not in "".join(err)

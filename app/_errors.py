@@ -1,0 +1,40 @@
+"""Errors in the GUI: a one-line text for the panels, and the guard that keeps a failing callback from
+taking anything down."""
+
+from __future__ import annotations
+
+import traceback
+from collections.abc import Callable
+
+import viser
+
+from machagrasp.errors import MachaGraspError
+
+
+def error_text(e: BaseException) -> str:
+    """A :class:`MachaGraspError`'s own message (it says what to do); ``Type: message`` for anything else."""
+    return str(e) if isinstance(e, MachaGraspError) else f"{type(e).__name__}: {e}"
+
+
+def guard(
+    report: Callable[[str], None],
+) -> Callable[[Callable[[viser.GuiEvent], None]], Callable[[viser.GuiEvent], None]]:
+    """Decorator for GUI callbacks: an error becomes ``report("**Error:** ...")`` and a red notification in
+    the tab that caused it (unexpected ones also print their traceback on the server)."""
+
+    def decorate(fn: Callable[[viser.GuiEvent], None]) -> Callable[[viser.GuiEvent], None]:
+        def wrapped(event: viser.GuiEvent) -> None:
+            try:
+                fn(event)
+            except Exception as e:
+                if not isinstance(e, MachaGraspError):
+                    traceback.print_exc()
+                report(f"**Error:** {error_text(e)}")
+                if event.client is not None:
+                    event.client.add_notification(
+                        "MachaGrasp", error_text(e), color="red", auto_close_seconds=8.0
+                    )
+
+        return wrapped
+
+    return decorate
