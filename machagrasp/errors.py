@@ -110,6 +110,11 @@ class ConfigError(MachaGraspError):
     """A run configuration is inconsistent."""
 
 
+class ArrayShapeError(MachaGraspError, ValueError):
+    """An array handed to a public API has the wrong shape (e.g. a joint vector whose length is not the hand's
+    DoF count). Also a ``ValueError``, what Python code expects for a bad argument."""
+
+
 # --- warnings ---------------------------------------------------------------------------------------
 class VersionDriftWarning(UserWarning):
     """Stored data (a data set, a checkpoint) was made with other versions of a mesh- or verdict-making package."""

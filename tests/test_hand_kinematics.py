@@ -7,6 +7,7 @@ import pytest
 import torch
 import yourdfpy
 
+from machagrasp.errors import ArrayShapeError, MachaGraspError
 from machagrasp.hand import KAL_LAMBDA
 
 
@@ -71,6 +72,26 @@ def test_batched_equals_loop(any_hand, batch, dtype):
         looped = torch.cat([fn(qi) for qi in q])
         assert batched.shape == looped.shape
         assert torch.allclose(batched, looped, atol=tol)
+
+
+@pytest.mark.parametrize("shape", ["short", "long", "batch_short", "three_d", "scalar"])
+def test_wrong_q_shape_is_a_typed_error(any_hand, shape):
+    kin = any_hand.kinematics()
+    D = any_hand.dof
+    q = {
+        "short": np.zeros(D - 1),
+        "long": np.zeros(D + 1),
+        "batch_short": np.zeros((3, D - 1)),
+        "three_d": np.zeros((2, 3, D)),
+        "scalar": np.zeros(()),
+    }[shape]
+    for fn in (kin.link_poses, kin.tip_positions, kin.tip_jacobians, kin.kal_weights):
+        with pytest.raises(ArrayShapeError) as info:
+            fn(q)
+        assert isinstance(info.value, MachaGraspError) and isinstance(info.value, ValueError)
+        message = str(info.value)
+        assert f"q has shape {q.shape}, the hand has {D} DoF" in message
+        assert "HandModel.dof_names" in message  # the fix names where the order of q comes from
 
 
 def test_kal_weights_positive_mean_one(any_hand):

@@ -16,6 +16,7 @@ import torch
 from pytorch_kinematics import frame as pk_frame
 from pytorch_kinematics import transforms as pk_tf
 
+from ..errors import ArrayShapeError
 from ._types import Joint
 
 # Row weights lambda_r of the KAL weights: translation rows 1.0, rotation rows 0.05 (paper, Sec. III-E).
@@ -128,11 +129,17 @@ class HandKinematics:
         return q @ self._A.T + self._b
 
     def _as_batch(self, q: torch.Tensor | np.ndarray) -> torch.Tensor:
+        """(D,) or (B, D) -> (B, D) in this kinematics' dtype; any other shape is an :class:`ArrayShapeError`."""
         qt = torch.as_tensor(q, dtype=self.dtype)
+        shape = tuple(qt.shape)
         if qt.ndim == 1:
             qt = qt[None]
-        if qt.shape[-1] != self.dof:
-            raise ValueError(f"q has {qt.shape[-1]} entries, the hand has {self.dof} DoF")
+        if qt.ndim != 2 or qt.shape[-1] != self.dof:
+            raise ArrayShapeError(
+                f"q has shape {shape}, the hand has {self.dof} DoF",
+                fix=f"pass q of shape ({self.dof},) or (B, {self.dof}): one value per independent joint, in the "
+                "order of HandModel.dof_names",
+            )
         return qt
 
     def link_poses(self, q: torch.Tensor | np.ndarray) -> torch.Tensor:
