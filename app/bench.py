@@ -21,6 +21,7 @@ import numpy as np
 import tyro
 
 from machagrasp._procs import peak_rss_mb
+from machagrasp.errors import ConfigError
 
 from ._config import ViewerConfig
 from ._predictor import Predictor, default_checkpoints
@@ -65,10 +66,17 @@ def measure_update_latency(
 
     Returns:
         ``{"n", "p50_ms", "p95_ms", "max_ms", "mean_ms", "peak_rss_mb", "hand", "object", "models",
-        "compare_shown"}``.
+        "predictions", "compare_shown"}``.
+
+    Raises:
+        ConfigError: ``n < 1`` or ``warmup < 0``; the viewer's errors for a bad hand, object or checkpoint.
     """
     from ._viewer import GraspViewer
 
+    if n < 1 or warmup < 0:
+        raise ConfigError(
+            f"need n >= 1 timed moves and warmup >= 0, got n={n}, warmup={warmup}", fix="pass --n 50"
+        )
     predictor: Predictor | None = None
     cmp: Predictor | None = None
     source = "checkpoints"

@@ -327,7 +327,16 @@ def test_update_latency_benchmark(capsys: pytest.CaptureFixture[str]) -> None:
     assert f"server peak RSS {result['peak_rss_mb']} MB" in lines[2]
 
 
-def test_bench_bad_object_is_a_one_line_error(capsys: pytest.CaptureFixture[str]) -> None:
-    assert viewer_main(["--bench", "--n", "2", "--object", "procedural:teapot:1"]) == 2
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--object", "procedural:teapot:1"], "error: unknown procedural family 'teapot'"),
+        (["--n", "0"], "error: need n >= 1 timed moves"),
+    ],
+)
+def test_bench_bad_input_is_a_one_line_error(
+    capsys: pytest.CaptureFixture[str], args: list[str], message: str
+) -> None:
+    assert viewer_main(["--bench", *args]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err[-1].startswith("error: unknown procedural family 'teapot'") and "Traceback" not in "".join(err)
+    assert err[-1].startswith(message) and "Traceback" not in "".join(err)
