@@ -15,6 +15,7 @@ from typing import Any
 
 import torch
 
+from ._io import atomic_write
 from .errors import CheckpointError, ConfigError
 from .model import MachaGraspNet, ModelConfig, config_from_dict, config_to_dict
 
@@ -24,18 +25,13 @@ FORMAT_VERSION = "1"
 
 def save_checkpoint(path: Path | str, net: MachaGraspNet, meta: dict[str, Any]) -> None:
     """Write ``net``'s weights and ``meta`` (JSON-able; ``model_config`` is added) atomically."""
-    from safetensors.torch import save_file
+    from safetensors.torch import save
 
-    from .data._schema import atomic_write_bytes
-
-    path = Path(path)
     meta = {**meta, "model_config": config_to_dict(net.cfg)}
     tensors = {k: v.detach().contiguous().cpu() for k, v in net.state_dict().items()}
     header = {"format": FORMAT, "format_version": FORMAT_VERSION, "meta": json.dumps(meta)}
-    tmp = path.with_name(f".{path.name}.tmp")
-    save_file(tensors, str(tmp), metadata=header)
-    atomic_write_bytes(path, lambda f: f.write(tmp.read_bytes()))
-    tmp.unlink(missing_ok=True)
+    blob = save(tensors, metadata=header)
+    atomic_write(path, lambda f: f.write(blob))
 
 
 def read_meta(path: Path | str) -> dict[str, Any]:
@@ -124,13 +120,17 @@ def load_checkpoint(path: Path | str) -> tuple[MachaGraspNet, dict[str, Any]]:
     return net, meta
 
 
-def torch_load_safe(path: Path | str) -> Any:
-    """Resume state (optimizer etc.) saved with torch.save: loaded with ``weights_only=True``."""
+def torch_load_safe(
+    path: Path | str,
+    what: str = "the training state",
+    fix: str = "delete it to restart training from the last good checkpoint",
+) -> Any:
+    """A file saved with ``torch.save`` (resume state, caches), loaded with ``weights_only=True``.
+
+    ``what`` names the file in the :class:`CheckpointError` raised when it is unreadable (truncated, corrupt
+    or holding pickled objects), and ``fix`` says what to do about it.
+    """
     try:
         return torch.load(str(path), map_location="cpu", weights_only=True)
     except Exception as e:
-        raise CheckpointError(
-            f"cannot load the training state ({type(e).__name__}: {e})",
-            source=path,
-            fix="delete it to restart training from the last good checkpoint",
-        ) from None
+        raise CheckpointError(f"cannot load {what} ({type(e).__name__}: {e})", source=path, fix=fix) from None

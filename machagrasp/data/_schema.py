@@ -35,13 +35,12 @@ skips the shards that exist.
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from .._io import atomic_write
 from .._versions import warn_on_version_drift
 from ..errors import DataError
 
@@ -71,24 +70,12 @@ def shard_name(index: int) -> str:
     return f"shard-{index:05d}.npz"
 
 
-def atomic_write_bytes(path: Path, write) -> None:
-    """Write through ``write(file)`` to a temporary file beside ``path``, then rename it into place."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            write(f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+atomic_write_bytes = atomic_write
+"""The old name of :func:`machagrasp._io.atomic_write`, kept for the modules that still import it here."""
 
 
 def write_shard(path: Path, arrays: dict[str, np.ndarray]) -> None:
-    atomic_write_bytes(path, lambda f: np.savez_compressed(f, allow_pickle=False, **arrays))
+    atomic_write(path, lambda f: np.savez_compressed(f, allow_pickle=False, **arrays))
 
 
 def read_shard(path: Path) -> dict[str, np.ndarray]:
@@ -103,7 +90,7 @@ def read_shard(path: Path) -> dict[str, np.ndarray]:
 
 def write_manifest(data_dir: Path, manifest: dict[str, Any]) -> None:
     text = json.dumps(manifest, indent=2, sort_keys=False)
-    atomic_write_bytes(data_dir / "manifest.json", lambda f: f.write(text.encode()))
+    atomic_write(data_dir / "manifest.json", lambda f: f.write(text.encode()))
 
 
 def read_manifest(data_dir: Path, *, check_versions: bool = True) -> dict[str, Any]:

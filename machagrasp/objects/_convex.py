@@ -6,7 +6,6 @@ import dataclasses
 import hashlib
 import json
 import logging
-import os
 import subprocess
 import sys
 import tempfile
@@ -18,6 +17,7 @@ import numpy as np
 import trimesh
 from scipy.spatial import ConvexHull, QhullError
 
+from .._io import atomic_write
 from .._paths import cache_dir
 from ..errors import ObjectError
 
@@ -293,18 +293,12 @@ def _write_parts(path: Path, parts: list[trimesh.Trimesh]) -> None:
     faces = np.concatenate([p.faces for p in parts]).astype(np.int64)  # (sum F_i, 3)
     vertex_counts = np.array([len(p.vertices) for p in parts], dtype=np.int64)  # (P,)
     face_counts = np.array([len(p.faces) for p in parts], dtype=np.int64)  # (P,)
-    tmp: str | None = None
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp.npz")
-        with os.fdopen(fd, "wb") as handle:
-            np.savez(
+        atomic_write(
+            path,
+            lambda handle: np.savez(
                 handle, vertices=vertices, faces=faces, vertex_counts=vertex_counts, face_counts=face_counts
-            )
-        os.replace(tmp, path)
-        tmp = None
+            ),
+        )
     except OSError as exc:
         warnings.warn(f"could not write convex-decomposition cache {path} ({exc})", stacklevel=3)
-    finally:
-        if tmp is not None:
-            Path(tmp).unlink(missing_ok=True)
