@@ -167,7 +167,7 @@ def test_palm_and_approach(any_hand):
 
 
 # Closing ground truth: which way each flex joint curls the finger (manufacturer convention; the shared
-# robotiq_3finger URDF closes towards its lower limits, as DESIGN.md notes).
+# robotiq_3finger URDF closes towards its lower limits).
 CLOSES_UP = {
     "bundled:shadowhand": 1,
     "bundled:allegro": 1,
