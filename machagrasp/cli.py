@@ -24,9 +24,13 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
     ("synth",): ("machagrasp.data._synth_cli", "synth_main", "synthesise grasps with the closing oracle"),
     ("holdtest",): ("machagrasp.data._replay_cli", "holdtest_main", "replay stored grasps in the hold test"),
     ("stats",): ("machagrasp.data._synth_cli", "stats_main", "counts and yields of a data set"),
-    ("pretrain-objects",): ("machagrasp.train", "pretrain_main", "pretrain the PointNet++ autoencoder"),
-    ("train",): ("machagrasp.train", "train_main", "train MachaGrasp (KAL or MSE)"),
-    ("finetune",): ("machagrasp.finetune", "finetune_main", "few-shot adaptation to a new hand"),
+    ("pretrain-objects",): (
+        "machagrasp.training.cli",
+        "pretrain_main",
+        "pretrain the PointNet++ autoencoder",
+    ),
+    ("train",): ("machagrasp.training.cli", "train_main", "train MachaGrasp (KAL or MSE)"),
+    ("finetune",): ("machagrasp.training.cli", "finetune_main", "few-shot adaptation to a new hand"),
     ("calibrate",): (
         "machagrasp.calibrate",
         "calibrate_main",

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
+import io
 import json
 import os
 import subprocess
@@ -19,7 +21,7 @@ from machagrasp.errors import CheckpointError, ConfigError
 from machagrasp.hand import load_hand
 from machagrasp.objects import procedural
 from machagrasp.predict import MachaGrasp
-from machagrasp.train import TrainConfig, train
+from machagrasp.training import TrainConfig, train
 
 
 @pytest.fixture(scope="module")
@@ -98,6 +100,95 @@ def test_resume_continues_the_log(tiny_data, tmp_path):
     _train(tiny_data, out, epochs=3, resume=True)
     rows = list(csv.DictReader((out / "log.csv").open()))
     assert [int(r["epoch"]) for r in rows] == [1, 2, 3]
+
+
+def test_resume_of_a_finished_run_keeps_its_summary(tiny_data, tmp_path):
+    """Resuming a run that has no epoch left trains nothing and must not blank ``summary.json``; with the
+    summary gone, it is rebuilt from the saved state."""
+    out = tmp_path / "run"
+    first = _train(tiny_data, out, epochs=1)
+    written = json.loads((out / "summary.json").read_text())
+    assert written == first and written["epochs"] == 1
+    again = _train(tiny_data, out, epochs=1, resume=True)
+    assert again == first and json.loads((out / "summary.json").read_text()) == first
+    (out / "summary.json").unlink()
+    rebuilt = _train(tiny_data, out, epochs=1, resume=True)
+    assert set(rebuilt) == set(first) and rebuilt["epochs"] == 1
+    assert rebuilt["best_val_loss"] == first["best_val_loss"]
+    assert rebuilt["val"]["loss"] == pytest.approx(first["val"]["loss"], rel=1e-5)
+    assert json.loads((out / "summary.json").read_text()) == rebuilt
+    assert len(list(csv.DictReader((out / "log.csv").open()))) == 1
+
+
+def test_feature_cache_is_written_atomically(tiny_data, tmp_path, monkeypatch):
+    """A write that dies half way leaves no cache behind (not half of one that the next run trips on)."""
+    real_save = torch.save
+
+    def dies_half_way(obj, f, *args, **kwargs):
+        buf = io.BytesIO()
+        real_save(obj, buf)
+        half = buf.getvalue()[: len(buf.getvalue()) // 2]
+        if isinstance(f, str | os.PathLike):
+            Path(f).write_bytes(half)
+        else:
+            f.write(half)
+        raise OSError("no space left on device")
+
+    monkeypatch.setattr(torch, "save", dies_half_way)
+    with pytest.raises(OSError, match="no space"):
+        _train(tiny_data, tmp_path / "run", epochs=1)
+    assert not (tmp_path / "run" / "feature_cache.pt").exists()
+    assert not [p.name for p in (tmp_path / "run").iterdir() if "feature_cache" in p.name]
+
+
+def test_truncated_feature_cache_is_named_and_rebuilt(tiny_data, tmp_path):
+    from machagrasp.training.features import read_feature_cache
+
+    out = tmp_path / "run"
+    _train(tiny_data, out, epochs=1)
+    cache = out / "feature_cache.pt"
+    ids = torch.load(cache, weights_only=True)["object_ids"]
+    data = cache.read_bytes()
+    cache.write_bytes(data[: len(data) // 2])
+    with pytest.raises(CheckpointError, match="feature cache") as err:
+        read_feature_cache(cache, ids)
+    assert "feature_cache.pt" in str(err.value) and "training state" not in str(err.value)
+    with pytest.warns(UserWarning, match="rebuilding the feature cache.*feature_cache.pt"):
+        _train(tiny_data, out, epochs=2, resume=True)
+    assert read_feature_cache(cache, ids).shape[:2] == (len(ids), 2)
+    assert [int(r["epoch"]) for r in csv.DictReader((out / "log.csv").open())] == [1, 2]
+
+
+def test_finetune_forwards_every_training_option(tmp_path):
+    """``finetune`` takes every option a training run shares (weight decay, rotations, robust-only and the
+    split seed among them) and passes each on; the network's own options come from the base checkpoint."""
+    import tyro
+
+    from machagrasp.model import MachaGraspNet, ModelConfig
+    from machagrasp.training import RunOptions, TrainConfig
+    from machagrasp.training.finetune import SET_FROM_CHECKPOINT, FinetuneArgs, finetune_config
+
+    base = tmp_path / "base.safetensors"
+    save_checkpoint(base, MachaGraspNet(ModelConfig.cpu()), {"name": "BASE", "loss": "mse", "n_points": 512})
+    argv = ["--checkpoint", str(base), "--hand", "robotiq3f", "--data", "d1", "d2", "--out", "ft"]
+    argv += ["--weight-decay", "0.5", "--n-rotations", "3", "--robust-only", "--split-seed", "7"]
+    args = tyro.cli(FinetuneArgs, args=argv)
+    cfg = finetune_config(args)
+    assert (cfg.weight_decay, cfg.n_rotations, cfg.robust_only, cfg.split_seed) == (0.5, 3, True, 7)
+    assert (cfg.epochs, cfg.batch_size, cfg.lr, cfg.warmup_epochs) == (60, 64, 3e-4, 3)  # few-shot defaults
+    assert cfg.loss == "mse" and cfg.name == "BASE few-shot robotiq3f" and cfg.n_points == 512
+    assert cfg.hands == ("robotiq3f",) and cfg.init_checkpoint == base
+    assert cfg.data == (Path("d1"), Path("d2")) and cfg.out == Path("ft")
+    # every training option is a fine-tuning option too, or one that fine-tuning sets from the checkpoint
+    ft_fields = {f.name for f in dataclasses.fields(FinetuneArgs)}
+    for f in dataclasses.fields(TrainConfig):
+        assert f.name in ft_fields or f.name in SET_FROM_CHECKPOINT, f.name
+    # and each shared one is passed on as given
+    changed = {"threads": 3, "resume": True, "freeze_morphology": True, "log_every": 5, "seed": 4}
+    cfg = finetune_config(dataclasses.replace(args, loss="kal", name="N", **changed))
+    for f in dataclasses.fields(RunOptions):
+        assert getattr(cfg, f.name) == getattr(args, f.name) or f.name in changed, f.name
+    assert all(getattr(cfg, k) == v for k, v in changed.items()) and (cfg.loss, cfg.name) == ("kal", "N")
 
 
 def test_mse_ablation_and_finetune(tiny_data, tmp_path):
@@ -194,6 +285,10 @@ def test_bad_checkpoints(tmp_path):
 
     net = MachaGraspNet(ModelConfig.cpu())
     save_checkpoint(tmp_path / "ok.safetensors", net, {"name": "x"})
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "junk.safetensors",
+        "ok.safetensors",
+    ]  # no temp file
     from safetensors.torch import load_file, save_file
 
     tensors = load_file(str(tmp_path / "ok.safetensors"))

@@ -1,0 +1,66 @@
+"""The options of a training run: :class:`RunOptions` (what fine-tuning shares), :class:`TrainConfig`, and
+the model presets."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+from ..model import ModelConfig
+
+DEFAULT_AE = "pointnet_ae.safetensors"
+"""File name of the bundled object-autoencoder checkpoint (under ``static_assets/checkpoints``)."""
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """The options every training run takes, fine-tuning included: :class:`TrainConfig` and
+    :class:`~machagrasp.training.finetune.FinetuneArgs` both inherit them, so an option added here reaches
+    both commands."""
+
+    data: tuple[Path, ...]
+    """One or more data set folders (``machagrasp synth`` output)."""
+    out: Path
+    """Run folder (created; an existing one is resumed with ``--resume``)."""
+    epochs: int = 40
+    batch_size: int = 256
+    lr: float = 1e-3
+    """Peak learning rate (the paper's 1e-5 at batch 256 is for 1.69 M grasps; see MODEL_CARD.md)."""
+    weight_decay: float = 1e-4
+    warmup_epochs: int = 2
+    n_rotations: int = 8
+    """Fixed augmentation rotations per object whose frozen-encoder features are cached."""
+    robust_only: bool = False
+    """Train on grasps that also survived a perturbed replay only."""
+    split_seed: int = 0
+    seed: int = 0
+    threads: int | None = None
+    resume: bool = False
+    freeze_morphology: bool = False
+    """Keep the morphology encoder fixed (fine-tuning ablation)."""
+    log_every: int = 20
+
+
+@dataclass(frozen=True)
+class TrainConfig(RunOptions):
+    """Train MachaGrasp on synthesised grasps: L_eig + L_KAL, or L_eig + L_MSE as the ablation (--loss)."""
+
+    # the options shared with fine-tuning are RunOptions'; these choose the model and the loss
+
+    loss: Literal["kal", "mse"] = "kal"
+    preset: Literal["cpu", "paper"] = "cpu"
+    n_points: int = 1024
+    pretrained_objects: Path | None = None
+    """Autoencoder checkpoint for the object encoder (default: the bundled one, else train from scratch)."""
+    hands: tuple[str, ...] | None = None
+    """Restrict to these hands (default: every hand in the data)."""
+    name: str | None = None
+    """Name stored in the checkpoint (default: the loss in capitals)."""
+    init_checkpoint: Path | None = None
+    """Start from this checkpoint's weights (fine-tuning)."""
+
+
+def preset_config(name: str) -> ModelConfig:
+    """The model configuration of a ``--preset``."""
+    return ModelConfig.cpu() if name == "cpu" else ModelConfig.paper()

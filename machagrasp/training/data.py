@@ -1,0 +1,119 @@
+"""The data a run trains on: the train / val splits, the per-hand table (tokens, ground-truth eigengrasps),
+KAL weights at the ground truth, and the batches of one step."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from torch import Tensor
+
+from ..data import AugmentConfig, GraspSet, augment_pose, eigengrasps, load_grasps
+from ..errors import DataError
+from ..hand import HandBatch, HandModel, hand_batch, load_hand
+from .config import TrainConfig
+
+StepInputs = tuple[HandBatch, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor]
+"""The arguments of :meth:`~machagrasp.training.step.TrainStep.forward`."""
+
+
+def load_splits(cfg: TrainConfig) -> tuple[GraspSet, GraspSet, GraspSet]:
+    """(every grasp of the run's hands, the training split, the validation split)."""
+    grasps = load_grasps(list(cfg.data), robust_only=cfg.robust_only)
+    if cfg.hands:
+        grasps = grasps.only_hands(cfg.hands)
+    train = grasps.split("train", cfg.split_seed)
+    val = grasps.split("val", cfg.split_seed)
+    if len(train) == 0 or len(val) == 0:
+        raise DataError(f"{len(train)} training and {len(val)} validation grasps", fix="synthesise more")
+    return grasps, train, val
+
+
+@dataclass(eq=False)
+class HandTable:
+    """Per-hand tensors, indexed by the data set's hand index."""
+
+    models: list[HandModel]
+    batch: HandBatch
+    """(H, ...) tokens and graph, padded."""
+    E_star: Tensor
+    """(H, K, D_max) ground-truth eigengrasps (whitened, uncentred PCA of the training articulations)."""
+    explained: list[list[float]]
+
+
+def build_hand_table(grasps: GraspSet, train: GraspSet, k: int, d_max: int) -> HandTable:
+    """Load the data set's hands (checking that their URDFs did not change) and their ``k`` eigengrasps."""
+    models = [load_hand(h["source"]) for h in grasps.hands]
+    for m, h in zip(models, grasps.hands):
+        if m.urdf_hash != h["urdf_hash"]:
+            raise DataError(
+                f"hand {h['name']} changed since the data was synthesised",
+                source=h["source"],
+                fix="retrain on data synthesised with this URDF",
+            )
+    E_star = torch.zeros(len(models), k, d_max)
+    explained = []
+    for i, m in enumerate(models):
+        q = train.q[train.hand_index == i, : m.dof]
+        if len(q) < 2:
+            raise DataError(f"no training grasps for {m.name}", fix="check --hands and the data sets")
+        E, ex = eigengrasps(q, k)
+        E_star[i, :, : m.dof] = torch.from_numpy(E).float()
+        explained.append([round(float(x), 4) for x in ex])
+    return HandTable(models, hand_batch(models, d_max), E_star, explained)
+
+
+def kal_weight_table(grasps: GraspSet, hands: HandTable, d_max: int) -> Tensor:
+    """(G, D_max) KAL weights at each grasp's ground-truth q (zero beyond the DoF)."""
+    w = torch.zeros(len(grasps), d_max)
+    for i, hand in enumerate(hands.models):
+        sel = np.nonzero(grasps.hand_index == i)[0]
+        kin = hand.kinematics(torch.float64)
+        for start in range(0, len(sel), 2048):
+            idx = sel[start : start + 2048]
+            w[idx, : hand.dof] = kin.kal_weights(torch.from_numpy(grasps.q[idx, : hand.dof])).float()
+    return w
+
+
+def split_tensors(s: GraspSet, hands: HandTable, d_max: int) -> dict[str, Tensor]:
+    """A split as tensors: ``hand``, ``obj`` (indices), ``t``, ``R`` (wrist pose), ``q`` and KAL ``w``."""
+    return {
+        "hand": torch.from_numpy(s.hand_index),
+        "obj": torch.from_numpy(s.object_index),
+        "t": torch.from_numpy(s.T_object_wrist[:, :3, 3]).float(),
+        "R": torch.from_numpy(s.T_object_wrist[:, :3, :3]).float(),
+        "q": torch.from_numpy(s.q[:, :d_max]).float(),
+        "w": kal_weight_table(s, hands, d_max),
+    }
+
+
+@dataclass(eq=False)
+class BatchMaker:
+    """Turns sample indices of a split into the inputs of one training step."""
+
+    hands: HandTable
+    feats: Tensor
+    """(n_obj, A, F) cached object features, one per bank rotation."""
+    bank: Tensor
+    """(A, 3, 3) the augmentation rotations; entry 0 is the identity."""
+    aug: AugmentConfig
+    gen: torch.Generator
+    """Draws the rotations and the pose / articulation noise (its state is part of the resume state)."""
+
+    def __call__(self, data: dict[str, Tensor], idx: Tensor, augment: bool) -> StepInputs:
+        """The batch ``idx`` of ``data``: augmented (a random bank rotation and noise) or clean."""
+        d_max = self.hands.E_star.shape[2]
+        uniq, inv = torch.unique(data["hand"][idx], return_inverse=True)
+        hb = self.hands.batch.index(uniq)
+        if augment:
+            a = torch.randint(0, len(self.bank), (len(idx),), generator=self.gen)
+            t, R, q = augment_pose(
+                self.bank[a], data["t"][idx], data["R"][idx], data["q"][idx], self.aug, self.gen
+            )
+            q = q * (torch.arange(d_max)[None] < hb.dof[inv][:, None])
+        else:
+            a = torch.zeros(len(idx), dtype=torch.long)
+            t, R, q = data["t"][idx], data["R"][idx], data["q"][idx]
+        f = self.feats[data["obj"][idx], a]
+        return hb, inv, self.hands.E_star[uniq], f, t, R, q, data["w"][idx]

@@ -1,0 +1,165 @@
+"""``machagrasp train``: :func:`train` puts the pieces of a run together, then runs its epochs."""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from typing import Any
+
+import torch
+from torch import nn
+
+from .._procs import peak_rss_mb
+from ..data import AugmentConfig, GraspSet, rotation_bank
+from ..model import MachaGraspNet
+from .config import TrainConfig
+from .data import BatchMaker, HandTable, build_hand_table, load_splits, split_tensors
+from .distributed import barrier, init_distributed
+from .features import CACHE_NAME, ensure_feature_cache
+from .loop import Trainer
+from .network import build_network, freeze_morphology, normalise_object_features, normalise_tokens
+from .run_state import RunFolder, make_summary, run_meta
+from .step import TrainStep, make_optimizer
+
+
+def train(cfg: TrainConfig, progress: bool = True) -> dict[str, Any]:
+    """Train (or fine-tune, with ``init_checkpoint``) and return the summary written to ``summary.json``.
+
+    A run resumed (``resume``) after its last epoch trains nothing and keeps the summary it wrote, or
+    rebuilds it from the saved state when that file is gone.
+    """
+    rank, world = init_distributed()
+    torch.set_num_threads(cfg.threads or max(1, (os.cpu_count() or 2) // world))
+    torch.manual_seed(cfg.seed)
+    run = RunFolder(cfg.out)
+    run.prepare(cfg.resume, rank, world)
+    grasps, train_set, val_set = load_splits(cfg)
+    net, meta_init = build_network(cfg)
+    trainer, hands = _trainer(cfg, net, grasps, train_set, rank, world, progress)
+    start_epoch, best = 0, math.inf
+    if cfg.resume and run.state.exists():
+        start_epoch, best = run.load_state(trainer)
+    d_max = net.cfg.morphology.d_max
+    tr, va = split_tensors(train_set, hands, d_max), split_tensors(val_set, hands, d_max)
+    if rank == 0:
+        run.start(cfg, start_epoch)
+    meta = run_meta(cfg, grasps, hands, len(train_set), len(val_set), meta_init)
+
+    t_start = time.perf_counter()
+    summary: dict[str, Any] | None = None
+    for epoch in range(start_epoch, cfg.epochs):
+        t0 = time.perf_counter()
+        tr_stats = trainer.train_epoch(epoch, tr, f"epoch {epoch + 1}/{cfg.epochs}", progress)
+        val = trainer.validate(va)
+        improved, best = val["loss"] < best, min(best, val["loss"])
+        if rank == 0:
+            _record_epoch(run, trainer, cfg, meta, epoch + 1, tr_stats, val, improved, best, t0, progress)
+        summary = make_summary(
+            epoch + 1, best, val, len(train_set), len(val_set), time.perf_counter() - t_start, world
+        )
+    if summary is None:  # nothing left to train: the run was finished already
+        summary = run.read_summary(start_epoch) or make_summary(
+            start_epoch,
+            best,
+            trainer.validate(va),
+            len(train_set),
+            len(val_set),
+            time.perf_counter() - t_start,
+            world,
+        )
+    if rank == 0:
+        run.write_summary(summary)
+    barrier(world)
+    return summary
+
+
+def _trainer(
+    cfg: TrainConfig,
+    net: MachaGraspNet,
+    grasps: GraspSet,
+    train_set: GraspSet,
+    rank: int,
+    world: int,
+    progress: bool,
+) -> tuple[Trainer, HandTable]:
+    """The hand table, the (cached) object features and the optimizer of a run, as a :class:`Trainer`;
+    a fresh network takes its input statistics from the training data first."""
+    mcfg = net.cfg.morphology
+    hands = build_hand_table(grasps, train_set, mcfg.n_eigengrasps, mcfg.d_max)
+    if not cfg.init_checkpoint:
+        normalise_tokens(net, hands)
+    if cfg.freeze_morphology:
+        freeze_morphology(net)
+    aug = AugmentConfig()
+    bank = rotation_bank(cfg.n_rotations, aug.max_rotation_deg, seed=cfg.seed)
+    ids = [str(o) for o in grasps.object_ids]
+    feats = ensure_feature_cache(
+        cfg.out / CACHE_NAME,
+        net,
+        grasps.points,
+        ids,
+        bank,
+        aug,
+        cfg.n_points,
+        cfg.seed,
+        rank,
+        world,
+        progress,
+    )
+    if not cfg.init_checkpoint:
+        normalise_object_features(net, feats, train_set)
+    step = TrainStep(net, cfg.loss)
+    model: nn.Module = step
+    if world > 1:
+        model = nn.parallel.DistributedDataParallel(step, find_unused_parameters=cfg.freeze_morphology)
+    steps_per_epoch = max(1, len(train_set) // (cfg.batch_size * world))
+    params, opt, sched = make_optimizer(
+        net, cfg.lr, cfg.weight_decay, cfg.warmup_epochs * steps_per_epoch, steps_per_epoch * cfg.epochs
+    )
+    gen = torch.Generator().manual_seed(cfg.seed * 1000 + rank)
+    trainer = Trainer(
+        step=step,
+        model=model,
+        params=params,
+        opt=opt,
+        sched=sched,
+        batches=BatchMaker(hands, feats, bank, aug, gen),
+        batch_size=cfg.batch_size,
+        steps_per_epoch=steps_per_epoch,
+        seed=cfg.seed,
+        rank=rank,
+        world=world,
+        log_every=cfg.log_every,
+    )
+    return trainer, hands
+
+
+def _record_epoch(
+    run: RunFolder,
+    trainer: Trainer,
+    cfg: TrainConfig,
+    meta: dict[str, Any],
+    epoch: int,
+    tr_stats: dict[str, float],
+    val: dict[str, float],
+    improved: bool,
+    best: float,
+    t0: float,
+    progress: bool,
+) -> None:
+    """Rank 0, after ``epoch`` (from 1): the log row, the checkpoints, the resume state, the plot."""
+    from .run_log import append_log, plot_log
+
+    dt = time.perf_counter() - t0
+    lr = float(trainer.sched.get_last_lr()[0])
+    append_log(run.log, epoch, lr, tr_stats, val, val[cfg.loss], dt, peak_rss_mb())
+    run.save_checkpoints(trainer.step.net, {**meta, "epoch": epoch, "val": val}, improved)
+    run.save_state(trainer, epoch, best)
+    plot_log(run.log, run.out / "loss.png")
+    if progress:
+        print(
+            f"epoch {epoch}/{cfg.epochs}  train {tr_stats['loss']:.4f} (mae {tr_stats['mae']:.3f} rad)  "
+            f"val {val['loss']:.4f} (mae {val['mae']:.3f} rad)  {dt:.0f} s  rss {peak_rss_mb():.0f} MB",
+            flush=True,
+        )
