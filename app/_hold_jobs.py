@@ -17,7 +17,15 @@ import numpy as np
 
 from machagrasp.hand import HandModel
 from machagrasp.objects import ObjectModel
-from machagrasp.sim import DIRECTION_NAMES, HoldResult, HoldTester, Scene, build_scene
+from machagrasp.sim import (
+    DIRECTION_NAMES,
+    HoldResult,
+    HoldTester,
+    Protocol,
+    Scene,
+    build_scene,
+    protocol_label,
+)
 
 
 class SceneCache:
@@ -96,6 +104,8 @@ class HoldTask:
     """(4, 4)."""
     q: np.ndarray
     """(D,)."""
+    protocol: Protocol = "strict"
+    """Which hold test: ``strict`` (ours), ``paper`` or ``dro`` (the anchors')."""
 
 
 @dataclass(frozen=True)
@@ -115,18 +125,20 @@ def format_outcome(outcome: HoldOutcome) -> str:
         return f"**{t.label}: error** — {outcome.error}"
     verdict = "**PASS**" if r.success else "**FAIL**"
     lines = [
-        f"**{t.label}**: {verdict} — reason `{r.reason}` ({r.protocol}, {outcome.seconds:.1f} s, "
+        f"**{t.label}**: {verdict} — reason `{r.reason}` ({protocol_label(r.protocol)}, {outcome.seconds:.1f} s, "
         f"{r.contact_count} contacts, penetration {r.penetration * 1000:.1f} mm)",
         "",
     ]
-    if r.protocol == "strict":
-        lines += ["| dir | move (mm) | turn (°) |", "|---|---|---|"]
-        for name, d, a in zip(DIRECTION_NAMES, r.translation, r.rotation_deg):
-            dm = "—" if np.isnan(d) else f"{d * 1000:.1f}"
-            da = "—" if np.isnan(a) else f"{a:.1f}"
-            lines.append(f"| {name} | {dm} | {da} |")
-    else:
+    if r.protocol == "paper":
         lines.append(f"object moved {float(r.translation[0]) * 1000:.1f} mm under gravity")
+        return "\n".join(lines)
+    lines += ["| dir | move (mm) | turn (°) |", "|---|---|---|"]
+    for name, d, a in zip(DIRECTION_NAMES, r.translation, r.rotation_deg, strict=True):
+        dm = "—" if np.isnan(d) else f"{d * 1000:.1f}"
+        da = "—" if np.isnan(a) else f"{a:.1f}"
+        lines.append(f"| {name} | {dm} | {da} |")
+    if r.failed_direction == "release":
+        lines.append("the object slipped out as the table released it")
     return "\n".join(lines)
 
 
@@ -177,7 +189,7 @@ class HoldJobs:
             try:
                 tester = self._scenes.tester(task.hand, task.obj)
                 self._on_progress(100.0 * (i + 0.3) / n, f"{task.label}: simulating ({i + 1}/{n})")
-                result = tester.run(task.T_object_wrist, task.q, record=True)
+                result = tester.run(task.T_object_wrist, task.q, protocol=task.protocol, record=True)
                 outcomes.append(HoldOutcome(task, result, None, time.perf_counter() - t0))
             except Exception as e:  # the GUI shows it; the server stays up
                 traceback.print_exc()

@@ -4,6 +4,7 @@ progress, the verdicts, and the choice of which recorded test to play back."""
 from __future__ import annotations
 
 from machagrasp.errors import MachaGraspError
+from machagrasp.sim import PROTOCOLS
 
 from ._hold_jobs import HoldJobs, HoldOutcome, HoldTask, SceneCache, format_outcome
 from ._panels import HoldPanel, set_value
@@ -33,13 +34,17 @@ class HoldResults:
         self.outcomes: list[HoldOutcome] = []
         """The last finished batch (empty after the hand or object changed)."""
 
-    def run(self, *, wait: bool, timeout: float) -> list[HoldOutcome]:
-        """Hold-test every visible hand at the current wrist, in the background; with ``wait``, block until
-        done and return the outcomes (else ``[]``). Raises :class:`MachaGraspError` if a test is running."""
+    def run(self, *, wait: bool, timeout: float, protocol: str | None = None) -> list[HoldOutcome]:
+        """Hold-test every visible hand at the current wrist with ``protocol`` (default: the panel's choice),
+        in the background; with ``wait``, block until done and return the outcomes (else ``[]``). Raises
+        :class:`MachaGraspError` if a test is running or the protocol is unknown."""
         st = self._state
+        chosen = protocol or str(self._panel.protocol.value)
+        if chosen not in PROTOCOLS:
+            raise MachaGraspError(f"unknown hold-test protocol {chosen!r}", fix=f"use one of {PROTOCOLS}")
         with st.lock:
             tasks = [
-                HoldTask(s.name, s.label, st.hand, st.obj, st.T.copy(), s.q.copy())
+                HoldTask(s.name, s.label, st.hand, st.obj, st.T.copy(), s.q.copy(), chosen)
                 for s in st.visible_slots()
             ]
             if not self.jobs.start(tasks):

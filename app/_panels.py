@@ -12,6 +12,8 @@ from typing import Any
 import viser
 from viser._gui_handles import GuiProgressBarHandle
 
+from machagrasp.sim import PROTOCOLS
+
 MODE_LIVE = "Live prediction"
 MODE_MANUAL = "Manual"
 LAYOUT_OVERLAID = "Overlaid"
@@ -70,6 +72,7 @@ class ComparePanel:
 
 @dataclass
 class HoldPanel:
+    protocol: viser.GuiDropdownHandle[str]
     run: viser.GuiButtonHandle
     progress: GuiProgressBarHandle
     status: viser.GuiMarkdownHandle
@@ -202,6 +205,12 @@ def _compare_panel(gui: viser.GuiApi) -> ComparePanel:
 def _hold_panel(gui: viser.GuiApi) -> HoldPanel:
     with gui.add_folder("Hold test"):
         return HoldPanel(
+            protocol=gui.add_dropdown(
+                "Protocol",
+                PROTOCOLS,
+                initial_value="strict",
+                hint="strict: ours (1 g pulls, 2 cm / 15°, ≤ 5 mm penetration); paper / dro: the anchors' checks",
+            ),
             run=gui.add_button("Run hold test", icon=viser.Icon.PLAYER_PLAY),
             progress=gui.add_progress_bar(0.0, visible=False),
             status=gui.add_markdown(""),

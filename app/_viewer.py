@@ -315,10 +315,13 @@ class GraspViewer:
     # ------------------------------------------------------------------------------------------------
     # Hold tests and playback
     # ------------------------------------------------------------------------------------------------
-    def run_hold_test(self, *, wait: bool = False, timeout: float = 120.0) -> list[HoldOutcome]:
-        """Hold-test every visible hand at the current wrist, in the background. With ``wait``, block until
-        done and return the outcomes (else ``[]``). Raises :class:`MachaGraspError` if a test is running."""
-        return self.holds.run(wait=wait, timeout=timeout)
+    def run_hold_test(
+        self, *, wait: bool = False, timeout: float = 120.0, protocol: str | None = None
+    ) -> list[HoldOutcome]:
+        """Hold-test every visible hand at the current wrist, in the background, with ``protocol`` (default:
+        the panel's selector: ``strict``, ``paper`` or ``dro``). With ``wait``, block until done and return
+        the outcomes (else ``[]``). Raises :class:`MachaGraspError` if a test is running."""
+        return self.holds.run(wait=wait, timeout=timeout, protocol=protocol)
 
     def play(self, slot: str = PRIMARY, *, wait: bool = False, fps: float = 30.0) -> None:
         """Play back the recorded object and finger motion of ``slot``'s last hold test in the scene."""

@@ -132,7 +132,7 @@ def test_paper_protocol_is_labelled_and_deterministic():
     tester = _tester("bundled:barrett")
     a = tester.run(g.T_object_wrist, g.q, protocol="paper")
     b = tester.run(g.T_object_wrist, g.q, protocol="paper")
-    assert a.protocol == "paper" and a.steps == round(200 * (1 / 60) / 0.004)
+    assert a.protocol == "paper" and a.steps == round(200 * (1 / 60) * 120)  # 2 substeps of 1/120 s
     assert a.success == b.success and np.allclose(a.translation, b.translation)
     far = g.T_object_wrist.copy()
     far[:3, 3] += 5.0 * far[:3, :3] @ -get_hand("bundled:barrett").approach_axis  # hand backed off 5 m

@@ -23,6 +23,7 @@ from app import LAYOUT_OVERLAID, LAYOUT_SIDE, MODE_LIVE, MODE_MANUAL, GraspViewe
 from app._panels import set_value
 from app.bench import figure_lines, free_port
 from app.main import main as viewer_main
+from machagrasp.errors import MachaGraspError
 
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = [
@@ -215,6 +216,18 @@ def test_hold_test_shows_result(tab: Page, viewer: GraspViewer) -> None:
         viewer.play(recorded[0].task.slot, wait=True, fps=500.0)
         obj = viewer.scene.object_drawing
         assert obj is not None and np.allclose(obj.root.position, 0.0)  # back at rest afterwards
+
+
+@needs_browser
+def test_hold_test_protocol_selector_runs_the_anchors_checks(tab: Page, viewer: GraspViewer) -> None:
+    assert "Protocol" in tab.text()
+    for protocol in ("paper", "dro"):
+        outcomes = viewer.run_hold_test(wait=True, timeout=120.0, protocol=protocol)
+        assert outcomes and all(o.result is not None and o.result.protocol == protocol for o in outcomes)
+        assert all(o.result is not None and o.result.protocol_version >= 1 for o in outcomes)
+    wait_for(lambda: "dro/" in tab.text(), what="the protocol and its version in the panel")
+    with pytest.raises(MachaGraspError, match="unknown hold-test protocol"):
+        viewer.run_hold_test(wait=True, protocol="lenient")
 
 
 @needs_browser

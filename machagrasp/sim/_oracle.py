@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from ._hold import HoldResult, HoldTester
+from ._hold import HoldTester
+from ._result import HoldResult
 
 
 @dataclass(frozen=True)

@@ -345,10 +345,11 @@ def _add_equalities(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> Non
 
 
 def _add_actuators(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> None:
-    """One force-limited position actuator ``act_<dof>`` per independent DoF, its control range the limits."""
+    """One force-limited position actuator ``act_<dof>`` per independent DoF, its control range the limits;
+    its force ``kp (target - q) - kv q'`` is clamped as a whole, as an Isaac Gym PD drive's is."""
     for d, name in enumerate(hand.dof_names):
         act = spec.add_actuator(name=f"act_{name}", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        act.set_to_position(kp=cfg.kp)
+        act.set_to_position(kp=cfg.kp, kv=cfg.kv)
         act.ctrlrange = [hand.lower[d], hand.upper[d]]
         act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
         act.forcerange = [-cfg.force_limit, cfg.force_limit]

@@ -1,0 +1,89 @@
+"""What a hold test returns: :class:`HoldResult`, and the recorded :class:`Frame` s for playback."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ._config import PROTOCOL_VERSIONS, Protocol
+
+DIRECTIONS = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=np.float64)
+"""(6, 3) the pull directions, in the object frame."""
+DIRECTION_NAMES = ("+x", "-x", "+y", "-y", "+z", "-z")
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One recorded instant, for playback."""
+
+    phase: str
+    """``close``, ``release``, a pull direction such as ``+x``, or ``gravity`` (paper)."""
+    time: float
+    object_pos: np.ndarray
+    """(3,) object position in the object (world) frame."""
+    object_quat: np.ndarray
+    """(4,) wxyz."""
+    wrist_pos: np.ndarray
+    wrist_quat: np.ndarray
+    q: np.ndarray
+    """(D,) the hand's independent joints."""
+
+
+@dataclass(frozen=True)
+class HoldResult:
+    success: bool
+    reason: str
+    """``ok``, ``penetration``, ``self_collision``, ``no_contact``, ``slip`` (moved while touching), ``dropped``
+    (moved and lost contact), ``unstable`` (the simulation diverged)."""
+    protocol: Protocol
+    translation: np.ndarray
+    """(6,) max object translation (m) relative to the palm per direction (+x -x +y -y +z -z); NaN where the
+    pull did not run; paper protocol: one entry, the object's displacement."""
+    rotation_deg: np.ndarray
+    """(6,) max object rotation (degrees) per direction (NaN where not run or not measured)."""
+    penetration: float
+    """m, max hand-object penetration at the placed pose."""
+    self_penetration: float
+    contact_count: int
+    """Hand-object contacts after closing (strict, dro) or at the end (paper)."""
+    settled_q: np.ndarray | None = None
+    """(D,) the joints after closing and settling."""
+    steps: int = 0
+    """Physics steps simulated."""
+    failed_direction: str | None = None
+    """The pull (or ``release``) in which a limit was crossed."""
+    trajectory: tuple[Frame, ...] = field(default=(), repr=False)
+    protocol_version: int = -1
+    """:data:`~machagrasp.sim.PROTOCOL_VERSIONS` of ``protocol`` when the test ran (set automatically)."""
+
+    def __post_init__(self) -> None:
+        if self.protocol_version < 0:
+            object.__setattr__(self, "protocol_version", PROTOCOL_VERSIONS[self.protocol])
+
+
+@dataclass(frozen=True)
+class Placement:
+    """The kinematic placement every protocol starts from."""
+
+    penetration: float
+    """m, max hand-object penetration."""
+    self_penetration: float
+    """m, max hand self-penetration."""
+
+    def failed(
+        self, protocol: Protocol, reason: str, n: int = 6, *, contacts: int = 0, steps: int = 0, **kw
+    ) -> HoldResult:
+        """A failure before (or without) any pull: NaN motions."""
+        return HoldResult(
+            False,
+            reason,
+            protocol,
+            np.full(n, np.nan),
+            np.full(n, np.nan),
+            self.penetration,
+            self.self_penetration,
+            contacts,
+            steps=steps,
+            **kw,
+        )

@@ -1,0 +1,178 @@
+"""The three hold-test protocols: strict (ours, version 2 holds the object while the hand closes), paper and
+dro (the anchors' checks). Sanity: an open hand far away fails all three, stored strict successes mostly
+pass the anchors' checks, a hand 1 cm inside the object passes paper (no penetration check) and fails
+strict, every protocol is deterministic and every result carries its protocol and version."""
+
+from __future__ import annotations
+
+import functools
+import numpy as np
+import pytest
+from _support import get_hand
+
+from machagrasp.data import load_grasps
+from machagrasp.errors import ArrayShapeError, ConfigError
+from machagrasp.objects import object_from_id, procedural
+from machagrasp.sim import (
+    PROTOCOL_VERSIONS,
+    PROTOCOLS,
+    HoldTester,
+    SimConfig,
+    oracle_grasp,
+    propose_wrist_poses,
+    protocol_config,
+)
+from machagrasp.sim._anchors import dro_targets
+from machagrasp.sim._hold import object_volume
+
+
+@functools.cache
+def _tester(spec: str) -> HoldTester:
+    return HoldTester(get_hand(spec), procedural.generate("box", 3))
+
+
+@functools.cache
+def _stable(spec: str):
+    tester = _tester(spec)
+    pts, nrm = tester.obj.sample_surface(1024, 0)
+    rng = np.random.default_rng(0)
+    for _ in range(6):
+        props = propose_wrist_poses(tester.scene, pts, nrm, 6, rng)
+        for T, q_open in zip(props.T_object_wrist, props.q_open, strict=True):
+            g = oracle_grasp(tester, T, q_open)
+            if g.hold.success:
+                return g
+    pytest.fail(f"no stable {spec} grasp in 36 proposals")
+
+
+def test_protocol_settings_follow_the_anchors() -> None:
+    base = SimConfig()
+    assert protocol_config(base, "strict") == base
+    shadow, allegro = protocol_config(base, "paper", "shadowhand"), protocol_config(base, "paper", "allegro")
+    assert (shadow.kp, allegro.kp) == (10.0, 20.0)
+    assert allegro.friction[0] == 7.0 and allegro.object_density == 15.0 and allegro.force_limit == 100.0
+    assert allegro.kv == 0.1 and allegro.paper_gravity == (0.0, -9.8, 0.0) and not allegro.hand_gravity
+    assert round(allegro.paper_steps / 60 / allegro.timestep) == 400  # 200 steps of 1/60 s, 2 substeps each
+    dro = protocol_config(base, "dro", "allegro")
+    assert (dro.kp, dro.kv, dro.friction[0], dro.object_density) == (1000.0, 200.0, 3.0, 500.0)
+    assert dro.pull_accel == 0.5 and dro.max_translation == 0.02 and dro.max_rotation_deg is None
+    assert dro.urdf_effort and dro.joint_damping == 0.0
+    with pytest.raises(ConfigError, match="unknown hold-test protocol"):
+        protocol_config(base, "lenient")
+    assert set(PROTOCOL_VERSIONS) == set(PROTOCOLS) and PROTOCOL_VERSIONS["strict"] == 2
+
+
+def test_anchor_scenes_carry_their_physics() -> None:
+    tester = _tester("bundled:allegro")
+    volume = object_volume(tester.obj)
+    for protocol, density in (("paper", 15.0), ("dro", 500.0)):
+        scene = tester.scene_for(protocol)
+        assert scene.model.body_mass[scene.object_body] == pytest.approx(density * volume)
+        assert scene.model.geom_friction[scene.object_geom][0, 0] == pytest.approx(
+            tester.config_for(protocol).friction[0]
+        )
+    paper = tester.scene_for("paper")
+    assert np.allclose(paper.model.opt.gravity, [0, -9.8, 0])
+    assert (
+        paper.model.body_gravcomp[paper.object_body] == 0 and paper.model.body_gravcomp[paper.palm_body] == 1
+    )
+    assert np.allclose(tester.scene.model.opt.gravity, 0.0)  # strict: gravity off
+    dro = tester.scene_for("dro")
+    efforts = [tester.hand.joint(n).effort for n in tester.hand.dof_names]
+    assert np.allclose(dro.model.actuator_forcerange[:, 1], efforts)  # Isaac's default: the URDF's effort
+
+
+def test_dro_start_and_target_straddle_q() -> None:
+    hand = get_hand("bundled:allegro")
+    q = hand.mid_q
+    start, target = dro_targets(hand, q, SimConfig())
+    flex = hand.closing_direction != 0
+    toward_open = (start - q) * hand.closing_direction
+    toward_closed = (target - q) * hand.closing_direction
+    assert np.all(toward_open[flex] < 0) and np.all(toward_closed[flex] > 0)
+    assert np.allclose(start[~flex], q[~flex]) and np.allclose(target[~flex], q[~flex])
+
+
+@pytest.mark.parametrize("protocol", PROTOCOLS)
+def test_open_hand_far_from_the_object_fails_every_protocol(protocol: str) -> None:
+    g = _stable("bundled:barrett")
+    hand = get_hand("bundled:barrett")
+    far = g.T_object_wrist.copy()
+    far[:3, 3] += 0.5 * (far[:3, :3] @ -hand.approach_axis)  # backed off 50 cm
+    opened = np.where(
+        hand.closing_direction > 0, hand.lower, np.where(hand.closing_direction < 0, hand.upper, g.q)
+    )
+    res = _tester("bundled:barrett").run(far, opened, protocol=protocol)  # type: ignore[arg-type]
+    assert (
+        not res.success and res.protocol == protocol and res.protocol_version == PROTOCOL_VERSIONS[protocol]
+    )
+
+
+@pytest.mark.parametrize("protocol", PROTOCOLS)
+def test_every_protocol_is_deterministic(protocol: str) -> None:
+    g = _stable("bundled:allegro")
+    a = _tester("bundled:allegro").run(g.T_object_wrist, g.q, protocol=protocol)  # type: ignore[arg-type]
+    fresh = HoldTester(get_hand("bundled:allegro"), procedural.generate("box", 3))
+    b = fresh.run(g.T_object_wrist, g.q, protocol=protocol)  # type: ignore[arg-type]
+    assert (a.success, a.reason, a.steps) == (b.success, b.reason, b.steps)
+    assert np.array_equal(a.translation, b.translation, equal_nan=True)
+
+
+def test_a_hand_1cm_inside_the_object_passes_paper_and_fails_strict() -> None:
+    hand = get_hand("bundled:barrett")
+    g = _stable("bundled:barrett")
+    tester = _tester("bundled:barrett")
+    push = hand.approach_axis  # in the wrist frame: deeper into the object
+    for depth in np.arange(0.0, 0.06, 0.001):  # the first wrist shift that puts the hand 1 cm inside
+        inside = g.T_object_wrist.copy()
+        inside[:3, 3] += depth * (inside[:3, :3] @ push)
+        if tester.place(inside, g.q)[0] >= 0.01:
+            break
+    else:
+        pytest.fail("pushing the wrist 6 cm in never penetrated 1 cm")
+    strict = tester.run(inside, g.q)
+    paper = tester.run(inside, g.q, protocol="paper")
+    assert strict.reason == "penetration" and strict.penetration >= 0.01
+    assert paper.success and paper.penetration >= 0.01, paper
+
+
+def test_strict_version_1_closing_is_still_available() -> None:
+    """Data sets labelled by strict 1 replay under it (``hold_while_closing=False``)."""
+    g = _stable("bundled:allegro")
+    v1 = HoldTester(
+        get_hand("bundled:allegro"), procedural.generate("box", 3), SimConfig(hold_while_closing=False)
+    )
+    res = v1.run(g.T_object_wrist, g.q)
+    assert res.protocol == "strict" and res.steps > 0
+
+
+def test_recorded_strict_test_shows_close_release_and_pulls() -> None:
+    g = _stable("bundled:allegro")
+    res = _tester("bundled:allegro").run(g.T_object_wrist, g.q, record=True)
+    phases = {f.phase for f in res.trajectory}
+    assert {"close", "release", "+x"} <= phases
+
+
+def test_bad_joint_vector_is_a_typed_error() -> None:
+    with pytest.raises(ArrayShapeError, match="DoF"):
+        _tester("bundled:allegro").run(np.eye(4), np.zeros(3))
+
+
+def test_stored_strict_successes_mostly_pass_the_anchors_checks() -> None:
+    """A regression floor on a fixed sample of the shipped held-out procedural set (strict 1 labels). The
+    authors' check has no squeeze, so grasps closed exactly onto the surface (the oracle's) keep too little
+    grip for gravity: on 60 grasps per hand of the real-scan set paper passed 82-92 % and dro 77-92 %
+    (MODEL_CARD.md); on this sample barrett passes paper 10 / 16."""
+    grasps = load_grasps("static_assets/data/unseen_proc")
+    for name in ("allegro", "barrett"):
+        hand = get_hand(f"bundled:{name}")
+        sel = np.flatnonzero(grasps.hand_index == grasps.hand_id(name))
+        sel = sel[np.linspace(0, len(sel) - 1, 16).round().astype(int)]
+        passed = {"paper": 0, "dro": 0}
+        for i in sel:
+            tester = HoldTester(hand, object_from_id(str(grasps.object_ids[grasps.object_index[i]])))
+            for protocol in passed:
+                passed[protocol] += tester.run(
+                    grasps.T_object_wrist[i], grasps.q[i, : hand.dof], protocol=protocol
+                ).success  # type: ignore[arg-type]
+        assert passed["paper"] >= 0.6 * len(sel) and passed["dro"] >= 0.75 * len(sel), (name, passed)
