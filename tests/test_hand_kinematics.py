@@ -8,7 +8,7 @@ import torch
 import yourdfpy
 
 from machagrasp.errors import ArrayShapeError, MachaGraspError
-from machagrasp.hand import KAL_LAMBDA
+from machagrasp.hand import KAL_LAMBDA, KAL_LENGTH_UNIT
 
 
 def _random_q(hand, n: int, seed: int = 0) -> np.ndarray:
@@ -103,14 +103,25 @@ def test_kal_weights_positive_mean_one(any_hand):
 
 
 def test_kal_weights_formula(any_hand):
-    """w_j = sum_tips sum_r lambda_r J_rj^2, up to the per-hand normalisation."""
+    """w_j = sum_tips sum_r lambda_r J_rj^2 (translation rows in cm), up to the per-hand normalisation."""
     hand = any_hand
     kin = hand.kinematics(torch.float64)
     q = hand.mid_q
-    J = kin.tip_jacobians(q)[0].numpy()
+    J = kin.tip_jacobians(q)[0].numpy().copy()
+    J[:, :3] /= KAL_LENGTH_UNIT
     raw = np.einsum("trd,r->d", J**2, np.array(KAL_LAMBDA))
     raw = np.maximum(raw, 1e-3 * raw.mean())
     assert np.allclose(kin.kal_weights(q)[0].numpy(), raw / raw.mean())
+
+
+def test_kal_weights_follow_lever_arms_on_allegro():
+    """Displacement dominates (translation in cm): the index proximal flex joint weighs > 4x the distal."""
+    from machagrasp.hand import load_hand
+
+    hand = load_hand("allegro")
+    w = dict(zip(hand.dof_names, hand.kal_weights(hand.mid_q), strict=True))
+    assert w["joint_1"] > 4 * w["joint_3"], w
+    assert w["joint_1"] > w["joint_2"] > w["joint_3"]
 
 
 def test_kal_proximal_outweighs_distal(any_hand):

@@ -4,6 +4,7 @@ from ._bundled import bundled_hands as bundled_hands
 from ._bundled import shared_hands as shared_hands
 from ._config import HandConfig as HandConfig
 from ._kinematics import KAL_LAMBDA as KAL_LAMBDA
+from ._kinematics import KAL_LENGTH_UNIT as KAL_LENGTH_UNIT
 from ._kinematics import HandKinematics as HandKinematics
 from ._meshes import load_mesh_arrays as load_mesh_arrays
 from ._model import HandModel as HandModel

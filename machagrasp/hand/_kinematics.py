@@ -21,6 +21,12 @@ from ._types import Joint
 
 # Row weights lambda_r of the KAL weights: translation rows 1.0, rotation rows 0.05 (paper, Sec. III-E).
 KAL_LAMBDA = (1.0, 1.0, 1.0, 0.05, 0.05, 0.05)
+KAL_LENGTH_UNIT = 0.01
+"""m: the Jacobian's translation rows are expressed in this unit (centimetres) before weighting. The paper's
+lambda_trans = 1 >> lambda_rot = 0.05 means fingertip displacement should dominate; in metres a joint moves a
+fingertip ~0.03-0.1 m per radian (J^2 ~ 1e-3), so the 0.05-weighted unit rotation rows would swamp it and
+every joint would weigh about the same. In centimetres a proximal joint (lever ~10 cm) weighs many times a
+distal one (~2.5 cm), which is what the loss is for."""
 
 
 def _build_chain(joints: Sequence[Joint], root_link: str) -> pk.Chain:
@@ -180,9 +186,11 @@ class HandKinematics:
         return J.transpose(-1, -2) @ self._A  # (B, T, 6, D)
 
     def kal_weights(self, q: torch.Tensor | np.ndarray, floor: float = 1e-3) -> torch.Tensor:
-        """(B, D) -> (B, D) KAL weights ``w_j = sum_tips sum_r lambda_r J_rj^2``, normalised to mean 1 per
-        configuration. Joints that move no fingertip get ``floor`` times the mean before normalising."""
+        """(B, D) -> (B, D) KAL weights ``w_j = sum_tips sum_r lambda_r J_rj^2`` (translation rows in cm),
+        normalised to mean 1 per configuration. Joints that move no fingertip get ``floor`` times the mean before normalising."""
         J = self.tip_jacobians(q)
+        unit = torch.tensor([1 / KAL_LENGTH_UNIT] * 3 + [1.0] * 3, dtype=self.dtype)
+        J = J * unit[None, None, :, None]  # translation rows in centimetres (KAL_LENGTH_UNIT)
         lam = torch.tensor(KAL_LAMBDA, dtype=self.dtype)
         w = torch.einsum("btrd,r->bd", J * J, lam)
         w = torch.maximum(w, floor * w.mean(dim=1, keepdim=True).clamp_min(1e-12))

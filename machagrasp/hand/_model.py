@@ -158,8 +158,8 @@ class HandModel:
         )
 
     def kal_weights(self, q: np.ndarray | None = None) -> np.ndarray:
-        """(D,) KAL weights at ``q`` (default: the zero pose clipped to the limits)."""
-        q0 = self.clip(np.zeros(self.dof)) if q is None else q
+        """(D,) KAL weights at ``q`` (default: the mid-range pose)."""
+        q0 = self.mid_q if q is None else q
         return self.kinematics(torch.float64).kal_weights(torch.as_tensor(q0))[0].numpy()
 
     def tokens(self):  # -> HandTokens (import cycle avoided)
