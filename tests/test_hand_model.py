@@ -14,7 +14,7 @@ import pytest
 from _support import get_hand, hand_path
 
 from machagrasp.cli import main as cli_main
-from machagrasp.hand import D_MAX, TOKEN_DIM, hand_batch, load_hand, load_hand_from_string
+from machagrasp.hand import D_MAX, TOKEN_DIM, bundled_hands, hand_batch, load_hand, load_hand_from_string
 
 EXPECTED_DOF = {
     "bundled:shadowhand": 22,
@@ -240,3 +240,22 @@ def test_cli_inspect_table_and_errors(capsys, any_hand):
     assert cli_main(["hand", "inspect", "/no/such/hand.urdf"]) == 2
     err = capsys.readouterr().err
     assert "neither a URDF file nor a bundled hand" in err and "Traceback" not in err
+
+
+def test_hand_identity_ignores_visuals_and_formatting_but_not_physics() -> None:
+    """Data sets, checkpoints and calibrations are keyed by the physics hash: re-styled visuals keep them."""
+    from machagrasp.hand import load_hand_from_string
+
+    text = Path(bundled_hands()["allegro"]).read_text()
+    base = load_hand_from_string(text, source=str(bundled_hands()["allegro"])).urdf_hash
+    styled = text.replace(
+        "</link>",
+        '<visual><geometry><sphere radius="0.01"/></geometry></visual></link>',
+        1,
+    )
+    reformatted = "\n\n".join(text.splitlines())
+    assert load_hand_from_string(styled, source=str(bundled_hands()["allegro"])).urdf_hash == base
+    assert load_hand_from_string(reformatted, source=str(bundled_hands()["allegro"])).urdf_hash == base
+    first_upper = text.index('upper="')
+    moved = text[: first_upper + 7] + "0" + text[first_upper + 7 :]  # a joint limit changes
+    assert load_hand_from_string(moved, source=str(bundled_hands()["allegro"])).urdf_hash != base

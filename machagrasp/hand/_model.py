@@ -11,6 +11,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import math
+import xml.etree.ElementTree as ET
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -239,7 +240,7 @@ def load_hand_from_string(
         name=Path(source).stem if source != "<string>" else parsed.name,
         robot_name=parsed.name,
         source=source,
-        urdf_hash=_sha1(text),
+        urdf_hash=physics_hash(text),
         links=links,
         joints=tuple(joints),
         wrist_link=wrist,
@@ -290,9 +291,20 @@ def _kinematics(
     )
 
 
-def _sha1(text: str | bytes) -> str:
-    """Hex sha1 of the URDF text (a ``str`` is hashed as UTF-8)."""
-    return hashlib.sha1(text if isinstance(text, bytes) else text.encode()).hexdigest()
+def physics_hash(text: str | bytes) -> str:
+    """Hex sha1 of the URDF with its ``<visual>`` elements removed, in canonical XML (C14N): the identity of
+    what the model and the simulator see (kinematics, collision geometry, inertia). Data sets, checkpoints
+    and calibrations are keyed by it, so re-styling a hand's visuals (or reformatting its file) keeps them."""
+    raw = text if isinstance(text, bytes) else text.encode()
+    try:
+        root = ET.fromstring(raw)
+    except ET.ParseError:  # parse_urdf has already reported malformed XML; hash the bytes as they are
+        return hashlib.sha1(raw).hexdigest()
+    for parent in list(root.iter()):
+        for child in [c for c in parent if c.tag == "visual"]:
+            parent.remove(child)
+    canonical = ET.canonicalize(ET.tostring(root, encoding="unicode"), strip_text=True)
+    return hashlib.sha1(canonical.encode()).hexdigest()
 
 
 def _find_wrist(parsed: ParsedURDF) -> tuple[str, np.ndarray, list[Joint]]:

@@ -88,8 +88,13 @@ class HoldTester:
         *,
         protocol: Protocol | None = None,
         record: bool = False,
+        limits: float = 1.0,
     ) -> HoldResult:
-        """Hold-test the articulation ``q`` (D,) at the wrist pose ``T_object_wrist`` (4, 4)."""
+        """Hold-test the articulation ``q`` (D,) at the wrist pose ``T_object_wrist`` (4, 4).
+
+        ``limits`` scales the motion limits (translation and rotation): below 1, a test stops as soon as the
+        grasp moves more than that share of them, e.g. once it can no longer beat a better grasp's margin.
+        """
         q = np.asarray(q, dtype=np.float64)
         if q.shape != (self.hand.dof,):
             raise ArrayShapeError(
@@ -101,6 +106,9 @@ class HoldTester:
             raise ArrayShapeError(f"T_object_wrist must be a finite (4, 4) transform, got shape {T.shape}")
         proto = protocol or self.config.protocol
         scene, cfg = self.scene_for(proto), self.config_for(proto)
+        if limits != 1.0:
+            rot = None if cfg.max_rotation_deg is None else cfg.max_rotation_deg * limits
+            cfg = replace(cfg, max_translation=cfg.max_translation * limits, max_rotation_deg=rot)
         placement = self._place(scene, T, q)
         frames: list[Frame] = []
         recorder = (lambda phase, t: frames.append(_frame(scene, phase, t))) if record else None

@@ -29,6 +29,9 @@ class ProposalConfig:
     oracle's grasps reached only 0.20 rad mean joint error (the mean pose: 0.23) and 7-13 % reproduction."""
     clearance: float = 0.0
     """m: a proposal is rejected if the open pre-shape comes closer than this to the object."""
+    tilt_deg: float = 0.0
+    """The approach direction leans up to this far off the surface normal (uniform angle, random azimuth);
+    0 approaches along -n (and draws no random numbers for it, so older data sets rebuild exactly)."""
     max_attempts: int = 50
     """Attempts per requested proposal before giving up."""
 
@@ -106,7 +109,8 @@ def propose_wrist_poses(
         attempts += 1
         i = int(rng.integers(len(points)))
         k = float(rng.uniform(*cfg.standoff))
-        T = wrist_from_surface(hand, points[i], normals[i], k, float(rng.uniform(0, 2 * np.pi)))
+        normal = normals[i] if cfg.tilt_deg <= 0 else tilted(normals[i], cfg.tilt_deg, rng)
+        T = wrist_from_surface(hand, points[i], normal, k, float(rng.uniform(0, 2 * np.pi)))
         q_open = open_preshape(hand, rng, cfg.spread_range)
         scene.reset()
         scene.set_wrist(T)
@@ -124,6 +128,18 @@ def propose_wrist_poses(
         np.array(idx, dtype=np.int64),
         attempts,
     )
+
+
+def tilted(n: np.ndarray, max_deg: float, rng: np.random.Generator) -> np.ndarray:
+    """(3,) the unit vector ``n`` turned by an angle uniform in [0, max_deg] about a random perpendicular."""
+    n = n / max(np.linalg.norm(n), 1e-12)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    u = np.cross(n, helper)
+    u /= np.linalg.norm(u)
+    v = np.cross(n, u)
+    azimuth = rng.uniform(0, 2 * np.pi)
+    axis = np.cos(azimuth) * u + np.sin(azimuth) * v
+    return axis_angle_to_matrix(axis, np.radians(rng.uniform(0.0, max_deg))) @ n
 
 
 def _touches_object(scene: Scene, clearance: float) -> bool:

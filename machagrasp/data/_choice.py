@@ -1,0 +1,104 @@
+"""Grasps in which the articulation is a choice: for each wrist proposal, several pre-shapes are closed by
+the oracle and hold-tested, and the one that holds with the widest margin is kept.
+
+With one fixed pre-shape (spread joints at mid-range) a stored articulation is only "how far each finger
+closed", which a decode-time refinement computes from any start. Here the spread and thumb joints, and how
+far each flex joint starts open, vary between candidates, so the kept articulation depends on the object
+and the wrist pose.
+
+The margin of a stable grasp is ``1 - max over the six pulls of max(translation / 2 cm, rotation / 15°)``:
+1 for an object that does not move, 0 at the limits. Candidates after the first stop as soon as they move
+more than the best margin allows (:meth:`~machagrasp.sim.HoldTester.run` with ``limits``), so a losing
+candidate costs only the start of its pulls.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..hand import HandModel
+from ..sim import HoldResult, HoldTester, OracleGrasp, close_hand
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """The outcome of one proposal's search."""
+
+    grasp: OracleGrasp
+    """The kept grasp: the widest-margin stable candidate, else the first (failed) one, hold-tested under
+    the standard limits."""
+    margin: float
+    """In (0, 1] for a stable grasp, NaN otherwise."""
+    tried: int
+    """Pre-shapes closed and tested."""
+
+
+def margin(result: HoldResult, max_translation: float, max_rotation_deg: float | None) -> float:
+    """``1 - max(translation / limit, rotation / limit)`` over the pulls of a passed test; NaN if it failed."""
+    if not result.success:
+        return float("nan")
+    worst = float(np.nanmax(result.translation)) / max_translation
+    if max_rotation_deg is not None:
+        worst = max(worst, float(np.nanmax(result.rotation_deg)) / max_rotation_deg)
+    return 1.0 - worst
+
+
+def candidate_preshapes(
+    hand: HandModel,
+    q_open: np.ndarray,
+    n: int,
+    rng: np.random.Generator,
+    spread_share: float,
+    flex_open: float,
+) -> np.ndarray:
+    """(n, D): the proposal's own pre-shape first, then ``n - 1`` drawn ones: spread and wrist joints
+    uniform over the central ``spread_share`` of their range, each flex joint between its opening limit and
+    ``flex_open`` of its range in from it."""
+    out = np.repeat(q_open[None], n, axis=0)
+    if n == 1:
+        return out
+    span = hand.upper - hand.lower
+    c = hand.closing_direction
+    flex = c != 0
+    half = span * spread_share / 2
+    drawn = rng.uniform(hand.mid_q - half, hand.mid_q + half, size=(n - 1, hand.dof))
+    opening_limit = np.where(c > 0, hand.lower, hand.upper)
+    inward = rng.uniform(0.0, flex_open, size=(n - 1, hand.dof)) * span * c  # toward closing
+    drawn[:, flex] = (opening_limit + inward)[:, flex]
+    out[1:] = np.clip(drawn, hand.lower, hand.upper)
+    return out
+
+
+def best_of_preshapes(tester: HoldTester, T_object_wrist: np.ndarray, preshapes: np.ndarray) -> Candidate:
+    """Close every pre-shape (K, D) at the wrist pose, hold-test it, and keep the widest-margin stable one.
+
+    The kept grasp is exactly as a shard stores it (quantised) and its hold result is the standard test's,
+    so a replay reproduces it bit for bit."""
+    from ._synth import quantize_grasp
+
+    hand, cfg = tester.hand, tester.config_for("strict")
+    first: OracleGrasp | None = None
+    best: tuple[float, OracleGrasp] | None = None
+    for q_open in preshapes:
+        q, T_sim, t = close_hand(tester, T_object_wrist, q_open)
+        T_sim, q = quantize_grasp(T_sim, np.clip(q, hand.lower, hand.upper))
+        scale = 1.0 if best is None else 1.0 - best[0]  # a candidate must move less than this to win
+        grasp = OracleGrasp(T_sim, q, t, tester.run(T_sim, q, limits=scale))
+        if first is None:
+            first = grasp
+        if grasp.hold.success:
+            m = margin(grasp.hold, cfg.max_translation, cfg.max_rotation_deg)
+            if best is None or m > best[0]:
+                best = (m, grasp)
+    assert first is not None
+    if best is None:
+        return Candidate(first, float("nan"), len(preshapes))
+    m, winner = best
+    if winner is not first:  # tested under tightened limits: store the standard test's figures
+        winner = OracleGrasp(
+            winner.T_object_wrist, winner.q, winner.close_time, tester.run(winner.T_object_wrist, winner.q)
+        )
+        m = margin(winner.hold, cfg.max_translation, cfg.max_rotation_deg)
+    return Candidate(winner, m, len(preshapes))
