@@ -163,6 +163,12 @@ class MachaGrasp:
             pts = pts[rng.choice(len(pts), self.n_points, replace=len(pts) < self.n_points)]
         return hashlib.sha1(pts.tobytes()).hexdigest(), pts
 
+    def _points_for(self, obj: ObjectModel | np.ndarray) -> torch.Tensor | None:
+        """(1, N, 3) the object's cloud, for a model that sees it in the wrist frame; else None."""
+        if not self.net.uses_local_points:
+            return None
+        return torch.from_numpy(np.ascontiguousarray(self.object_points(obj)[1]))[None].float()
+
     @torch.no_grad()
     def encode_object(self, obj: ObjectModel | np.ndarray) -> torch.Tensor:
         """f_obj (1, F); cached per object id (or point-cloud hash)."""
@@ -225,7 +231,7 @@ class MachaGrasp:
         f_obj = self.encode_object(obj)
         t = torch.from_numpy(T[:, :3, 3]).float()
         R = torch.from_numpy(T[:, :3, :3]).float()
-        a = self.net.predict_amplitudes(morph, f_obj, t, R)
+        a = self.net.predict_amplitudes(morph, f_obj, t, R, self._points_for(obj))
         mode = self.decode_mode(hand)
         q = self._finish(hand, decode(a, morph.E), mode.margin)
         if mode.refine:

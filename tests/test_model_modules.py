@@ -431,6 +431,54 @@ def test_cached_stages_and_broadcasting() -> None:
         net.predict_amplitudes(morph, f_obj.expand(2, -1), t, R)
 
 
+def _local_config(n: int = 16) -> mm.ModelConfig:
+    cfg = tiny_config()
+    return dataclasses.replace(cfg, amplitude=dataclasses.replace(cfg.amplitude, local_points=n, local_dim=8))
+
+
+def test_wrist_frame_points_are_unchanged_when_object_and_wrist_turn_together() -> None:
+    from machagrasp.model._local import wrist_frame_points
+
+    torch.manual_seed(0)
+    pts, t, R = torch.randn(1, 30, 3) * 0.05, torch.randn(4, 3) * 0.1, random_rotations(4)
+    G = random_rotations(1)[0]
+    local = wrist_frame_points(pts, t, R)
+    turned = wrist_frame_points(pts @ G.T, t @ G.T, G @ R)
+    assert torch.allclose(local, turned, atol=1e-5)
+    # against the definition R^T (p - t), one pose at a time
+    assert torch.allclose(local[2], (R[2].T @ (pts[0] - t[2]).T).T, atol=1e-6)
+
+
+def test_a_model_that_sees_local_points_uses_them_and_asks_for_them() -> None:
+    torch.manual_seed(0)
+    net = mm.MachaGraspNet(_local_config()).eval()
+    assert net.uses_local_points and not mm.MachaGraspNet(tiny_config()).uses_local_points
+    inputs = _net_inputs([random_hand(9, 6, seed=12)], 40)
+    t, R = torch.randn(5, 3) * 0.1, random_rotations(5)
+    with torch.no_grad():
+        morph = net.encode_hand(*inputs[:6])
+        f_obj = net.encode_object(inputs[6])
+        a = net.predict_amplitudes(morph, f_obj, t, R, inputs[6])  # one cloud shared by 5 poses
+        moved = net.predict_amplitudes(morph, f_obj, t, R, inputs[6] + 0.05)  # same f_obj, surface moved
+        per_pose = torch.stack(
+            [net.predict_amplitudes(morph, f_obj, t[i : i + 1], R[i : i + 1], inputs[6])[0] for i in range(5)]
+        )
+    assert torch.allclose(a, per_pose, atol=1e-5)
+    assert not torch.allclose(a, moved)  # the wrist-frame points reach the amplitudes
+    with pytest.raises(ConfigError, match="wrist frame"):
+        net.predict_amplitudes(morph, f_obj, t, R)
+
+
+def test_configs_from_before_the_local_points_load_as_they_were() -> None:
+    data = mm.config_to_dict(tiny_config())
+    for key in mm.AmplitudeConfig.NEW_FIELDS:
+        del data["amplitude"][key]
+    assert mm.config_from_dict(data) == tiny_config()
+    data["amplitude"]["n_layers_typo"] = 3
+    with pytest.raises(ConfigError, match="unknown keys"):
+        mm.config_from_dict(data)
+
+
 def test_clamp_to_limits() -> None:
     q = torch.tensor([[-2.0, 0.5, 3.0, 7.0]], requires_grad=True)
     lower, upper = torch.full((1, 4), -1.0), torch.full((1, 4), 1.0)

@@ -274,6 +274,20 @@ def test_inference_api_caches_and_respects_limits(tiny_data, tmp_path):
     assert np.allclose(model.decode(hand, a), pred.q, atol=1e-5)
 
 
+def test_a_model_seeing_the_object_in_the_wrist_frame_trains_saves_and_predicts(tiny_data, tmp_path):
+    summary = _train(tiny_data, tmp_path / "run", epochs=1, local_points=64)
+    assert summary["epochs"] == 1
+    model = MachaGrasp.from_checkpoint(tmp_path / "run" / "best.safetensors")
+    assert model.net.cfg.amplitude.local_points == 64
+    hand, obj = load_hand("robotiq3f"), procedural.generate("mug", 3)
+    T = np.tile(np.eye(4), (3, 1, 1))
+    T[:, 2, 3] = np.linspace(0.1, 0.2, 3)
+    pred = model.predict(hand, obj, T)
+    assert pred.q.shape == (3, hand.dof) and np.all(np.isfinite(pred.q))
+    single = model.predict(hand, obj, T[1])
+    assert np.allclose(single.q[0], pred.q[1], atol=1e-5)
+
+
 def test_bad_checkpoints(tmp_path):
     with pytest.raises(CheckpointError):
         load_checkpoint(tmp_path / "missing.safetensors")

@@ -14,7 +14,7 @@ part once per sample (:class:`ConditionedTokenProjection`, tested against the pl
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import ClassVar, Literal
 
 import torch
 from torch import Tensor, nn
@@ -22,6 +22,7 @@ from torch import Tensor, nn
 from ..errors import ConfigError
 from ._checks import broadcast_batch, check_tensor
 from ._heads import PerTokenMLP
+from ._local import LocalPointEncoder, wrist_frame_points
 from ._rotation import rot6d
 
 
@@ -47,6 +48,14 @@ class AmplitudeConfig:
     activation: Literal["relu", "gelu"] = "relu"
     """Activation of the feed-forward blocks and heads. ReLU: exact GELU (erf) costs ~15x more per element
     on the CPUs here, which matters against the 2 ms per-grasp budget."""
+    local_points: int = 0
+    """Object points seen in the wrist frame (:mod:`machagrasp.model._local`); 0 = none (the paper's model)."""
+    local_dim: int = 64
+    """Width of the wrist-frame point feature appended to every token."""
+
+    NEW_FIELDS: ClassVar[tuple[str, ...]] = ("local_points", "local_dim")
+    """Fields added after the first checkpoints; a checkpoint without them loads with the defaults, which
+    leave the model as it was."""
 
     def __post_init__(self) -> None:
         if self.activation not in ("relu", "gelu"):
@@ -119,7 +128,9 @@ class AmplitudePredictor(nn.Module):
         self.cfg = cfg
         self.n_eigengrasps, self.d_max = n_eigengrasps, d_max
         self.morph_dim, self.obj_dim = morph_dim, obj_dim
-        self.input = ConditionedTokenProjection(d_max, morph_dim + obj_dim + 3 + 6, cfg.d_model)
+        local_dim = cfg.local_dim if cfg.local_points > 0 else 0
+        self.local = LocalPointEncoder(cfg.local_dim) if cfg.local_points > 0 else None
+        self.input = ConditionedTokenProjection(d_max, morph_dim + obj_dim + 3 + 6 + local_dim, cfg.d_model)
         # The K tokens differ only by e_k, which can be all-zero for small hands; a learned embedding of the
         # index k makes them distinguishable to the (permutation-equivariant) encoder. The paper instead
         # distinguishes them only by giving each eigengrasp its own amplitude head (kept below too).
@@ -153,7 +164,16 @@ class AmplitudePredictor(nn.Module):
         self.obj_mean.copy_(mean)
         self.obj_std.copy_(std)
 
-    def forward(self, E: Tensor, m: Tensor, dof_mask: Tensor, f_obj: Tensor, t: Tensor, R: Tensor) -> Tensor:
+    def forward(
+        self,
+        E: Tensor,
+        m: Tensor,
+        dof_mask: Tensor,
+        f_obj: Tensor,
+        t: Tensor,
+        R: Tensor,
+        points: Tensor | None = None,
+    ) -> Tensor:
         """Predict amplitudes.
 
         Args:
@@ -163,6 +183,8 @@ class AmplitudePredictor(nn.Module):
             f_obj: ``(B, F)`` object feature.
             t: ``(B, 3)`` wrist position in the object frame (metres).
             R: ``(B, 3, 3)`` wrist rotation in the object frame.
+            points: ``(B, P, 3)`` object surface points (object frame, P >= ``cfg.local_points``); needed
+                when ``cfg.local_points > 0``, which uses the first ``local_points`` of them.
 
         Each input may instead have batch size 1 and is then shared by the whole batch (a cached hand or
         object with many wrist poses). Returns ``a (B, K)``, exactly zero for ``k >= dof``.
@@ -178,6 +200,16 @@ class AmplitudePredictor(nn.Module):
         B = broadcast_batch({**sizes, "t": t.shape[0], "R": R.shape[0]})
         f = (f_obj - self.obj_mean) / self.obj_std
         shared = [m, f, t / self.cfg.translation_scale, rot6d(R)]
+        if self.local is not None:
+            if points is None or points.shape[-2] < self.cfg.local_points:
+                raise ConfigError(
+                    f"this model sees {self.cfg.local_points} object points in the wrist frame",
+                    fix="pass the object's surface points (B, P, 3) to predict_amplitudes",
+                )
+            near = wrist_frame_points(
+                points[..., : self.cfg.local_points, :], t.expand(B, 3), R.expand(B, 3, 3)
+            )
+            shared.append(self.local(near))  # (B, local_dim)
         c = torch.cat([p.expand(B, p.shape[-1]) for p in shared], dim=-1)  # (B, dm + F + 9), same for all k
         x = self.input(E, c) + self.index_embedding  # (B, K, d) = Linear(LayerNorm(τ_k)) + index embedding
         k_mask = torch.arange(K, device=dof_mask.device)[None, :] < dof_mask.sum(-1, keepdim=True)  # (B*, K)

@@ -68,13 +68,21 @@ class MachaGraspNet(nn.Module):
         out: Tensor = self.object_encoder(points)
         return out
 
-    def predict_amplitudes(self, morph: MorphologyOutput, f_obj: Tensor, t: Tensor, R: Tensor) -> Tensor:
+    def predict_amplitudes(
+        self, morph: MorphologyOutput, f_obj: Tensor, t: Tensor, R: Tensor, points: Tensor | None = None
+    ) -> Tensor:
         """Cached hand + object + wrist poses ``t (B, 3)``, ``R (B, 3, 3)`` (T_object_wrist) → ``a (B, K)``.
 
-        ``morph`` and ``f_obj`` may have batch size 1 (shared across the batch).
+        ``morph``, ``f_obj`` and ``points`` (B, P, 3), the object's surface points, which a model with
+        ``amplitude.local_points > 0`` needs, may have batch size 1 (shared across the batch).
         """
-        out: Tensor = self.amplitude_predictor(morph.E, morph.m, morph.dof_mask, f_obj, t, R)
+        out: Tensor = self.amplitude_predictor(morph.E, morph.m, morph.dof_mask, f_obj, t, R, points)
         return out
+
+    @property
+    def uses_local_points(self) -> bool:
+        """Whether :meth:`predict_amplitudes` needs the object's points (``amplitude.local_points > 0``)."""
+        return self.cfg.amplitude.local_points > 0
 
     def forward(
         self,
@@ -92,7 +100,7 @@ class MachaGraspNet(nn.Module):
         check_tensor("points", points, (tokens.shape[0], None, 3), spec="(B, N, 3)", kind="float")
         morph = self.encode_hand(tokens, pad_mask, spd, anc, dof_index, dof)
         f_obj = self.encode_object(points)
-        a = self.predict_amplitudes(morph, f_obj, t, R)
+        a = self.predict_amplitudes(morph, f_obj, t, R, points)
         return GraspPrediction(q=decode(a, morph.E), a=a, E=morph.E)
 
     def freeze_object_encoder(self, frozen: bool = True) -> None:

@@ -91,13 +91,14 @@ def _from_dict(cls: type[C], data: Any, where: str) -> C:
     hints = typing.get_type_hints(cls)
     names = {f.name for f in dataclasses.fields(cls)}
     unknown, missing = set(data) - names, names - set(data)
+    missing -= set(getattr(cls, "NEW_FIELDS", ()))  # added later; their defaults keep old models as they were
     if unknown or missing:
         raise ConfigError(
             f"{where} does not match {cls.__name__}: "
             f"unknown keys {sorted(unknown)}, missing keys {sorted(missing)}",
             fix="the checkpoint was written by another version of the model; retrain or convert it",
         )
-    kwargs = {n: _build(hints[n], data[n], f"{where}.{n}") for n in names}
+    kwargs = {n: _build(hints[n], data[n], f"{where}.{n}") for n in names if n in data}
     return cls(**kwargs)
 
 

@@ -3,7 +3,7 @@ the model presets."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Literal
 
@@ -59,8 +59,14 @@ class TrainConfig(RunOptions):
     """Name stored in the checkpoint (default: the loss in capitals)."""
     init_checkpoint: Path | None = None
     """Start from this checkpoint's weights (fine-tuning)."""
+    local_points: int = 0
+    """Object points the amplitude predictor sees in the wrist frame (0: none, the paper's model)."""
 
 
-def preset_config(name: str) -> ModelConfig:
-    """The model configuration of a ``--preset``."""
-    return ModelConfig.cpu() if name == "cpu" else ModelConfig.paper()
+def preset_config(name: str, local_points: int = 0) -> ModelConfig:
+    """The model configuration of a ``--preset``, optionally seeing ``local_points`` object points in the
+    wrist frame."""
+    cfg = ModelConfig.cpu() if name == "cpu" else ModelConfig.paper()
+    if local_points:
+        cfg = replace(cfg, amplitude=replace(cfg.amplitude, local_points=local_points))
+    return cfg

@@ -14,7 +14,7 @@ from ..errors import DataError
 from ..hand import HandBatch, HandModel, hand_batch, load_hand
 from .config import TrainConfig
 
-StepInputs = tuple[HandBatch, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor]
+StepInputs = tuple[HandBatch, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor | None]
 """The arguments of :meth:`~machagrasp.training.step.TrainStep.forward`."""
 
 
@@ -100,6 +100,8 @@ class BatchMaker:
     aug: AugmentConfig
     gen: torch.Generator
     """Draws the rotations and the pose / articulation noise (its state is part of the resume state)."""
+    points: Tensor | None = None
+    """(n_obj, P, 3) the objects' surface points for a model that sees them in the wrist frame, else None."""
 
     def __call__(self, data: dict[str, Tensor], idx: Tensor, augment: bool) -> StepInputs:
         """The batch ``idx`` of ``data``: augmented (a random bank rotation and noise) or clean."""
@@ -116,4 +118,7 @@ class BatchMaker:
             a = torch.zeros(len(idx), dtype=torch.long)
             t, R, q = data["t"][idx], data["R"][idx], data["q"][idx]
         f = self.feats[data["obj"][idx], a]
-        return hb, inv, self.hands.E_star[uniq], f, t, R, q, data["w"][idx]
+        pts = None
+        if self.points is not None:  # turned with the object, as the wrist pose was
+            pts = torch.einsum("bij,bnj->bni", self.bank[a], self.points[data["obj"][idx]])
+        return hb, inv, self.hands.E_star[uniq], f, t, R, q, data["w"][idx], pts

@@ -30,14 +30,16 @@ class TrainStep(nn.Module):
         R: Tensor,
         q: Tensor,
         w: Tensor,
+        points: Tensor | None = None,
     ) -> tuple[Tensor, dict[str, Tensor]]:
-        """``hands``: the H distinct hands of the batch; ``hand_idx`` (B,) into them; the rest per sample."""
+        """``hands``: the H distinct hands of the batch; ``hand_idx`` (B,) into them; the rest per sample
+        (``points`` (B, P, 3): the objects' surface points, for a model that sees them in the wrist frame)."""
         morph = self.net.encode_hand(
             hands.tokens, hands.pad_mask, hands.spd, hands.anc, hands.dof_index, hands.dof
         )
         l_eig = eigengrasp_loss(morph.E, E_star, morph.dof_mask)
         per = type(morph)(m=morph.m[hand_idx], E=morph.E[hand_idx], dof_mask=morph.dof_mask[hand_idx])
-        a = self.net.predict_amplitudes(per, f_obj, t, R)
+        a = self.net.predict_amplitudes(per, f_obj, t, R, points)
         q_pred = decode(a, per.E)
         l_kal = kal_loss(q_pred, q, w, per.dof_mask)
         l_mse = mse_loss(q_pred, q, per.dof_mask)

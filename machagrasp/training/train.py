@@ -7,6 +7,7 @@ import os
 import time
 from typing import Any
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -124,7 +125,7 @@ def _trainer(
         params=params,
         opt=opt,
         sched=sched,
-        batches=BatchMaker(hands, feats, bank, aug, gen),
+        batches=BatchMaker(hands, feats, bank, aug, gen, local_point_table(net, grasps)),
         batch_size=cfg.batch_size,
         steps_per_epoch=steps_per_epoch,
         seed=cfg.seed,
@@ -133,6 +134,15 @@ def _trainer(
         log_every=cfg.log_every,
     )
     return trainer, hands
+
+
+def local_point_table(net: MachaGraspNet, grasps: GraspSet) -> torch.Tensor | None:
+    """(n_obj, P, 3) the first ``local_points`` of each object's stored cloud, for a model that sees the
+    object in the wrist frame; else None."""
+    n = net.cfg.amplitude.local_points
+    if n <= 0:
+        return None
+    return torch.from_numpy(np.ascontiguousarray(grasps.points[:, :n])).float()
 
 
 def _record_epoch(
