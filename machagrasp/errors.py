@@ -80,6 +80,16 @@ class UnknownHandError(HandError):
     """A hand name is neither a file nor a bundled hand."""
 
 
+class HandArchiveError(HandError):
+    """An uploaded hand archive (a zip of URDF + meshes) is not usable: not a zip, no URDF or several, too
+    many files, or larger than the limits."""
+
+
+class UnsafeArchiveError(HandArchiveError):
+    """A hand archive would write outside itself (an absolute path, ``..``, a link) or unpacks to far more
+    than it weighs (a zip bomb)."""
+
+
 # --- objects ----------------------------------------------------------------------------------------
 class ObjectError(MachaGraspError):
     """An object mesh cannot be used."""
@@ -113,6 +123,15 @@ class ConfigError(MachaGraspError):
 class ArrayShapeError(MachaGraspError, ValueError):
     """An array handed to a public API has the wrong shape (e.g. a joint vector whose length is not the hand's
     DoF count). Also a ``ValueError``, what Python code expects for a bad argument."""
+
+
+class PathNotAllowedError(MachaGraspError):
+    """A server-side path is refused: the viewer serves beyond loopback without ``--allow-paths``, or the path
+    (or a mesh a URDF names) lies outside the folder that ``--allow-paths`` confines them to."""
+
+
+class UploadTooLargeError(MachaGraspError):
+    """An upload is larger than the server accepts (refused before it is buffered)."""
 
 
 # --- warnings ---------------------------------------------------------------------------------------

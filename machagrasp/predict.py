@@ -273,6 +273,12 @@ class PredictArgs:
     scale: float = 1.0
     seed: int = 0
     json: Annotated[bool, tyro.conf.arg(name="json")] = False
+    export: Path | None = None
+    """Hold-test every prediction and write them into this folder, best first: ``grasp.json`` and ``grasp.py``
+    (the best grasp as JSON and as a Python snippet), ``scene.xml`` (a MuJoCo scene with a keyframe per grasp)
+    and ``gallery.npz`` (all of them); see :mod:`machagrasp.export`."""
+    protocol: str = "strict"
+    """The hold test of ``--export``: ``strict``, ``paper`` or ``dro``."""
 
 
 def predict_main(argv: list[str]) -> int:
@@ -322,6 +328,8 @@ def predict_main(argv: list[str]) -> int:
         **rows[0],
         "predictions": rows if len(rows) > 1 else None,
     }
+    if args.export is not None:
+        out["export"] = _export_predictions(args, hand, obj, model.name, Path(ckpt), pred)
     if args.json:
         print(json.dumps(out))
     else:
@@ -329,4 +337,37 @@ def predict_main(argv: list[str]) -> int:
         for r in rows:
             print(f"  wrist {r['T_object_wrist']}")
             print("  " + "  ".join(f"{n}={v:+.3f}" for n, v in zip(pred.joint_names, r["q"])))
+        if "export" in out:
+            e = out["export"]
+            print(f"exported {e['grasps']} grasps ({e['successes']} hold, {args.protocol}) to {args.export}:")
+            print("  " + "  ".join(e["files"].values()))
     return 0
+
+
+def _export_predictions(
+    args: PredictArgs, hand: HandModel, obj: ObjectModel, model_name: str, ckpt: Path, pred: Prediction
+) -> dict[str, Any]:
+    """``predict --export DIR``: hold-test each prediction, then write the grasps best first."""
+    from .export import Grasp, hold_margin, write_exports
+    from .sim import HoldTester
+
+    tester = HoldTester(hand, obj)
+    cfg = tester.config_for(args.protocol)  # an unknown protocol is a ConfigError here, before any test
+    grasps = []
+    for i in range(len(pred.q)):
+        result = tester.run(pred.T_object_wrist[i], pred.q[i], protocol=cfg.protocol)
+        grasps.append(
+            Grasp(
+                hand, obj, pred.T_object_wrist[i], pred.q[i], result, hold_margin(result, cfg),
+                amplitudes=pred.amplitudes[i], model=model_name, extra={"prediction": i},
+            )
+        )  # fmt: skip
+    object_ref = args.object if args.scale == 1.0 else obj.object_id
+    assert args.export is not None
+    files = write_exports(args.export, grasps, hand_ref=args.hand, object_ref=object_ref, checkpoint=ckpt)
+    return {
+        "grasps": len(grasps),
+        "successes": sum(g.success for g in grasps),
+        "protocol": args.protocol,
+        "files": {k: str(v) for k, v in files.items()},
+    }
