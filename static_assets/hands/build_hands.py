@@ -11,8 +11,12 @@ Conventions shared by all four hands:
   palm facing +x with the thumb on the +y side; barrett and robotiq3f (grippers) have their palm
   surface facing +z (the approach direction).
 * Flexion joints close (curl towards the palm / the opposing fingers) as the joint value increases.
-* Only URDF primitives (``box``, ``cylinder``, ``sphere``); visual = collision geometry. The inertia of
-  each link is that of its primitives as solid bodies of uniform density.
+* Collision geometry: URDF primitives only (``box``, ``cylinder``, ``sphere``). The inertia of each link is
+  that of its primitives as solid bodies of uniform density.
+* Visual geometry: one small mesh per collision primitive, at the same origin, generated here
+  (:func:`visual_mesh`): boxes with rounded edges, cylinders with rounded ends, finer spheres, written as
+  ``<hand>/meshes/*.obj``. ``HandModel.urdf_hash`` ignores ``<visual>`` elements, so they never change a
+  hand's identity, its tokens or its physics.
 * Every fingertip has an empty ``*_tip`` link on a fixed joint.
 """
 
@@ -23,6 +27,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import trimesh
 
 HERE = Path(__file__).resolve().parent
 PI = math.pi
@@ -144,6 +149,45 @@ def geometry_xml(p: Prim) -> str:
     return f'<sphere radius="{fmt(p.size[0])}"/>'
 
 
+def _rounded_hull(centres: np.ndarray, radius: float) -> trimesh.Trimesh:
+    """The convex hull of spheres of ``radius`` at ``centres`` (N, 3): a Minkowski-rounded shape."""
+    ball = trimesh.creation.icosphere(subdivisions=1, radius=radius)
+    points = (centres[:, None, :] + ball.vertices[None, :, :]).reshape(-1, 3)
+    return trimesh.convex.convex_hull(points)
+
+
+def visual_mesh(p: Prim) -> trimesh.Trimesh:
+    """The visual mesh of a collision primitive, in the primitive's frame: a box with edges rounded by up to
+    4 mm, a cylinder whose ends are rounded (a capsule for a long phalanx), a sphere as a finer icosphere.
+    Each stays inside its primitive, so the drawn hand never looks bigger than what collides."""
+    if p.kind == "box":
+        half = np.asarray(p.size) / 2
+        r = min(0.004, 0.3 * float(np.min(p.size)))
+        corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * (half - r)
+        return _rounded_hull(corners, r)
+    if p.kind == "cylinder":
+        radius, length = p.size
+        e = 0.8 * min(radius, length / 2)
+        ang = np.linspace(0.0, 2 * PI, 16, endpoint=False)
+        ring = np.stack([(radius - e) * np.cos(ang), (radius - e) * np.sin(ang), np.zeros_like(ang)], axis=1)
+        ends = [ring + np.array([0.0, 0.0, z]) for z in (-(length / 2 - e), length / 2 - e)]
+        return _rounded_hull(np.concatenate(ends), e)
+    return trimesh.creation.icosphere(subdivisions=2, radius=p.size[0])
+
+
+def visual_mesh_name(p: Prim) -> str:
+    """A file name that says the shape and its size in tenths of a millimetre (equal primitives share it)."""
+    dims = "x".join(str(round(x * 1e4)) for x in p.size)
+    return f"meshes/{p.kind}_{dims}.obj"
+
+
+def obj_text(mesh: trimesh.Trimesh) -> str:
+    """A Wavefront OBJ with 10 µm vertex precision (deterministic, no header, no normals)."""
+    lines = [f"v {x:.5f} {y:.5f} {z:.5f}" for x, y, z in np.asarray(mesh.vertices)]
+    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in np.asarray(mesh.faces)]
+    return "\n".join(lines) + "\n"
+
+
 def link_xml(link: Link) -> str:
     if not link.prims:
         return f'  <link name="{link.name}"/>\n'
@@ -162,9 +206,11 @@ def link_xml(link: Link) -> str:
         for p in link.prims:
             out.append(f"    <{tag}>")
             out.append(f'      <origin xyz="{fvec(p.xyz)}" rpy="{fvec(p.rpy)}"/>')
-            out.append(f"      <geometry>{geometry_xml(p)}</geometry>")
             if tag == "visual":
+                out.append(f'      <geometry><mesh filename="{visual_mesh_name(p)}"/></geometry>')
                 out.append(f'      <material name="{link.material}"/>')
+            else:
+                out.append(f"      <geometry>{geometry_xml(p)}</geometry>")
             out.append(f"    </{tag}>")
     out.append("  </link>")
     return "\n".join(out) + "\n"
@@ -203,6 +249,10 @@ class Hand:
 
     def tip(self, parent: str, name: str, xyz: Vec3) -> None:
         self.add(Link(name), Joint(f"{name}_joint", parent, name, xyz=xyz))
+
+    def visual_meshes(self) -> dict[str, str]:
+        """Every visual mesh file of the hand: path relative to the URDF -> OBJ text."""
+        return {visual_mesh_name(p): obj_text(visual_mesh(p)) for link in self.links for p in link.prims}
 
     def to_xml(self) -> str:
         parts = ['<?xml version="1.0"?>\n', f"<!-- {self.comment} -->\n", f'<robot name="{self.name}">\n']
@@ -538,6 +588,14 @@ def main() -> None:
         out = HERE / hand.name / f"{hand.name}.urdf"
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(hand.to_xml())
+        meshes = hand.visual_meshes()
+        mesh_dir = out.parent / "meshes"
+        mesh_dir.mkdir(exist_ok=True)
+        for stale in sorted(mesh_dir.glob("*.obj")):
+            if f"meshes/{stale.name}" not in meshes:
+                stale.unlink()
+        for rel, text in meshes.items():
+            (out.parent / rel).write_text(text)
         print(f"wrote {out.relative_to(HERE)}: {sum(j.axis is not None for j in hand.joints)} DoF")
 
 

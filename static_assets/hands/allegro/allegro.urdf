@@ -12,12 +12,12 @@
     </inertial>
     <visual>
       <origin xyz="-0.009 0 0.0722" rpy="0 0 0"/>
-      <geometry><box size="0.0414 0.112 0.0448"/></geometry>
+      <geometry><mesh filename="meshes/box_414x1120x448.obj"/></geometry>
       <material name="palm_grey"/>
     </visual>
     <visual>
       <origin xyz="-0.009 -0.0253 0.0249" rpy="0 0 0"/>
-      <geometry><box size="0.0414 0.0538 0.0498"/></geometry>
+      <geometry><mesh filename="meshes/box_414x538x498.obj"/></geometry>
       <material name="palm_grey"/>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0082" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.0164"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x164.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -69,7 +69,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.027" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.054"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x540.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -93,7 +93,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0192" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.0384"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x384.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -117,12 +117,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.01335" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0269 0.0267"/></geometry>
+      <geometry><mesh filename="meshes/box_196x269x267.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <visual>
       <origin xyz="0 0 0.0267" rpy="0 0 0"/>
-      <geometry><sphere radius="0.012"/></geometry>
+      <geometry><mesh filename="meshes/sphere_120.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -156,7 +156,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0082" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.0164"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x164.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -180,7 +180,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.027" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.054"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x540.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -204,7 +204,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0192" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.0384"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x384.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -228,12 +228,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.01335" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0269 0.0267"/></geometry>
+      <geometry><mesh filename="meshes/box_196x269x267.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <visual>
       <origin xyz="0 0 0.0267" rpy="0 0 0"/>
-      <geometry><sphere radius="0.012"/></geometry>
+      <geometry><mesh filename="meshes/sphere_120.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -267,7 +267,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0082" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.0164"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x164.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -291,7 +291,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.027" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.054"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x540.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -315,7 +315,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0192" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.0384"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x384.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -339,12 +339,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.01335" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0269 0.0267"/></geometry>
+      <geometry><mesh filename="meshes/box_196x269x267.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <visual>
       <origin xyz="0 0 0.0267" rpy="0 0 0"/>
-      <geometry><sphere radius="0.012"/></geometry>
+      <geometry><mesh filename="meshes/sphere_120.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -378,7 +378,7 @@
     </inertial>
     <visual>
       <origin xyz="-0.0179 0.009 0.0145" rpy="0 0 0"/>
-      <geometry><box size="0.0358 0.034 0.0455"/></geometry>
+      <geometry><mesh filename="meshes/box_358x340x455.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -402,7 +402,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.00885" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.0177"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x177.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -426,7 +426,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0257" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0275 0.0514"/></geometry>
+      <geometry><mesh filename="meshes/box_196x275x514.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -450,12 +450,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.02115" rpy="0 0 0"/>
-      <geometry><box size="0.0196 0.0269 0.0423"/></geometry>
+      <geometry><mesh filename="meshes/box_196x269x423.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <visual>
       <origin xyz="0 0 0.0423" rpy="0 0 0"/>
-      <geometry><sphere radius="0.012"/></geometry>
+      <geometry><mesh filename="meshes/sphere_120.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>

@@ -12,12 +12,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.03" rpy="0 0 0"/>
-      <geometry><box size="0.089 0.089 0.06"/></geometry>
+      <geometry><mesh filename="meshes/box_890x890x600.obj"/></geometry>
       <material name="palm_grey"/>
     </visual>
     <visual>
       <origin xyz="0 0.0482 0.0467" rpy="0 0 0"/>
-      <geometry><box size="0.024 0.026 0.043"/></geometry>
+      <geometry><mesh filename="meshes/box_240x260x430.obj"/></geometry>
       <material name="palm_grey"/>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </inertial>
     <visual>
       <origin xyz="0 -0.025 0.0285" rpy="0 0 0"/>
-      <geometry><box size="0.0246 0.074 0.037"/></geometry>
+      <geometry><mesh filename="meshes/box_246x740x370.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -69,7 +69,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
-      <geometry><box size="0.022 0.025 0.078"/></geometry>
+      <geometry><mesh filename="meshes/box_220x250x780.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -93,7 +93,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.026" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.018 0.06"/></geometry>
+      <geometry><mesh filename="meshes/box_200x180x600.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -123,7 +123,7 @@
     </inertial>
     <visual>
       <origin xyz="0 -0.025 0.0285" rpy="0 0 0"/>
-      <geometry><box size="0.0246 0.074 0.037"/></geometry>
+      <geometry><mesh filename="meshes/box_246x740x370.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -147,7 +147,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
-      <geometry><box size="0.022 0.025 0.078"/></geometry>
+      <geometry><mesh filename="meshes/box_220x250x780.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -171,7 +171,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.026" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.018 0.06"/></geometry>
+      <geometry><mesh filename="meshes/box_200x180x600.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -201,7 +201,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
-      <geometry><box size="0.022 0.025 0.078"/></geometry>
+      <geometry><mesh filename="meshes/box_220x250x780.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -225,7 +225,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.026" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.018 0.06"/></geometry>
+      <geometry><mesh filename="meshes/box_200x180x600.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>

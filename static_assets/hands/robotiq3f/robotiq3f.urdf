@@ -12,12 +12,12 @@
     </inertial>
     <visual>
       <origin xyz="0.0042 0 0.035" rpy="0 0 0"/>
-      <geometry><box size="0.1344 0.1302 0.07"/></geometry>
+      <geometry><mesh filename="meshes/box_1344x1302x700.obj"/></geometry>
       <material name="palm_grey"/>
     </visual>
     <visual>
       <origin xyz="0 0 0.08105" rpy="0 0 0"/>
-      <geometry><box size="0.036 0.1302 0.0221"/></geometry>
+      <geometry><mesh filename="meshes/box_360x1302x221.obj"/></geometry>
       <material name="palm_grey"/>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </inertial>
     <visual>
       <origin xyz="0.002 0 0.031" rpy="0 0 0"/>
-      <geometry><box size="0.026 0.031 0.062"/></geometry>
+      <geometry><mesh filename="meshes/box_260x310x620.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -69,7 +69,7 @@
     </inertial>
     <visual>
       <origin xyz="0.002 0 0.0185" rpy="0 0 0"/>
-      <geometry><box size="0.026 0.031 0.049"/></geometry>
+      <geometry><mesh filename="meshes/box_260x310x490.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -93,7 +93,7 @@
     </inertial>
     <visual>
       <origin xyz="0.003 0 0.017" rpy="0 0 0"/>
-      <geometry><box size="0.022 0.031 0.046"/></geometry>
+      <geometry><mesh filename="meshes/box_220x310x460.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -123,7 +123,7 @@
     </inertial>
     <visual>
       <origin xyz="0.008 0 0.008" rpy="0 0 0"/>
-      <geometry><box size="0.036 0.031 0.026"/></geometry>
+      <geometry><mesh filename="meshes/box_360x310x260.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -147,7 +147,7 @@
     </inertial>
     <visual>
       <origin xyz="0.002 0 0.031" rpy="0 0 0"/>
-      <geometry><box size="0.026 0.031 0.062"/></geometry>
+      <geometry><mesh filename="meshes/box_260x310x620.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -171,7 +171,7 @@
     </inertial>
     <visual>
       <origin xyz="0.002 0 0.0185" rpy="0 0 0"/>
-      <geometry><box size="0.026 0.031 0.049"/></geometry>
+      <geometry><mesh filename="meshes/box_260x310x490.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -195,7 +195,7 @@
     </inertial>
     <visual>
       <origin xyz="0.003 0 0.017" rpy="0 0 0"/>
-      <geometry><box size="0.022 0.031 0.046"/></geometry>
+      <geometry><mesh filename="meshes/box_220x310x460.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -225,7 +225,7 @@
     </inertial>
     <visual>
       <origin xyz="0.008 0 0.008" rpy="0 0 0"/>
-      <geometry><box size="0.036 0.031 0.026"/></geometry>
+      <geometry><mesh filename="meshes/box_360x310x260.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -249,7 +249,7 @@
     </inertial>
     <visual>
       <origin xyz="0.002 0 0.031" rpy="0 0 0"/>
-      <geometry><box size="0.026 0.031 0.062"/></geometry>
+      <geometry><mesh filename="meshes/box_260x310x620.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -273,7 +273,7 @@
     </inertial>
     <visual>
       <origin xyz="0.002 0 0.0185" rpy="0 0 0"/>
-      <geometry><box size="0.026 0.031 0.049"/></geometry>
+      <geometry><mesh filename="meshes/box_260x310x490.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -297,7 +297,7 @@
     </inertial>
     <visual>
       <origin xyz="0.003 0 0.017" rpy="0 0 0"/>
-      <geometry><box size="0.022 0.031 0.046"/></geometry>
+      <geometry><mesh filename="meshes/box_220x310x460.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>

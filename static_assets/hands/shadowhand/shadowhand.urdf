@@ -12,12 +12,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0.001 0.0425" rpy="0 0 0"/>
-      <geometry><box size="0.024 0.046 0.085"/></geometry>
+      <geometry><mesh filename="meshes/box_240x460x850.obj"/></geometry>
       <material name="palm_grey"/>
     </visual>
     <visual>
       <origin xyz="0 0.033 0.0705" rpy="0 0 0"/>
-      <geometry><box size="0.024 0.018 0.029"/></geometry>
+      <geometry><mesh filename="meshes/box_240x180x290.obj"/></geometry>
       <material name="palm_grey"/>
     </visual>
     <collision>
@@ -45,7 +45,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.009"/></geometry>
+      <geometry><mesh filename="meshes/sphere_90.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -69,7 +69,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0095" length="0.045"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_95x450.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -93,7 +93,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0085" length="0.025"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_85x250.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -117,7 +117,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.008" length="0.026"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_80x260.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -147,7 +147,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.009"/></geometry>
+      <geometry><mesh filename="meshes/sphere_90.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -171,7 +171,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0095" length="0.045"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_95x450.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -195,7 +195,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0085" length="0.025"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_85x250.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -219,7 +219,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.008" length="0.026"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_80x260.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -249,7 +249,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.009"/></geometry>
+      <geometry><mesh filename="meshes/sphere_90.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -273,7 +273,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0095" length="0.045"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_95x450.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -297,7 +297,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0085" length="0.025"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_85x250.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -321,7 +321,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.008" length="0.026"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_80x260.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -351,7 +351,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0205" rpy="0 0 0"/>
-      <geometry><box size="0.024 0.022 0.071"/></geometry>
+      <geometry><mesh filename="meshes/box_240x220x710.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -375,7 +375,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.009"/></geometry>
+      <geometry><mesh filename="meshes/sphere_90.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -399,7 +399,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0095" length="0.045"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_95x450.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -423,7 +423,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0085" length="0.025"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_85x250.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -447,7 +447,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.008" length="0.026"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_80x260.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
@@ -477,7 +477,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.011"/></geometry>
+      <geometry><mesh filename="meshes/sphere_110.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -501,7 +501,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.019" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.011" length="0.038"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_110x380.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -525,7 +525,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.01"/></geometry>
+      <geometry><mesh filename="meshes/sphere_100.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -549,7 +549,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.016" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0095" length="0.032"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_95x320.obj"/></geometry>
       <material name="link_dark"/>
     </visual>
     <collision>
@@ -573,7 +573,7 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0.01375" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.009" length="0.0275"/></geometry>
+      <geometry><mesh filename="meshes/cylinder_90x275.obj"/></geometry>
       <material name="tip_light"/>
     </visual>
     <collision>
