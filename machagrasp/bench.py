@@ -1,4 +1,4 @@
-"""``machagrasp bench hold|synth|proposals|predict|viewer``: the project's speed figures.
+"""``machagrasp bench hold|synth|proposals|predict``: the project's speed figures.
 
 Each command prints its figures and the process's peak resident memory (and its workers'), or, with
 ``--json``, one JSON object holding the same. Figures depend on the machine's load: on a shared machine,
@@ -12,32 +12,33 @@ compare numbers of one run with each other, and rerun before quoting one.
 * ``proposals``: wrist proposals per second including the collision rejection, and the rejection rate.
 * ``predict``: model latency at batch 1 with cached embeddings, throughput at batch 1024, prediction from
   a raw mesh file, and the ratio to the closing oracle's time per successful grasp on the same object.
-* ``viewer``: the viewer's wrist-update latency (``app.bench.measure_update_latency``), where the app exists.
+
+The viewer's update latency is the app's own benchmark (``machagrasp-viewer --bench``): the library does not
+depend on the app.
 """
 
 from __future__ import annotations
 
 import json
 import math
-import resource
-import sys
 import tempfile
 import time
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, TypeVar
 
 import numpy as np
 import tyro
 
+from ._io import even_subsample
+from ._procs import map_unordered, peak_rss_mb, single_thread_worker
 from .errors import ConfigError
 
+_T = TypeVar("_T")
+_R = TypeVar("_R")
+
 JsonFlag = Annotated[bool, tyro.conf.arg(name="json")]
-
-
-def peak_rss_mb() -> float:
-    """Peak resident set size of this process (MB)."""
-    return round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0, 1)
 
 
 def _emit(result: dict[str, Any], as_json: bool, lines: list[str]) -> None:
@@ -55,28 +56,16 @@ def _emit(result: dict[str, Any], as_json: bool, lines: list[str]) -> None:
     )
 
 
-class _InProcess:
-    """The pool interface for one worker: run the tasks here (no process start-up to wait for)."""
-
-    def __enter__(self) -> _InProcess:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        return None
-
-    def map(self, fn, tasks, chunksize: int = 1) -> list:
-        return [fn(t) for t in tasks]
+def _worker_init() -> None:
+    """Pool initialiser: one torch thread, and the simulator imported before any task is timed."""
+    single_thread_worker()
+    from . import data, hand, sim  # noqa: F401
 
 
-def _pool(workers: int):
-    """``workers`` spawned processes (one torch thread each), or the current process for one worker."""
-    if workers <= 1:
-        return _InProcess()
-    import multiprocessing as mp
-
-    from .data._synth import _worker_init
-
-    return mp.get_context("spawn").Pool(workers, initializer=_worker_init)
+def _map(fn: Callable[[_T], _R], tasks: Iterable[_T], workers: int) -> Iterator[_R]:
+    """:func:`~machagrasp._procs.map_unordered` (completion order) with the bench's worker initialiser; with
+    one worker the tasks run here and this process's torch threads stay as they are."""
+    return map_unordered(fn, tasks, workers, initializer=_worker_init if workers > 1 else None)
 
 
 # -----------------------------------------------------------------------------------------------------
@@ -96,7 +85,18 @@ class BenchHoldArgs:
     json: JsonFlag = False
 
 
-def _oracle_set(args: tuple[str, str, int, int]) -> list[tuple[str, np.ndarray, np.ndarray]]:
+Grasp = tuple[str, np.ndarray, np.ndarray]
+"""(object id, (4, 4) wrist pose, (D,) q)."""
+
+_HOLD_CONFIGS: dict[str, dict[str, Any]] = {
+    "default": {},
+    "early_success=False": {"early_success": False},
+    "timestep=0.002": {"timestep": 0.002},
+}
+"""The SimConfig overrides timed; the others' verdicts are compared with the default's."""
+
+
+def _oracle_set(args: tuple[str, str, int, int]) -> tuple[str, list[Grasp]]:
     """One object's share of the fixed set: the closing oracle's results (successes and failures)."""
     from .data import resolve_object
     from .hand import load_hand
@@ -112,7 +112,7 @@ def _oracle_set(args: tuple[str, str, int, int]) -> list[tuple[str, np.ndarray, 
     for T, q_open in zip(props.T_object_wrist, props.q_open):
         q, T_sim, _ = close_hand(tester, T, q_open)
         out.append((oid, T_sim, np.clip(q, hand.lower, hand.upper)))
-    return out
+    return oid, out
 
 
 def _hold_chunk(args: tuple[str, str, dict[str, Any], np.ndarray, np.ndarray]) -> dict[str, Any]:
@@ -122,6 +122,7 @@ def _hold_chunk(args: tuple[str, str, dict[str, Any], np.ndarray, np.ndarray]) -
     from .sim import HoldTester, SimConfig
 
     hand_src, oid, cfg, T, q = args
+    start = time.time()  # wall clock: comparable between the worker processes
     t0 = time.perf_counter()
     hand = load_hand(hand_src)
     tester = HoldTester(hand, resolve_object(oid), SimConfig(**cfg))
@@ -129,18 +130,79 @@ def _hold_chunk(args: tuple[str, str, dict[str, Any], np.ndarray, np.ndarray]) -
     res = [tester.run(T[i], q[i, : hand.dof]) for i in range(len(T))]
     t2, c2 = time.perf_counter(), time.process_time()
     return {
+        "object": oid,
         "success": [r.success for r in res],
         "reasons": [r.reason for r in res],
         "steps": [r.steps for r in res],
         "compile_seconds": t1 - t0,
         "test_seconds": t2 - t1,
         "test_cpu_seconds": c2 - c1,
+        "start": start,
+        "end": time.time(),
         "peak_rss_mb": peak_rss_mb(),
     }
 
 
-def bench_hold(args: BenchHoldArgs) -> dict[str, Any]:
+def _hold_set(args: BenchHoldArgs, hand: Any, src: str) -> tuple[list[Grasp], str]:
+    """The fixed set of grasps, and where it comes from."""
     from .data import load_grasps, object_ids_for
+
+    if args.data is not None:
+        g = load_grasps(args.data, stable_only=False)
+        sel = even_subsample(np.nonzero(g.hand_index == g.hand_id(hand.name))[0], args.n)
+        grasps = [
+            (str(g.object_ids[g.object_index[i]]), g.T_object_wrist[i], g.q[i, : hand.dof]) for i in sel
+        ]
+        return grasps, f"{len(grasps)} stored attempts of {hand.name} from {args.data}"
+    n_obj = max(1, math.ceil(args.n / args.per_object))
+    ids = object_ids_for(f"procedural:{n_obj},{args.seed}", None)
+    parts = dict(_map(_oracle_set, [(src, o, args.per_object, args.seed) for o in ids], args.workers))
+    grasps = [x for o in ids for x in parts[o]][: args.n]
+    return grasps, f"closing-oracle grasps of {hand.name} on procedural:{n_obj},{args.seed} (seeded)"
+
+
+def _hold_run(
+    args: BenchHoldArgs, src: str, grasps: list[Grasp], by_obj: dict[str, list[int]], cfg: dict[str, Any]
+) -> dict[str, Any]:
+    """Time the set under one SimConfig. Wall time runs from the first test's start to the last one's end in
+    any worker, so the workers' start-up is not counted. ``_ok`` holds the verdicts in ``by_obj`` order."""
+    tasks = [
+        (src, oid, cfg, np.stack([grasps[i][1] for i in idx]), np.stack([grasps[i][2] for i in idx]))
+        for oid, idx in by_obj.items()
+    ]
+    done = {p["object"]: p for p in _map(_hold_chunk, tasks, args.workers)}
+    parts = [done[oid] for oid in by_obj]
+    wall = max(p["end"] for p in parts) - min(p["start"] for p in parts)
+    ok = np.array([s for p in parts for s in p["success"]])
+    steps = np.array([s for p in parts for s in p["steps"]])
+    busy = sum(p["test_seconds"] for p in parts)
+    cpu = sum(p["test_cpu_seconds"] for p in parts)
+    return {
+        "wall_seconds": round(wall, 3),
+        "tests_per_second": round(len(ok) / wall, 2),
+        "tests_per_worker_second": round(len(ok) / busy, 2) if busy else None,
+        "tests_per_cpu_second": round(len(ok) / cpu, 2) if cpu else None,
+        "projected_tests_per_second": round(args.workers * len(ok) / cpu, 1) if cpu else None,
+        "compile_seconds": round(sum(p["compile_seconds"] for p in parts), 3),
+        "successes": int(ok.sum()),
+        "mean_steps": round(float(steps.mean()), 1),
+        "_ok": ok,
+        "_rss": max(p["peak_rss_mb"] for p in parts),
+    }
+
+
+def _agreement(ref: np.ndarray, other: np.ndarray) -> dict[str, int]:
+    """How far two runs' verdicts on the same grasps agree."""
+    return {
+        "agree": int((ref == other).sum()),
+        "n": len(ref),
+        "pass_only_default": int((ref & ~other).sum()),
+        "pass_only_other": int((~ref & other).sum()),
+    }
+
+
+def bench_hold(args: BenchHoldArgs) -> dict[str, Any]:
+    """Hold tests per second on a fixed set under each of :data:`_HOLD_CONFIGS`, and their agreement."""
     from .hand import load_hand, resolve_hand_path
 
     if args.n < 1 or args.workers < 1:
@@ -148,80 +210,22 @@ def bench_hold(args: BenchHoldArgs) -> dict[str, Any]:
     hand = load_hand(args.hand)
     src = str(resolve_hand_path(args.hand))
     t0 = time.perf_counter()
-    with _pool(args.workers) as pool:
-        pool.map(math.sqrt, range(args.workers))  # start the workers before timing
-        if args.data is not None:
-            g = load_grasps(args.data, stable_only=False)
-            sel = np.nonzero(g.hand_index == g.hand_id(hand.name))[0]
-            sel = (
-                sel[np.linspace(0, len(sel) - 1, min(args.n, len(sel))).round().astype(int)]
-                if len(sel)
-                else sel
-            )
-            grasps = [
-                (str(g.object_ids[g.object_index[i]]), g.T_object_wrist[i], g.q[i, : hand.dof]) for i in sel
-            ]
-            source = f"{len(grasps)} stored attempts of {hand.name} from {args.data}"
-        else:
-            n_obj = max(1, math.ceil(args.n / args.per_object))
-            ids = object_ids_for(f"procedural:{n_obj},{args.seed}", None)
-            parts = pool.map(_oracle_set, [(src, o, args.per_object, args.seed) for o in ids])
-            grasps = [x for p in parts for x in p][: args.n]
-            source = f"closing-oracle grasps of {hand.name} on procedural:{n_obj},{args.seed} (seeded)"
-        if not grasps:
-            raise ConfigError(f"no grasps of {hand.name} to test", fix="check --data / --hand")
-        set_seconds = time.perf_counter() - t0
-        by_obj: dict[str, list[int]] = {}
-        for i, (oid, _, _) in enumerate(grasps):
-            by_obj.setdefault(oid, []).append(i)
-        order = [i for idx in by_obj.values() for i in idx]
-        configs = {
-            "default": {},
-            "early_success=False": {"early_success": False},
-            "timestep=0.002": {"timestep": 0.002},
-        }
-        runs: dict[str, dict[str, Any]] = {}
-        worker_rss = 0.0
-        for name, cfg in configs.items():
-            tasks = [
-                (src, oid, cfg, np.stack([grasps[i][1] for i in idx]), np.stack([grasps[i][2] for i in idx]))
-                for oid, idx in by_obj.items()
-            ]
-            t = time.perf_counter()
-            parts = pool.map(_hold_chunk, tasks, chunksize=1)
-            wall = time.perf_counter() - t
-            ok = np.array([s for p in parts for s in p["success"]])
-            steps = np.array([s for p in parts for s in p["steps"]])
-            busy = sum(p["test_seconds"] for p in parts)
-            cpu = sum(p["test_cpu_seconds"] for p in parts)
-            worker_rss = max([worker_rss, *(p["peak_rss_mb"] for p in parts)])
-            runs[name] = {
-                "wall_seconds": round(wall, 3),
-                "tests_per_second": round(len(ok) / wall, 2),
-                "tests_per_worker_second": round(len(ok) / busy, 2) if busy else None,
-                "tests_per_cpu_second": round(len(ok) / cpu, 2) if cpu else None,
-                "projected_tests_per_second": round(args.workers * len(ok) / cpu, 1) if cpu else None,
-                "compile_seconds": round(sum(p["compile_seconds"] for p in parts), 3),
-                "successes": int(ok.sum()),
-                "mean_steps": round(float(steps.mean()), 1),
-                "_ok": ok,
-            }
-    n = len(order)
-    ref = runs["default"].pop("_ok")
-    agreement = {}
-    for name in list(configs)[1:]:
-        other = runs[name].pop("_ok")
-        agreement[name] = {
-            "agree": int((ref == other).sum()),
-            "n": n,
-            "pass_only_default": int((ref & ~other).sum()),
-            "pass_only_other": int((~ref & other).sum()),
-        }
+    grasps, source = _hold_set(args, hand, src)
+    if not grasps:
+        raise ConfigError(f"no grasps of {hand.name} to test", fix="check --data / --hand")
+    set_seconds = time.perf_counter() - t0
+    by_obj: dict[str, list[int]] = {}
+    for i, (oid, _, _) in enumerate(grasps):
+        by_obj.setdefault(oid, []).append(i)
+    runs = {name: _hold_run(args, src, grasps, by_obj, cfg) for name, cfg in _HOLD_CONFIGS.items()}
+    worker_rss = max(run.pop("_rss") for run in runs.values())
+    verdicts = {name: run.pop("_ok") for name, run in runs.items()}
+    agreement = {name: _agreement(verdicts["default"], verdicts[name]) for name in list(_HOLD_CONFIGS)[1:]}
     return {
         "bench": "hold",
         "hand": hand.name,
         "protocol": "strict",
-        "n": n,
+        "n": len(grasps),
         "workers": args.workers,
         "set": source,
         "set_seconds": round(set_seconds, 2),
@@ -302,9 +306,9 @@ def bench_synth(args: BenchSynthArgs) -> dict[str, Any]:
                 "wall_seconds": round(time.perf_counter() - t, 2),
                 "stable_per_cpu_hour": round(stable / cpu * 3600, 1) if cpu > 0 else None,
             }
-    kids = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0 if args.workers > 1 else None
+    kids = peak_rss_mb(children=True) if args.workers > 1 else None
     return {
-        "peak_rss_workers_mb": round(kids, 1) if kids else None,
+        "peak_rss_workers_mb": kids or None,
         "bench": "synth",
         "objects": args.objects,
         "proposals_per_object": args.proposals,
@@ -411,7 +415,8 @@ class BenchPredictArgs:
     json: JsonFlag = False
 
 
-def _median_seconds(fn, repeats: int) -> tuple[float, float]:
+def _median_seconds(fn: Callable[[], object], repeats: int) -> tuple[float, float]:
+    """Median and 90th percentile of ``repeats`` timed calls (seconds)."""
     ts = []
     for _ in range(repeats):
         t = time.perf_counter()
@@ -420,66 +425,68 @@ def _median_seconds(fn, repeats: int) -> tuple[float, float]:
     return float(np.median(ts)), float(np.percentile(ts, 90))
 
 
-def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
-    import torch
+def _bench_model(args: BenchPredictArgs, hand: Any) -> tuple[Any, str]:
+    """The model to time (--checkpoint, the bundled KAL checkpoint, or an untrained one) and its source."""
+    from .predict import MachaGrasp, default_checkpoints
 
-    from .hand import load_hand
-    from .objects import demo_objects_dir, load_object
-    from .predict import DecodeMode, MachaGrasp, default_checkpoints
-    from .sim import HoldTester, close_hand, propose_wrist_poses
-
-    torch.set_num_threads(max(1, args.threads))
-    hand = load_hand(args.hand)
     if args.checkpoint is not None:
-        model = MachaGrasp.from_checkpoint(args.checkpoint)
-        model_source = f"checkpoint {args.checkpoint}"
-    else:
-        kal = default_checkpoints(hand.name)[0]
-        if kal.is_file():
-            model = MachaGrasp.from_checkpoint(kal)
-            model_source = f"bundled KAL checkpoint {kal}"
-        else:
-            model = MachaGrasp.untrained(name="untrained")
-            model_source = "untrained cpu-preset model (no bundled KAL checkpoint yet): speed only"
-    mesh = args.mesh or demo_objects_dir() / "mug.obj"
-    obj = load_object(mesh)
-
-    # wrist poses from the proposal sampler on the mesh
-    tester = HoldTester(hand, obj)
-    pts, nrm = obj.sample_surface(2048, seed=0)
-    t = time.perf_counter()
-    props = propose_wrist_poses(
-        tester.scene, pts, nrm, args.oracle_proposals, np.random.default_rng(args.seed)
+        return MachaGrasp.from_checkpoint(args.checkpoint), f"checkpoint {args.checkpoint}"
+    kal = default_checkpoints(hand.name)[0]
+    if kal.is_file():
+        return MachaGrasp.from_checkpoint(kal), f"bundled KAL checkpoint {kal}"
+    return (
+        MachaGrasp.untrained(name="untrained"),
+        "untrained cpu-preset model (no bundled KAL checkpoint yet): speed only",
     )
-    proposal_s = time.perf_counter() - t
-    if len(props.T_object_wrist) == 0:
-        raise ConfigError(f"no collision-free wrist proposal for {hand.name} on {mesh}")
-    T1 = props.T_object_wrist[:1]
-    Tb = props.T_object_wrist[np.arange(args.batch) % len(props.T_object_wrist)]
 
-    # 1) cached embeddings, batch 1
+
+def _latencies(
+    args: BenchPredictArgs, model: Any, hand: Any, obj: Any, mesh: Path, T1: np.ndarray, Tb: np.ndarray
+) -> dict[str, Any]:
+    """Batch-1 latency and batched throughput with cached embeddings (with and without the checkpoint's
+    decode-time refinement), and the time from a raw mesh file with nothing cached."""
+    from .objects import load_object
+    from .predict import DecodeMode, MachaGrasp
+
     model.predict(hand, obj, T1)
     lat, lat90 = _median_seconds(lambda: model.predict(hand, obj, T1), args.repeats)
-    # 2) batched throughput
     model.predict(hand, obj, Tb)
     tb, _ = _median_seconds(lambda: model.predict(hand, obj, Tb), 3)
-
-    # 1b, 2b) the network alone, without the checkpoint's decode-time refinement
     net_only = MachaGrasp(model.net, model.meta, model.name)
     net_only.use_decode(DecodeMode())
     net_only.predict(hand, obj, Tb)
     lat_net, _ = _median_seconds(lambda: net_only.predict(hand, obj, T1), args.repeats)
     tb_net, _ = _median_seconds(lambda: net_only.predict(hand, obj, Tb), 3)
 
-    # 3) from a raw mesh file: load + sample + encode + predict, nothing cached
-    def from_mesh() -> None:
-        fresh = MachaGrasp(model.net, model.meta, model.name)
-        fresh.predict(hand, load_object(mesh), T1)
+    def from_mesh() -> None:  # load + sample + encode + predict
+        MachaGrasp(model.net, model.meta, model.name).predict(hand, load_object(mesh), T1)
 
     from_mesh()
     tm, _ = _median_seconds(from_mesh, 5)
+    return {
+        "latency_batch1_ms": round(lat * 1000, 3),
+        "latency_batch1_p90_ms": round(lat90 * 1000, 3),
+        "target_latency_ms": 2.0,
+        "decode_mode": model.decode_mode(hand).label,
+        "network_only_latency_batch1_ms": round(lat_net * 1000, 3),
+        "network_only_throughput_grasps_per_second": round(args.batch / tb_net, 1),
+        "batch": args.batch,
+        "throughput_grasps_per_second": round(args.batch / tb, 1),
+        "target_throughput": 2000,
+        "from_mesh_ms": round(tm * 1000, 2),
+        "target_from_mesh_ms": 50.0,
+        "_latency_s": lat,
+    }
 
-    # 4) against the closing oracle on the same object and poses (the hold test is not timed)
+
+def _against_oracle(
+    model: Any, tester: Any, hand: Any, obj: Any, props: Any, proposal_s: float, latency_s: float
+) -> dict[str, Any]:
+    """Time per successful grasp of the closing oracle and of the model on the same proposals (the hold
+    test is not timed)."""
+    from .predict import MachaGrasp
+    from .sim import close_hand
+
     t = time.perf_counter()
     closed = [close_hand(tester, T, q) for T, q in zip(props.T_object_wrist, props.q_open)]
     close_s = time.perf_counter() - t
@@ -492,24 +499,6 @@ def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
     oracle_sps = (proposal_s + close_s) / oracle_ok if oracle_ok else None
     model_sps = (proposal_s + model_s) / model_ok if model_ok else None
     return {
-        "bench": "predict",
-        "model": model.name,
-        "model_source": model_source,
-        "hand": hand.name,
-        "mesh": str(mesh),
-        "torch_threads": torch.get_num_threads(),
-        "torch_interop_threads": torch.get_num_interop_threads(),
-        "latency_batch1_ms": round(lat * 1000, 3),
-        "latency_batch1_p90_ms": round(lat90 * 1000, 3),
-        "target_latency_ms": 2.0,
-        "decode_mode": model.decode_mode(hand).label,
-        "network_only_latency_batch1_ms": round(lat_net * 1000, 3),
-        "network_only_throughput_grasps_per_second": round(args.batch / tb_net, 1),
-        "batch": args.batch,
-        "throughput_grasps_per_second": round(args.batch / tb, 1),
-        "target_throughput": 2000,
-        "from_mesh_ms": round(tm * 1000, 2),
-        "target_from_mesh_ms": 50.0,
         "oracle": {
             "proposals": len(props.T_object_wrist),
             "successes": int(oracle_ok),
@@ -519,10 +508,50 @@ def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
             "successes": int(model_ok),
             "seconds_per_success": round(model_sps, 5) if model_sps else None,
         },
-        "oracle_time_per_success_over_latency": round(oracle_sps / lat, 1) if oracle_sps else None,
+        "oracle_time_per_success_over_latency": round(oracle_sps / latency_s, 1) if oracle_sps else None,
         "oracle_over_model_time_per_success": round(oracle_sps / model_sps, 1)
         if oracle_sps and model_sps
         else None,
+    }
+
+
+def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
+    """Prediction latency, throughput and time from a mesh file, and the comparison with the oracle."""
+    import torch
+
+    from .hand import load_hand
+    from .objects import demo_objects_dir, load_object
+    from .sim import HoldTester, propose_wrist_poses
+
+    torch.set_num_threads(max(1, args.threads))
+    hand = load_hand(args.hand)
+    model, model_source = _bench_model(args, hand)
+    mesh = args.mesh or demo_objects_dir() / "mug.obj"
+    obj = load_object(mesh)
+    # wrist poses from the proposal sampler on the mesh
+    tester = HoldTester(hand, obj)
+    pts, nrm = obj.sample_surface(2048, seed=0)
+    t = time.perf_counter()
+    props = propose_wrist_poses(
+        tester.scene, pts, nrm, args.oracle_proposals, np.random.default_rng(args.seed)
+    )
+    proposal_s = time.perf_counter() - t
+    if len(props.T_object_wrist) == 0:
+        raise ConfigError(f"no collision-free wrist proposal for {hand.name} on {mesh}")
+    T1 = props.T_object_wrist[:1]
+    Tb = props.T_object_wrist[np.arange(args.batch) % len(props.T_object_wrist)]
+    latencies = _latencies(args, model, hand, obj, mesh, T1, Tb)
+    latency_s = latencies.pop("_latency_s")
+    return {
+        "bench": "predict",
+        "model": model.name,
+        "model_source": model_source,
+        "hand": hand.name,
+        "mesh": str(mesh),
+        "torch_threads": torch.get_num_threads(),
+        "torch_interop_threads": torch.get_num_interop_threads(),
+        **latencies,
+        **_against_oracle(model, tester, hand, obj, props, proposal_s, latency_s),
     }
 
 
@@ -550,53 +579,13 @@ def bench_predict_main(argv: list[str]) -> int:
     return 0
 
 
-# -----------------------------------------------------------------------------------------------------
-# bench viewer
-# -----------------------------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class BenchViewerArgs:
-    n: int = 50
-    """Wrist moves to time."""
-    hand: str = "robotiq3f"
-    object: str = "mug"
-    json: JsonFlag = False
-
-
-def bench_viewer_main(argv: list[str]) -> int:
-    import importlib
-    import importlib.util
-
-    args = tyro.cli(BenchViewerArgs, args=argv, prog="machagrasp bench viewer")
-    try:
-        spec = importlib.util.find_spec("app.bench")
-    except ModuleNotFoundError:
-        spec = None
-    if spec is None:
-        print("bench viewer: not available (the app package `app.bench` is not installed)", file=sys.stderr)
-        return 1
-    import contextlib
-
-    bench = importlib.import_module("app.bench")
-    with contextlib.redirect_stdout(sys.stderr):  # the server's banner must not mix with the figures
-        r = dict(bench.measure_update_latency(args.n, hand=args.hand, object=args.object))
-    r = {"bench": "viewer", **r}
-    lines = [
-        f"bench viewer: {r.get('hand')} / {r.get('object')}, {r.get('n')} wrist moves ({r.get('models')})",
-        f"  update latency p50 {r.get('p50_ms')} ms, p95 {r.get('p95_ms')} ms, max {r.get('max_ms')} ms",
-    ]
-    _emit(r, args.json, lines)
-    return 0
-
-
 __all__ = [
     "BenchHoldArgs",
     "BenchPredictArgs",
     "BenchProposalsArgs",
     "BenchSynthArgs",
-    "BenchViewerArgs",
     "bench_hold",
     "bench_predict",
     "bench_proposals",
     "bench_synth",
-    "peak_rss_mb",
 ]

@@ -20,6 +20,7 @@ from typing import Annotated
 import numpy as np
 import tyro
 
+from ._io import even_subsample
 from .checkpoint import load_checkpoint, save_checkpoint
 from .data import load_grasps, resolve_object
 from .errors import ConfigError
@@ -81,9 +82,7 @@ def sweep(args: CalibrateArgs, progress: bool = True) -> dict:
         if entry["name"] not in model.meta.get("hands", []):
             continue
         hand = load_hand(entry["source"])
-        idx = np.nonzero(grasps.hand_index == h)[0]
-        if len(idx) > args.max_grasps_per_hand:
-            idx = idx[np.linspace(0, len(idx) - 1, args.max_grasps_per_hand).round().astype(int)]
+        idx = even_subsample(np.nonzero(grasps.hand_index == h)[0], args.max_grasps_per_hand)
         ok = {mode: 0 for mode in modes}
         order = idx[np.argsort(grasps.object_index[idx], kind="stable")]
         tester, current = None, -1

@@ -42,7 +42,6 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
     ("bench", "synth"): ("machagrasp.bench", "bench_synth_main", "stable grasps per CPU-hour"),
     ("bench", "proposals"): ("machagrasp.bench", "bench_proposals_main", "wrist proposals per second"),
     ("bench", "predict"): ("machagrasp.bench", "bench_predict_main", "prediction latency and throughput"),
-    ("bench", "viewer"): ("machagrasp.bench", "bench_viewer_main", "viewer update latency"),
 }
 
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 
 import pytest
@@ -41,6 +40,26 @@ def test_bench_hold_from_data_with_two_workers(capsys, tmp_path):
     )
     text = capsys.readouterr().out
     assert "tests/s" in text and "agree" in text and "peak RSS:" in text and "MB" in text
+    # the workers finish in any order: the figures must not depend on it
+    here = _run_json(capsys, "hold", "--hand", "barrett", "--data", str(data), "--n", "4", "--workers", "1")
+    pool = _run_json(capsys, "hold", "--hand", "barrett", "--data", str(data), "--n", "4", "--workers", "2")
+    assert here["n"] == pool["n"] > 0
+    assert pool["agreement"] == here["agreement"]
+    for name, run in here["runs"].items():
+        assert (pool["runs"][name]["successes"], pool["runs"][name]["mean_steps"]) == (
+            run["successes"],
+            run["mean_steps"],
+        )
+    assert pool["peak_rss_workers_mb"] > 0
+
+
+def test_bench_viewer_is_not_a_library_command(capsys):
+    """The viewer benchmark belongs to the app (``machagrasp-viewer --bench``): the library does not load it."""
+    assert main(["bench", "viewer"]) == 2
+    assert "unknown command" in capsys.readouterr().err
+    import machagrasp.bench
+
+    assert not hasattr(machagrasp.bench, "bench_viewer_main")
 
 
 def test_bench_synth(capsys):
@@ -67,14 +86,3 @@ def test_bench_predict(capsys):
     assert r["torch_threads"] == 1 and r["torch_interop_threads"] >= 1
     assert "untrained" in r["model_source"] or "checkpoint" in r["model_source"]
     assert r["oracle"]["proposals"] == 2
-
-
-def test_bench_viewer(capsys):
-    code = main(["bench", "viewer", "--n", "3", "--json"])
-    captured = capsys.readouterr()
-    if importlib.util.find_spec("app") is None or importlib.util.find_spec("app.bench") is None:
-        assert code == 1 and "not available" in captured.err
-        return
-    assert code == 0
-    r = json.loads(captured.out.strip().splitlines()[-1])
-    assert r["n"] == 3 and r["p50_ms"] > 0 and r["peak_rss_mb"] > 0

@@ -75,9 +75,6 @@ class GraspSet:
             f"no hand {name!r} in the data set", fix=f"use one of {[h['name'] for h in self.hands]}"
         )
 
-    def for_hand(self, name: str) -> GraspSet:
-        return self.select(self.hand_index == self.hand_id(name))
-
     def only_hands(self, names: Sequence[str]) -> GraspSet:
         """Keep the grasps of these hands and drop the other hands from ``hands`` (indices renumbered)."""
         ids = [self.hand_id(n) for n in names]

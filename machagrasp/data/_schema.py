@@ -25,8 +25,12 @@ translation        (G, 6) float16  max object translation per pull direction (m)
 rotation           (G, 6) float16  max rotation per direction (deg)
 penetration        (G,) float16    m, at the placed pose
 robust             (G,) int8       perturbed replay: 1 passed, 0 failed, -1 not run
+margin             (G,) float16    1 - worst pull motion / limit of a stable grasp, NaN otherwise (*)
+tried              (G,) int8       pre-shapes closed and tested for this proposal (*)
 seconds            (2,) float64    the shard's wall and CPU seconds
 =================  ==============  ==============================================================
+
+(*) since the best-of-N generator; shards without them read as NaN and 1.
 
 Shards are written to a temporary name and renamed, so a crash never leaves half a shard; a resumed run
 skips the shards that exist.
@@ -64,6 +68,10 @@ GRASP_KEYS = (
     "penetration",
     "robust",
 )
+
+
+CHOICE_KEYS = ("margin", "tried")
+"""Per-grasp columns of the best-of-N generator (absent from older shards)."""
 
 
 def shard_name(index: int) -> str:

@@ -7,7 +7,6 @@ the finished ones, so an interrupted synthesis loses at most the shards in fligh
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
@@ -16,11 +15,14 @@ from typing import Any
 
 import numpy as np
 
+from .._io import jsonable
+from .._procs import map_unordered, single_thread_worker
 from .._versions import package_versions
 from ..errors import DataError
-from ..sim import Protocol
+from ..sim import PROTOCOL_VERSIONS, Protocol
 from ._objects import object_ids_for, resolve_object
 from ._schema import (
+    CHOICE_KEYS,
     GRASP_KEYS,
     Q_PAD,
     REASON_CODE,
@@ -55,11 +57,23 @@ class SynthConfig:
     seed: int = 0
     scale: float = 1.0
     """Scale applied to mesh files."""
+    preshapes: int = 1
+    """Pre-shapes closed and hold-tested per wrist proposal; the widest-margin stable one is kept
+    (:mod:`machagrasp.data._choice`). 1: the proposal's own pre-shape only (spread joints at mid-range)."""
+    spread_share: float = 0.8
+    """Drawn pre-shapes: spread and wrist joints uniform over this central share of their range."""
+    flex_open: float = 0.5
+    """Drawn pre-shapes: each flex joint starts up to this share of its range in from its opening limit."""
+    tilt_deg: float = 0.0
+    """Wrist proposals lean up to this far off the surface normal."""
+    replays: bool = False
+    """Record one perturbed replay of every stable grasp (the ``robust`` column) without filtering on it
+    (``robust`` filters)."""
 
     def to_json(self) -> dict[str, Any]:
-        d = dataclasses.asdict(self)
-        d["hands"] = list(self.hands)
-        d["families"] = list(self.families) if self.families else None
+        """The options as the manifest stores them (no families, also an empty tuple, is ``None``)."""
+        d: dict[str, Any] = jsonable(self)
+        d["families"] = d["families"] or None
         return d
 
 
@@ -100,6 +114,7 @@ def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
         "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
         "config": cfg.to_json(),
         "versions": package_versions(),
+        "protocol_version": PROTOCOL_VERSIONS[cfg.protocol],
         "hands": hands,
         "object_ids": object_ids,
         "n_shards": n_shards,
@@ -125,7 +140,8 @@ def perturb(
     rot_deg: float = 1.0,
     joint: float = 0.01,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The robustness perturbation (DESIGN.md): Gaussian 1 mm / 1 deg on the wrist, 0.01 rad per joint."""
+    """The robustness perturbation (``robust`` synthesis, ``holdtest --perturb``): Gaussian noise of 1 mm on
+    the wrist position, 1 deg about a random axis on its orientation, and 0.01 rad per joint."""
     from ..hand._spatial import axis_angle_to_matrix
 
     axis = rng.normal(size=3)
@@ -156,15 +172,10 @@ def stored_oracle_grasp(tester, T: np.ndarray, q_open: np.ndarray):  # -> Oracle
     return OracleGrasp(T_sim, q, t, tester.run(T_sim, q))
 
 
-def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]:
-    """Synthesise one shard and write it; returns its counts."""
+def _load_hands(manifest: dict[str, Any]) -> list[Any]:
+    """The manifest's hands, refusing any whose URDF changed since the synthesis started."""
     from ..hand import load_hand
-    from ..hand._spatial import matrix_to_quat_wxyz
-    from ..sim import HoldTester, SimConfig, propose_wrist_poses
 
-    cfg = manifest["config"]
-    t_wall, t_cpu = time.perf_counter(), time.process_time()
-    ids = shard_objects(manifest, index)
     hands = [load_hand(h["source"]) for h in manifest["hands"]]
     for h, entry in zip(hands, manifest["hands"]):
         if h.urdf_hash != entry["urdf_hash"]:
@@ -173,54 +184,92 @@ def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]
                 source=entry["source"],
                 fix="finish with the original URDF or start a new data set",
             )
-    sim_cfg = SimConfig(protocol=cfg["protocol"])
-    rows: dict[str, list] = {k: [] for k in GRASP_KEYS}
-    points_all = []
-    for oi, oid in enumerate(ids):
-        obj = resolve_object(oid)
-        pts, nrm = obj.sample_surface(max(cfg["n_points"], 2048), seed=0)
-        points_all.append(pts[: cfg["n_points"]].astype(np.float16))
-        for hi, hand in enumerate(hands):
-            tester = HoldTester(hand, obj, sim_cfg)
-            rng = np.random.default_rng([cfg["seed"], index, oi, hi])
-            stable = 0
-            tried = 0
-            while tried < cfg["proposals_per_object"]:
-                batch = min(8, cfg["proposals_per_object"] - tried)
-                props = propose_wrist_poses(tester.scene, pts, nrm, batch, rng)
-                if len(props.T_object_wrist) == 0:
-                    break
-                for T, q_open in zip(props.T_object_wrist, props.q_open):
-                    tried += 1
-                    g = stored_oracle_grasp(tester, T, q_open)
-                    robust = -1
-                    if g.hold.success and cfg["robust"]:
-                        Tp, qp = perturb(g.T_object_wrist, g.q, rng)
-                        robust = int(tester.run(Tp, np.clip(qp, hand.lower, hand.upper)).success)
-                    qpad = np.zeros(Q_PAD, dtype=np.float32)
-                    qpad[: hand.dof] = g.q
-                    rows["hand_index"].append(hi)
-                    rows["object_index"].append(oi)
-                    rows["wrist_pos"].append(g.T_object_wrist[:3, 3])
-                    rows["wrist_quat"].append(matrix_to_quat_wxyz(g.T_object_wrist[:3, :3]))
-                    rows["q"].append(qpad)
-                    ok = g.hold.success and (robust != 0)
-                    rows["success"].append(ok)
-                    rows["reason"].append(REASON_CODE[g.hold.reason])  # "ok" + robust 0: failed replay
-                    rows["translation"].append(g.hold.translation)
-                    rows["rotation"].append(g.hold.rotation_deg)
-                    rows["penetration"].append(g.hold.penetration)
-                    rows["robust"].append(robust)
-                    stable += int(ok)
-                    if cfg["max_stable_per_object"] and stable >= cfg["max_stable_per_object"]:
-                        break
-                if cfg["max_stable_per_object"] and stable >= cfg["max_stable_per_object"]:
-                    break
+    return hands
+
+
+def _add_row(
+    rows: dict[str, list],
+    g: Any,
+    robust: int,
+    hand_index: int,
+    object_index: int,
+    margin: float = float("nan"),
+    tried: int = 1,
+    filter_robust: bool = True,
+) -> bool:
+    """Append one attempt to the shard's columns; returns whether it is stored as stable (with
+    ``filter_robust``, a failed perturbed replay makes it unstable)."""
+    from ..hand._spatial import matrix_to_quat_wxyz
+
+    qpad = np.zeros(Q_PAD, dtype=np.float32)
+    qpad[: len(g.q)] = g.q
+    ok = bool(g.hold.success and (robust != 0 or not filter_robust))
+    rows["hand_index"].append(hand_index)
+    rows["object_index"].append(object_index)
+    rows["wrist_pos"].append(g.T_object_wrist[:3, 3])
+    rows["wrist_quat"].append(matrix_to_quat_wxyz(g.T_object_wrist[:3, :3]))
+    rows["q"].append(qpad)
+    rows["success"].append(ok)
+    rows["reason"].append(REASON_CODE[g.hold.reason])  # "ok" + robust 0: failed replay
+    rows["translation"].append(g.hold.translation)
+    rows["rotation"].append(g.hold.rotation_deg)
+    rows["penetration"].append(g.hold.penetration)
+    rows["robust"].append(robust)
+    rows["margin"].append(margin)
+    rows["tried"].append(tried)
+    return ok
+
+
+def _synthesise_pair(
+    tester: Any,
+    pts: np.ndarray,
+    nrm: np.ndarray,
+    rng: np.random.Generator,
+    cfg: dict[str, Any],
+    rows: dict[str, list],
+    where: tuple[int, int],
+) -> None:
+    """Propose, close and hold-test up to ``proposals_per_object`` grasps of one (hand, object), in batches
+    of 8, stopping early at ``max_stable_per_object``; each attempt goes into ``rows`` with
+    ``where = (hand index, object index)``. With ``preshapes > 1`` each proposal keeps the widest-margin
+    stable grasp of that many pre-shapes."""
+    from ..sim import ProposalConfig, propose_wrist_poses
+    from ._choice import best_of_preshapes, candidate_preshapes
+
+    hand, limit = tester.hand, cfg["max_stable_per_object"]
+    n_pre = cfg.get("preshapes", 1)
+    proposal_cfg = ProposalConfig(tilt_deg=cfg.get("tilt_deg", 0.0))
+    stable = tried = 0
+    while tried < cfg["proposals_per_object"]:
+        batch = min(8, cfg["proposals_per_object"] - tried)
+        props = propose_wrist_poses(tester.scene, pts, nrm, batch, rng, proposal_cfg)
+        if len(props.T_object_wrist) == 0:
+            return
+        for T, q_open in zip(props.T_object_wrist, props.q_open, strict=True):
+            tried += 1
+            shapes = candidate_preshapes(
+                hand, q_open, n_pre, rng, cfg.get("spread_share", 0.8), cfg.get("flex_open", 0.5)
+            )
+            found = best_of_preshapes(tester, T, shapes)
+            g = found.grasp
+            robust = -1
+            if g.hold.success and (cfg["robust"] or cfg.get("replays", False)):
+                Tp, qp = perturb(g.T_object_wrist, g.q, rng)
+                robust = int(tester.run(Tp, np.clip(qp, hand.lower, hand.upper)).success)
+            stable += int(_add_row(rows, g, robust, *where, found.margin, found.tried, cfg["robust"]))
+            if limit and stable >= limit:
+                return
+
+
+def _shard_arrays(
+    rows: dict[str, list], ids: list[str], points: list[np.ndarray], n_points: int, seconds: list[float]
+) -> dict[str, np.ndarray]:
+    """The shard's columns as the arrays :func:`write_shard` stores."""
     G = len(rows["success"])
-    arrays = {
+    return {
         "object_ids": np.array(ids, dtype=str),
         "object_scales": np.array([resolve_scale(o) for o in ids], dtype=np.float32),
-        "points": np.stack(points_all) if points_all else np.zeros((0, cfg["n_points"], 3), np.float16),
+        "points": np.stack(points) if points else np.zeros((0, n_points, 3), np.float16),
         "hand_index": np.array(rows["hand_index"], dtype=np.int8),
         "object_index": np.array(rows["object_index"], dtype=np.int16),
         "wrist_pos": np.array(rows["wrist_pos"], dtype=np.float32).reshape(G, 3),
@@ -232,12 +281,36 @@ def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]
         "rotation": np.array(rows["rotation"], dtype=np.float16).reshape(G, -1),
         "penetration": np.array(rows["penetration"], dtype=np.float16),
         "robust": np.array(rows["robust"], dtype=np.int8),
-        "seconds": np.array([time.perf_counter() - t_wall, time.process_time() - t_cpu]),
+        "margin": np.array(rows["margin"], dtype=np.float16),
+        "tried": np.array(rows["tried"], dtype=np.int8),
+        "seconds": np.array(seconds),
     }
+
+
+def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]:
+    """Synthesise one shard and write it; returns its counts."""
+    from ..sim import HoldTester, SimConfig
+
+    cfg = manifest["config"]
+    t_wall, t_cpu = time.perf_counter(), time.process_time()
+    ids = shard_objects(manifest, index)
+    hands = _load_hands(manifest)
+    sim_cfg = SimConfig(protocol=cfg["protocol"])
+    rows: dict[str, list] = {k: [] for k in (*GRASP_KEYS, *CHOICE_KEYS)}
+    points = []
+    for oi, oid in enumerate(ids):
+        obj = resolve_object(oid)
+        pts, nrm = obj.sample_surface(max(cfg["n_points"], 2048), seed=0)
+        points.append(pts[: cfg["n_points"]].astype(np.float16))
+        for hi, hand in enumerate(hands):
+            rng = np.random.default_rng([cfg["seed"], index, oi, hi])
+            _synthesise_pair(HoldTester(hand, obj, sim_cfg), pts, nrm, rng, cfg, rows, (hi, oi))
+    seconds = [time.perf_counter() - t_wall, time.process_time() - t_cpu]
+    arrays = _shard_arrays(rows, ids, points, cfg["n_points"], seconds)
     write_shard(out / "shards" / shard_name(index), arrays)
     return {
         "index": index,
-        "attempts": G,
+        "attempts": len(arrays["success"]),
         "stable": int(arrays["success"].sum()),
         "per_hand": [int(arrays["success"][arrays["hand_index"] == h].sum()) for h in range(len(hands))],
         "cpu_seconds": float(arrays["seconds"][1]),
@@ -265,12 +338,6 @@ def pending_shards(out: Path, manifest: dict[str, Any], shard: tuple[int, int] |
     return todo
 
 
-def _worker_init() -> None:
-    import torch
-
-    torch.set_num_threads(1)
-
-
 def _run(args: tuple[str, dict[str, Any], int]) -> dict[str, Any]:
     out, manifest, index = args
     return run_shard(Path(out), manifest, index)
@@ -279,16 +346,15 @@ def _run(args: tuple[str, dict[str, Any], int]) -> dict[str, Any]:
 def iter_synthesis(
     out: Path, manifest: dict[str, Any], todo: Sequence[int], workers: int
 ) -> Iterator[dict[str, Any]]:
-    """Run the pending shards, yielding each one's counts as it finishes."""
-    if workers <= 1:
-        for i in todo:
-            yield run_shard(out, manifest, i)
-        return
-    import multiprocessing as mp
-
-    ctx = mp.get_context("spawn")
-    with ctx.Pool(workers, initializer=_worker_init, maxtasksperchild=50) as pool:
-        yield from pool.imap_unordered(_run, [(str(out), manifest, i) for i in todo])
+    """Run the pending shards (here, or in ``workers`` spawned processes), yielding each one's counts as it
+    finishes. Run here, this process's torch threads stay as they are."""
+    yield from map_unordered(
+        _run,
+        [(str(out), manifest, i) for i in todo],
+        workers,
+        initializer=single_thread_worker if workers > 1 else None,
+        maxtasksperchild=50,
+    )
 
 
 def summarise(out: Path) -> dict[str, Any]:

@@ -32,12 +32,23 @@ class SynthArgs:
     workers: int = 2
     shard: str | None = None
     """``I/N``: only shards with index % N == I (spread one synthesis over N machines or array jobs)."""
-    protocol: Literal["strict", "paper"] = "strict"
+    protocol: Literal["strict"] = "strict"
+    """The label: always our strict test (the anchors' checks are for comparisons, never labels)."""
     robust: bool = False
     """Keep only grasps that also survive one perturbed replay."""
     seed: int = 0
     scale: float = 1.0
     """Scale for mesh files (e.g. 0.001 for millimetres)."""
+    preshapes: int = 1
+    """Pre-shapes tried per wrist proposal (the widest-margin stable one is kept); 1: the proposal's own."""
+    spread_share: float = 0.8
+    """Drawn pre-shapes: spread joints over this central share of their range."""
+    flex_open: float = 0.5
+    """Drawn pre-shapes: flex joints start up to this share of their range in from their opening limit."""
+    tilt_deg: float = 0.0
+    """Wrist proposals lean up to this far off the surface normal."""
+    replays: bool = False
+    """Record a perturbed replay of every stable grasp without filtering on it."""
 
 
 def _parse_shard(text: str | None) -> tuple[int, int] | None:
@@ -68,6 +79,11 @@ def synth_main(argv: list[str]) -> int:
         robust=args.robust,
         seed=args.seed,
         scale=args.scale,
+        preshapes=args.preshapes,
+        spread_share=args.spread_share,
+        flex_open=args.flex_open,
+        tilt_deg=args.tilt_deg,
+        replays=args.replays,
     )
     manifest = prepare(cfg, args.out)
     todo = pending_shards(args.out, manifest, _parse_shard(args.shard))
