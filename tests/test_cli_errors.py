@@ -22,8 +22,16 @@ def _bad_inputs(tmp: Path) -> dict[tuple[str, ...], list[str]]:
         ("stats",): [MISSING],
         ("pretrain-objects",): ["--objects", "procedural:x", "--out", str(tmp / "ae.safetensors")],
         ("train",): ["--data", MISSING, "--out", str(tmp / "run")],
-        ("finetune",): ["--checkpoint", f"{MISSING}.safetensors", "--hand", "allegro"]
-        + ["--data", MISSING, "--out", str(tmp / "ft")],
+        ("finetune",): [
+            "--checkpoint",
+            f"{MISSING}.safetensors",
+            "--hand",
+            "allegro",
+            "--data",
+            MISSING,
+            "--out",
+            str(tmp / "ft"),
+        ],
         ("calibrate",): ["--checkpoint", f"{MISSING}.safetensors", "--data", MISSING],
         ("predict",): ["--hand", "allegro", "--object", f"{MISSING}.obj"],
         ("evaluate",): ["--checkpoint", f"{MISSING}.safetensors", "--data", MISSING],
