@@ -72,11 +72,14 @@ class DecodeMode:
     """m, refinement only: a finger closes until an object point lies this deep in one of its links..."""
     tolerance: float = 0.002
     """m: ...and opens while one lies deeper than this."""
+    max_close: float = 0.4
+    """Fraction of its range a finger may close past its start (the closing budget)."""
 
     @property
     def label(self) -> str:
         if self.refine:
-            return f"refine {self.min_depth * 1000:g}-{self.tolerance * 1000:g} mm"
+            budget = "" if self.max_close == 0.4 else f", budget {self.max_close:g}"
+            return f"refine {self.min_depth * 1000:g}-{self.tolerance * 1000:g} mm{budget}"
         return f"margin {self.margin:g}"
 
 
@@ -99,7 +102,7 @@ class MachaGrasp:
             h: DecodeMode(**v) for h, v in (meta.get("decode_per_hand") or {}).items()
         }
         """URDF hash -> the decode mode calibrated for that hand; other hands use the attributes above."""
-        self._refiners: dict[tuple[str, float, float], Any] = {}
+        self._refiners: dict[tuple[str, float, float, float], Any] = {}
         self._hands: OrderedDict[str, tuple[MorphologyOutput, torch.Tensor, torch.Tensor]] = OrderedDict()
         self._objects: OrderedDict[str, torch.Tensor] = OrderedDict()
 
@@ -247,11 +250,26 @@ class MachaGrasp:
     def _refiner(self, hand: HandModel, mode: DecodeMode):  # -> ContactRefiner
         from .refine import ContactRefiner, RefineConfig
 
-        key = (hand.urdf_hash, mode.min_depth, mode.tolerance)
+        key = (hand.urdf_hash, mode.min_depth, mode.tolerance, mode.max_close)
         if key not in self._refiners:
-            cfg = RefineConfig(min_depth=mode.min_depth, tolerance=mode.tolerance)
+            cfg = RefineConfig(min_depth=mode.min_depth, tolerance=mode.tolerance, max_close=mode.max_close)
             self._refiners[key] = ContactRefiner(hand, cfg)
         return self._refiners[key]
+
+    def contact_refine(
+        self,
+        hand: HandModel,
+        obj: ObjectModel,
+        T_object_wrist: np.ndarray,
+        q: np.ndarray,
+        mode: DecodeMode | None = None,
+    ) -> np.ndarray:
+        """The decode-time contact refinement of any start ``q`` (B, D) at ``T_object_wrist`` (B, 4, 4), with
+        ``mode`` (default: the hand's calibrated one): how the baselines get the same decode as the model."""
+        mode = mode or self.decode_mode(hand)
+        pts = obj.sample_surface(REFINE_POINTS, seed=1)[0]
+        T = np.asarray(T_object_wrist, dtype=np.float64).reshape(-1, 4, 4)
+        return self._refiner(hand, mode).refine(np.asarray(q, dtype=np.float64).reshape(len(T), -1), T, pts)
 
 
 # -----------------------------------------------------------------------------------------------------

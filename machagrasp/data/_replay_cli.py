@@ -25,7 +25,9 @@ class HoldtestArgs:
     """Data set folder written by ``machagrasp synth``."""
     limit: int | None = None
     """Replay at most this many stable grasps per hand (evenly spread over the data set)."""
-    protocol: Literal["strict", "paper"] = "strict"
+    protocol: Literal["strict", "paper", "dro", "all"] = "strict"
+    """Hold-test protocol; ``all`` replays under each. ``strict`` replays a data set under the strict version
+    that labelled it (its manifest's ``protocol_version``; 1 where none is recorded)."""
     perturb: bool = False
     """Also replay with 1 mm / 1 deg wrist and 0.01 rad joint noise and report that rate."""
     seed: int = 0
@@ -45,15 +47,25 @@ def replay(
     from tqdm import tqdm
 
     from ..hand import load_hand
-    from ..sim import HoldTester, SimConfig
+    from ..sim import PROTOCOL_VERSIONS, HoldTester, SimConfig
     from ._dataset import load_grasps
     from ._objects import resolve_object
+    from ._schema import read_manifest
     from ._synth import perturb as perturb_grasp
 
     grasps = load_grasps(data)
-    cfg = SimConfig(protocol=protocol)  # type: ignore[arg-type]
+    labelled_with = int(read_manifest(data, check_versions=False).get("protocol_version", 1))
+    version = labelled_with if protocol == "strict" else PROTOCOL_VERSIONS[protocol]
+    # strict 1 let the object float while the hand closed; replaying its labels needs that procedure
+    cfg = SimConfig(protocol=protocol, hold_while_closing=not (protocol == "strict" and version < 2))  # type: ignore[arg-type]
     rng = np.random.default_rng(seed)
-    out: dict = {"data": str(data), "protocol": protocol, "per_hand": {}}
+    out: dict = {
+        "data": str(data),
+        "protocol": protocol,
+        "protocol_version": version,
+        "labelled_with": f"strict/{labelled_with}",
+        "per_hand": {},
+    }
     total = ok_total = 0
     for h, entry in enumerate(grasps.hands):
         idx = even_subsample(np.nonzero(grasps.hand_index == h)[0], limit)
@@ -92,24 +104,41 @@ def replay(
 
 
 def holdtest_main(argv: list[str]) -> int:
+    from ..sim import PROTOCOLS
+
     args = tyro.cli(HoldtestArgs, args=argv, prog="machagrasp holdtest")
-    res = replay(
-        args.data,
-        limit=args.limit,
-        protocol=args.protocol,
-        perturb=args.perturb,
-        seed=args.seed,
-        progress=not args.json,
-    )
+    protocols = PROTOCOLS if args.protocol == "all" else (args.protocol,)
+    results = {
+        p: replay(
+            args.data,
+            limit=args.limit,
+            protocol=p,
+            perturb=args.perturb,
+            seed=args.seed,
+            progress=not args.json,
+        )
+        for p in protocols
+    }
     if args.json:
-        print(json.dumps(res))
+        print(
+            json.dumps(
+                results[protocols[0]]
+                if len(protocols) == 1
+                else {"data": str(args.data), "protocols": results}
+            )
+        )
         return 0
+    for p, res in results.items():
+        _print_replay(args, p, res)
+    return 0
+
+
+def _print_replay(args: HoldtestArgs, protocol: str, res: dict) -> None:
     print(
-        f"{args.data} ({args.protocol}): {res['replayed']} stable grasps replayed, success "
-        f"{(res['success_rate'] or 0):.1%}"
+        f"{args.data} ({protocol}/{res['protocol_version']}, labelled with {res['labelled_with']}): "
+        f"{res['replayed']} stable grasps replayed, success {(res['success_rate'] or 0):.1%}"
     )
     for name, r in res["per_hand"].items():
         extra = f", perturbed {r['perturbed_success_rate']:.1%}" if args.perturb and r["replayed"] else ""
         rate = f"{r['success_rate']:.1%}" if r["replayed"] else "-"
         print(f"  {name:<14} {r['replayed']:>6} replayed  success {rate}{extra}  {r['reasons']}")
-    return 0
