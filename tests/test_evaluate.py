@@ -83,7 +83,11 @@ def test_outputs_are_written(strict_run, setup):
     assert "Oracle (closing)" in md and "PCA mean" in md and "NN retrieval" in md
     assert out["protocols"] == ["strict"]
     assert out["methods"][0] == "U"
-    assert {"U", "oracle", "pca_mean", "nn", "stored"} == set(out["methods"])
+    starts = {"mid", "open", "pca_mean", "nn"}
+    assert {"U", "U alone", "oracle", "stored"} | starts | {f"{m}+decode" for m in starts} == set(
+        out["methods"]
+    )
+    assert "Constant mid-range + decode" in md
     assert out["checkpoints"][0]["name"] == "U"
 
 
@@ -121,15 +125,24 @@ def test_stored_grasps_reproduce_and_the_oracle_recloses_them(strict_run, setup)
     oracle = rep["oracle"]["strict"]
     assert oracle["n"] == n_test and oracle["rate"] >= 0.5
     assert oracle["mean_abs_error"] < 0.1
-    for method in ("U", "pca_mean", "nn"):
+    starts = ("mid", "open", "pca_mean", "nn")
+    decoded = tuple(f"{m}+decode" for m in starts)
+    for method in ("U", "U alone", *starts, *decoded):
         r = rep[method]["strict"]
         assert r["n"] == n_test
         assert r["mean_abs_error"] >= 0 and 0 <= r["over_closing_rate"] <= 1
         assert len(r["mean_abs_error_per_joint"]) == 8  # barrett's DoF
+    assert (
+        rep["mid"]["strict"]["mean_abs_error_per_joint"]
+        != rep["mid+decode"]["strict"]["mean_abs_error_per_joint"]
+    )
+    assert "U budget" not in rep  # the untrained checkpoint's decode does not refine
     # proposals: the same poses for every method
     prop = out["per_hand"]["barrett"]["proposal"]
-    assert len({prop[m]["strict"]["n"] for m in ("U", "oracle", "pca_mean", "nn")}) == 1
+    assert len({prop[m]["strict"]["n"] for m in ("U", "oracle", *starts, *decoded)}) == 1
     assert "stored" not in prop
+    assert out["decode_budget"] == 1.0 and out["protocol_versions"]["strict"] == 2
+    assert out["methods"][:2] == ["U", "U alone"] and out["methods"][-1] == "stored"
 
 
 def test_hand_without_test_or_training_grasps(strict_run):
@@ -140,7 +153,7 @@ def test_hand_without_test_or_training_grasps(strict_run):
     assert info["zero_shot"] and info["test_grasps"] == 0 and info["train_grasps"] == 0
     rows = out["per_hand"]["robotiq3f"]
     assert set(rows) == {"proposal"}
-    assert set(rows["proposal"]) == {"U", "oracle"}
+    assert set(rows["proposal"]) == {"U", "U alone", "oracle", "mid", "mid+decode", "open", "open+decode"}
     assert any("robotiq3f" in n and "reproduction" in n for n in out["notes"])
     assert 0 <= info["proposal_rejection_rate"] <= 1
 
@@ -149,23 +162,24 @@ def test_both_protocols_and_margin_sweep(setup):
     code, root = _evaluate(
         setup,
         "both",
-        *("--hands", "barrett", "--protocol", "both", "--proposals-per-object", "0"),
+        *("--hands", "barrett", "--protocol", "both", "--proposals-per-object", "0"),  # both = all
         *("--baselines", "stored", "pca_mean", "--margin-sweep", "0,0.05", "--max-grasps-per-hand", "4"),
     )
     assert code == 0
     out = json.loads((root / "out.json").read_text())
-    assert out["protocols"] == ["strict", "paper"]
-    assert {r["protocol"] for r in out["results"]} == {"strict", "paper"}
-    assert {r["method"] for r in out["results"]} == {"U", "pca_mean", "stored"}
+    assert out["protocols"] == ["strict", "paper", "dro"]
+    assert {r["protocol"] for r in out["results"]} == {"strict", "paper", "dro"}
+    assert {r["method"] for r in out["results"]} == {"U", "U alone", "pca_mean", "pca_mean+decode", "stored"}
     assert {r["metric"] for r in out["results"]} == {"reproduction"}
-    assert all(r["n"] == 4 for r in out["results"])
+    n = min(4, len(load_grasps(setup["test"])))
+    assert all(r["n"] == n for r in out["results"])
     assert out["per_hand"]["barrett"]["reproduction"]["stored"]["strict"]["rate"] == 1.0
     sweep = out["margin_sweep"]
     assert sweep["model"] == "U" and sweep["margins"] == [0.0, 0.05]
     assert {(r["protocol"], r["margin"]) for r in sweep["rows"]} == {
-        (p, m) for p in ("strict", "paper") for m in (0.0, 0.05)
+        (p, m) for p in ("strict", "paper", "dro") for m in (0.0, 0.05)
     }
-    assert all(r["n"] == 4 and 0 <= r["rate"] <= 1 for r in sweep["rows"])
+    assert all(r["n"] == n and 0 <= r["rate"] <= 1 for r in sweep["rows"])
     md = (root / "out.md").read_text()
     assert "(paper)" in md and "Decode-margin sweep" in md
 

@@ -39,14 +39,19 @@ class EvaluateArgs:
     """Use only the test data's objects in this object split (e.g. ``test`` for the seen-test split of a
     training data set)."""
     split_seed: int = 0
-    protocol: Literal["strict", "paper", "both"] = "strict"
+    protocol: Literal["strict", "paper", "dro", "all", "both"] = "strict"
+    """Hold-test protocol: ``all`` runs strict, paper and dro (``both`` is an alias of ``all``)."""
     proposals_per_object: int = 50
     max_objects: int | None = None
     """Per hand and metric, use at most this many objects (the first ones)."""
     max_grasps_per_hand: int | None = None
     """Reproduce at most this many stored grasps per hand (evenly spread)."""
     baselines: tuple[str, ...] = BASELINES
-    """Which baselines to run (oracle pca_mean nn stored)."""
+    """Which baselines to run (oracle mid open pca_mean nn stored); mid, open, pca_mean and nn also run
+    through the first checkpoint's decode (``+decode``)."""
+    decode_budget: float = 1.0
+    """Closing budget (fraction of each flex joint's range past its start) of the baselines' decode: large
+    enough for a constant start to reach the object. Each checkpoint also runs with it (``<name> budget``)."""
     margin_sweep: str | None = None
     """Comma-separated decode opening margins, e.g. ``0,0.02,0.05,0.1``: reproduction success of --checkpoint
     for each (MachaGrasp.decode_margin)."""

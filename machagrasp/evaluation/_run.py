@@ -7,6 +7,7 @@ import time
 from typing import Any
 
 from .._versions import package_versions
+from ..sim import PROTOCOL_VERSIONS, PROTOCOLS
 from ._args import EvaluateArgs
 from ._names import BASELINES
 from ._plan import Plan, make_plan, make_units, parse_margins
@@ -47,6 +48,8 @@ def _provenance(args: EvaluateArgs, plan: Plan) -> dict[str, Any]:
         "train_split": args.train_split,
         "proposal_objects": args.objects or "test data objects",
         "proposals_per_object": args.proposals_per_object,
+        "protocol_versions": {p: PROTOCOL_VERSIONS[p] for p in PROTOCOLS},
+        "decode_budget": args.decode_budget,
         "seed": args.seed,
     }
 
@@ -57,7 +60,7 @@ def run_evaluation(args: EvaluateArgs) -> dict[str, Any]:
 
     t_start = time.perf_counter()
     torch.set_num_threads(max(1, args.threads))
-    protocols = ("strict", "paper") if args.protocol == "both" else (args.protocol,)
+    protocols = PROTOCOLS if args.protocol in ("all", "both") else (args.protocol,)
     margins = parse_margins(args.margin_sweep)
     plan = make_plan(args)
     units, hand_info = make_units(plan, args)
@@ -71,6 +74,7 @@ def run_evaluation(args: EvaluateArgs) -> dict[str, Any]:
         args.seed,
         margins,
         args.threads,
+        args.decode_budget,
     )
     out = summarise(_run_units(job, units, args), hand_info, plan.checkpoints, protocols, margins)
     out.update(_provenance(args, plan))

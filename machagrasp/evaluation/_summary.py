@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from ._names import BASELINES, METRICS
+from ._names import METRICS, method_order
 from ._stats import rate_entry
 
 GroupKey = tuple[str, str, str, str]
@@ -106,11 +106,12 @@ def summarise(
     """Per-unit records -> per (protocol, hand, metric, method) rates, intervals, timings and joint errors."""
     c = _collect(units)
     hand_order = {h: i for i, h in enumerate(hand_info)}
-    method_order = {m: i for i, m in enumerate([n for n, _ in checkpoints] + list(BASELINES))}
+    all_methods = method_order([n for n, _ in checkpoints])
+    order_of = {m: i for i, m in enumerate(all_methods)}
 
     def order(key: GroupKey) -> tuple[int, int, int, int]:
         p, h, metric, method = key
-        return protocols.index(p), hand_order.get(h, 99), METRICS.index(metric), method_order.get(method, 99)
+        return protocols.index(p), hand_order.get(h, 99), METRICS.index(metric), order_of.get(method, 999)
 
     rows = [
         _row(k, recs, c.proposal_seconds.get(k[1], 0.0))
@@ -136,8 +137,7 @@ def summarise(
     ]
     return {
         "protocols": list(protocols),
-        "methods": [n for n, _ in checkpoints]
-        + [m for m in BASELINES if any(r["method"] == m for r in rows)],
+        "methods": [m for m in all_methods if any(r["method"] == m for r in rows)],
         "hands": hand_info,
         "results": rows,
         "per_hand": per_hand,

@@ -7,6 +7,7 @@ stored spread joints); for proposals they come from :func:`machagrasp.sim.propos
 
 from __future__ import annotations
 
+import dataclasses
 import time
 import zlib
 from typing import Any
@@ -15,11 +16,17 @@ import numpy as np
 
 from ..errors import ConfigError
 from ._baselines import object_descriptor
-from ._names import NN, ORACLE, PCA_MEAN, STORED
+from ._names import ALONE, BUDGET, DECODED, MID, NN, OPEN, ORACLE, PCA_MEAN, STORED
 from ._workers import Unit, Worker
 
 Holds = dict[str, tuple[np.ndarray, list[str], float]]
 """protocol -> (success per grasp, reason per grasp, hold-test seconds)."""
+
+
+def open_pose(hand: Any) -> np.ndarray:
+    """(D,) the constant open pose: every flex joint halfway from mid-range to its opening limit (a quarter
+    of its range open), spread and wrist joints at mid-range."""
+    return hand.mid_q - 0.25 * (hand.upper - hand.lower) * hand.closing_direction
 
 
 def flex_open(hand: Any, q: np.ndarray) -> np.ndarray:
@@ -95,38 +102,82 @@ class UnitRun:
                 }
             )
 
-    def predict(self, name: str, T: np.ndarray, margin: float | None = None) -> tuple[np.ndarray, float]:
-        """Model ``name``'s articulations at T and the seconds it took, encodings not cached."""
-        from ..predict import DecodeMode, MachaGrasp
+    def predict(self, name: str, T: np.ndarray, mode: Any = None) -> tuple[np.ndarray, float]:
+        """Model ``name``'s articulations at T and the seconds it took, encodings not cached; ``mode`` (a
+        :class:`~machagrasp.predict.DecodeMode`) overrides its calibrated decode for every hand."""
+        from ..predict import MachaGrasp
 
         m = self.models[name]
         fresh = MachaGrasp(m.net, m.meta, m.name)  # empty caches: each metric pays its own encoding
-        if margin is not None:  # the sweep: this margin alone, for every hand
-            fresh.use_decode(DecodeMode(margin=margin))
+        if mode is not None:
+            fresh.use_decode(mode)
         t = time.perf_counter()
         q = fresh.predict(self.hand, self.obj, T).q
         return q, time.perf_counter() - t
 
     def run_methods(self, metric: str, T: np.ndarray, q_open: np.ndarray, q_gt: np.ndarray | None) -> None:
-        """Every checkpoint and enabled baseline at the poses T."""
+        """Every checkpoint (calibrated, alone, with the baselines' budget) and every enabled baseline."""
         for name in self.models:
-            try:
-                q, dt = self.predict(name, T)
-            except ConfigError as e:  # e.g. more DoF than the model's d_max
-                self.out["model_errors"][name] = str(e)
-                continue
-            self.record(metric, name, T, q, dt, q_gt)
+            self.run_checkpoint(metric, name, T, q_gt)
         if ORACLE in self.job.methods:
             self.run_oracle(metric, T, q_open, q_gt)
-        if self.base is not None and PCA_MEAN in self.job.methods:
-            t = time.perf_counter()
-            q = np.tile(self.base.mean_q, (len(T), 1))
-            self.record(metric, PCA_MEAN, T, q, time.perf_counter() - t, q_gt)
-        if self.base is not None and NN in self.job.methods:
+        for start, (q, dt) in self.starts(T).items():
+            self.record(metric, start, T, q, dt, q_gt)
+            decode = self.baseline_decode()
+            if decode is not None:
+                model, mode = decode
+                t = time.perf_counter()
+                q_ref = model.contact_refine(self.hand, self.obj, T, q, mode)
+                self.record(metric, start + DECODED, T, q_ref, dt + time.perf_counter() - t, q_gt)
+
+    def run_checkpoint(self, metric: str, name: str, T: np.ndarray, q_gt: np.ndarray | None) -> None:
+        """Checkpoint ``name`` with its calibrated decode, alone (no refinement), and, where its decode
+        refines, with the baselines' closing budget."""
+        from ..predict import DecodeMode
+
+        try:
+            q, dt = self.predict(name, T)
+        except ConfigError as e:  # e.g. more DoF than the model's d_max
+            self.out["model_errors"][name] = str(e)
+            return
+        self.record(metric, name, T, q, dt, q_gt)
+        q, dt = self.predict(name, T, DecodeMode())
+        self.record(metric, name + ALONE, T, q, dt, q_gt)
+        mode = self.models[name].decode_mode(self.hand)
+        if mode.refine and mode.max_close != self.job.decode_budget:
+            q, dt = self.predict(name, T, dataclasses.replace(mode, max_close=self.job.decode_budget))
+            self.record(metric, name + BUDGET, T, q, dt, q_gt)
+
+    def starts(self, T: np.ndarray) -> dict[str, tuple[np.ndarray, float]]:
+        """The enabled physics-free starts at the poses T: start -> (q (n, D), seconds)."""
+        hand, methods, out = self.hand, self.job.methods, {}
+        n = len(T)
+        if MID in methods:
+            out[MID] = (np.tile(hand.mid_q, (n, 1)), 0.0)
+        if OPEN in methods:
+            out[OPEN] = (np.tile(open_pose(hand), (n, 1)), 0.0)
+        if self.base is not None and PCA_MEAN in methods:
+            out[PCA_MEAN] = (np.tile(self.base.mean_q, (n, 1)), 0.0)
+        if self.base is not None and NN in methods:
             t = time.perf_counter()
             pts, _ = self.obj.sample_surface(2048, seed=0)
             q = self.base.nearest(T, object_descriptor(pts[:1024]))
-            self.record(metric, NN, T, q, time.perf_counter() - t, q_gt)
+            out[NN] = (q, time.perf_counter() - t)
+        return out
+
+    def baseline_decode(self) -> tuple[Any, Any] | None:
+        """(model, mode) that refine the baselines: the first checkpoint's calibrated depth band for this
+        hand, with the baselines' closing budget; None without a checkpoint."""
+        if not self.models:
+            return None
+        from ..predict import DecodeMode
+
+        model = next(iter(self.models.values()))
+        mode = model.decode_mode(self.hand)
+        band = (mode.min_depth, mode.tolerance) if mode.refine else (0.0, DecodeMode().tolerance)
+        return model, DecodeMode(
+            refine=True, min_depth=band[0], tolerance=band[1], max_close=self.job.decode_budget
+        )
 
     def run_oracle(self, metric: str, T: np.ndarray, q_open: np.ndarray, q_gt: np.ndarray | None) -> None:
         """The closing oracle from q_open, hold-tested at the wrist pose as simulated."""
@@ -158,9 +209,11 @@ class UnitRun:
 
     def margin_sweep(self, name: str) -> None:
         """Reproduction success of model ``name`` with each decode margin alone."""
+        from ..predict import DecodeMode
+
         for margin in self.job.margins:
             try:
-                q, _ = self.predict(name, self.unit.T, margin)
+                q, _ = self.predict(name, self.unit.T, DecodeMode(margin=margin))
             except ConfigError:
                 break
             for p, (ok, _, hold_s) in self.hold(self.unit.T, q).items():

@@ -34,6 +34,8 @@ class Job:
     seed: int
     margins: tuple[float, ...]
     threads: int
+    decode_budget: float = 1.0
+    """The closing budget (``max_close``) of the baselines' decode."""
 
 
 @dataclass(frozen=True)
