@@ -98,13 +98,13 @@ _HOLD_CONFIGS: dict[str, dict[str, Any]] = {
 
 def _oracle_set(args: tuple[str, str, int, int]) -> tuple[str, list[Grasp]]:
     """One object's share of the fixed set: the closing oracle's results (successes and failures)."""
-    from .data import resolve_object
+    from .data import cached_object
     from .hand import load_hand
     from .sim import HoldTester, close_hand, propose_wrist_poses
 
     hand_src, oid, k, seed = args
     hand = load_hand(hand_src)
-    obj = resolve_object(oid)
+    obj = cached_object(oid)
     tester = HoldTester(hand, obj)
     pts, nrm = obj.sample_surface(2048, seed=0)
     props = propose_wrist_poses(tester.scene, pts, nrm, k, np.random.default_rng([seed, k]))
@@ -117,7 +117,7 @@ def _oracle_set(args: tuple[str, str, int, int]) -> tuple[str, list[Grasp]]:
 
 def _hold_chunk(args: tuple[str, str, dict[str, Any], np.ndarray, np.ndarray]) -> dict[str, Any]:
     """Hold-test one object's grasps under one SimConfig (a worker task)."""
-    from .data import resolve_object
+    from .data import cached_object
     from .hand import load_hand
     from .sim import HoldTester, SimConfig
 
@@ -125,7 +125,7 @@ def _hold_chunk(args: tuple[str, str, dict[str, Any], np.ndarray, np.ndarray]) -
     start = time.time()  # wall clock: comparable between the worker processes
     t0 = time.perf_counter()
     hand = load_hand(hand_src)
-    tester = HoldTester(hand, resolve_object(oid), SimConfig(**cfg))
+    tester = HoldTester(hand, cached_object(oid), SimConfig(**cfg))
     t1, c1 = time.perf_counter(), time.process_time()
     res = [tester.run(T[i], q[i, : hand.dof]) for i in range(len(T))]
     t2, c2 = time.perf_counter(), time.process_time()
@@ -345,7 +345,7 @@ class BenchProposalsArgs:
 
 
 def bench_proposals(args: BenchProposalsArgs) -> dict[str, Any]:
-    from .data import object_ids_for, resolve_object
+    from .data import cached_object, object_ids_for
     from .hand import load_hand
     from .sim import build_scene, propose_wrist_poses
 
@@ -356,7 +356,7 @@ def bench_proposals(args: BenchProposalsArgs) -> dict[str, Any]:
     seconds = setup = 0.0
     for k, oid in enumerate(ids):
         t = time.perf_counter()
-        obj = resolve_object(oid)
+        obj = cached_object(oid)
         scene = build_scene(hand, obj)
         pts, nrm = obj.sample_surface(2048, seed=0)
         setup += time.perf_counter() - t

@@ -22,7 +22,7 @@ import tyro
 
 from ._io import even_subsample
 from .checkpoint import load_checkpoint, save_checkpoint
-from .data import load_grasps, resolve_object
+from .data import cached_object, load_grasps
 from .errors import ConfigError
 from .predict import DecodeMode
 
@@ -88,7 +88,7 @@ def sweep(args: CalibrateArgs, progress: bool = True) -> dict:
         tester, current = None, -1
         for i in tqdm(order, desc=f"calibrate {entry['name']}", disable=not progress, unit="grasp"):
             o = int(grasps.object_index[i])
-            obj = resolve_object(str(grasps.object_ids[o]))
+            obj = cached_object(str(grasps.object_ids[o]))
             if o != current:
                 tester, current = HoldTester(hand, obj), o
             assert tester is not None

@@ -68,6 +68,8 @@ SCHEMA = {
     "rotation": ("float16", lambda n, G: (G, 6)),
     "penetration": ("float16", lambda n, G: (G,)),
     "robust": ("int8", lambda n, G: (G,)),
+    "margin": ("float16", lambda n, G: (G,)),
+    "tried": ("int8", lambda n, G: (G,)),
 }
 
 

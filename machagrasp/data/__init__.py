@@ -9,8 +9,8 @@ from ._dataset import load_grasps as load_grasps
 from ._dataset import object_split as object_split
 from ._eigengrasps import eigengrasps as eigengrasps
 from ._eigengrasps import project as project
+from ._objects import cached_object as cached_object
 from ._objects import object_ids_for as object_ids_for
-from ._objects import resolve_object as resolve_object
 from ._schema import REASONS as REASONS
 from ._schema import list_shards as list_shards
 from ._schema import read_manifest as read_manifest

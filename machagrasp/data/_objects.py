@@ -9,8 +9,7 @@ import numpy as np
 
 from .._paths import shared_assets
 from ..errors import DataError
-from ..objects import MESH_EXTENSIONS, ObjectModel, mesh_id, object_from_id, procedural
-from ._schema import SHARED_TOKEN
+from ..objects import MESH_EXTENSIONS, SHARED_TOKEN, ObjectModel, mesh_id, procedural, resolve_object
 
 
 def parse_procedural(spec: str) -> tuple[int, int]:
@@ -61,14 +60,7 @@ def mesh_object_id(path: Path, scale: float = 1.0) -> str:
 
 
 @functools.lru_cache(maxsize=64)
-def resolve_object(object_id: str) -> ObjectModel:
-    """Rebuild an object from its id (expanding ``$SHARED``)."""
-    if object_id.startswith(f"mesh:{SHARED_TOKEN}/"):
-        shared = shared_assets()
-        if shared is None:
-            raise DataError(
-                f"{object_id} lives in the shared test data, which is absent",
-                fix="set MACHAGRASP_SHARED_ASSETS to the assets folder",
-            )
-        object_id = f"mesh:{shared}/{object_id[len(f'mesh:{SHARED_TOKEN}/') :]}"
-    return object_from_id(object_id)
+def cached_object(object_id: str) -> ObjectModel:
+    """The object of a stored id (:func:`machagrasp.objects.resolve_object`, which expands ``$SHARED``),
+    cached: synthesis, replay and evaluation rebuild the same objects many times."""
+    return resolve_object(object_id)

@@ -49,7 +49,7 @@ def replay(
     from ..hand import load_hand
     from ..sim import PROTOCOL_VERSIONS, HoldTester, SimConfig
     from ._dataset import load_grasps
-    from ._objects import resolve_object
+    from ._objects import cached_object
     from ._schema import read_manifest
     from ._synth import perturb as perturb_grasp
 
@@ -77,7 +77,7 @@ def replay(
         for i in tqdm(idx, desc=entry["name"], disable=not progress, unit="grasp"):
             o = int(grasps.object_index[i])
             if o not in testers:
-                testers = {o: HoldTester(hand, resolve_object(str(grasps.object_ids[o])), cfg)}
+                testers = {o: HoldTester(hand, cached_object(str(grasps.object_ids[o])), cfg)}
             tester = testers[o]
             T, q = grasps.T_object_wrist[i], grasps.q[i, : hand.dof]
             res = tester.run(T, q)

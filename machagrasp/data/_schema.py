@@ -52,8 +52,6 @@ SCHEMA_VERSION = 1
 Q_PAD = 24
 REASONS = ("ok", "penetration", "self_collision", "no_contact", "slip", "dropped", "unstable")
 REASON_CODE = {r: i for i, r in enumerate(REASONS)}
-SHARED_TOKEN = "$SHARED"
-"""Object ids of meshes in the shared test data store their path relative to it, behind this token."""
 
 GRASP_KEYS = (
     "hand_index",
@@ -77,9 +75,6 @@ CHOICE_KEYS = ("margin", "tried")
 def shard_name(index: int) -> str:
     return f"shard-{index:05d}.npz"
 
-
-atomic_write_bytes = atomic_write
-"""The old name of :func:`machagrasp._io.atomic_write`, kept for the modules that still import it here."""
 
 
 def write_shard(path: Path, arrays: dict[str, np.ndarray]) -> None:

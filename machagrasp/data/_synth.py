@@ -20,7 +20,7 @@ from .._procs import map_unordered, single_thread_worker
 from .._versions import package_versions
 from ..errors import DataError
 from ..sim import PROTOCOL_VERSIONS, Protocol
-from ._objects import object_ids_for, resolve_object
+from ._objects import cached_object, object_ids_for
 from ._schema import (
     CHOICE_KEYS,
     GRASP_KEYS,
@@ -299,7 +299,7 @@ def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]
     rows: dict[str, list] = {k: [] for k in (*GRASP_KEYS, *CHOICE_KEYS)}
     points = []
     for oi, oid in enumerate(ids):
-        obj = resolve_object(oid)
+        obj = cached_object(oid)
         pts, nrm = obj.sample_surface(max(cfg["n_points"], 2048), seed=0)
         points.append(pts[: cfg["n_points"]].astype(np.float16))
         for hi, hand in enumerate(hands):

@@ -42,13 +42,13 @@ class UnitRun:
     """The methods run on one unit; :attr:`out` collects their hold-test records."""
 
     def __init__(self, w: Worker, unit: Unit) -> None:
-        from ..data import resolve_object
+        from ..data import cached_object
         from ..sim import HoldTester, SimConfig
 
         self.job, self.models, self.unit = w.job, w.models, unit
         self.hand = hand = w.hand(unit.hand)
         t0 = time.perf_counter()
-        self.obj = resolve_object(unit.object_id)
+        self.obj = cached_object(unit.object_id)
         self.tester = HoldTester(hand, self.obj, SimConfig())
         self.out: dict[str, Any] = {
             "hand": unit.hand,

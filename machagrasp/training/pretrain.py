@@ -92,12 +92,12 @@ def _object_clouds(cfg: PretrainConfig, progress: bool) -> tuple[list[str], np.n
     """(object ids, (n, P, 3) surface clouds) from ``cfg.objects`` or else ``cfg.data``."""
     from tqdm import tqdm
 
-    from ..data import object_ids_for, resolve_object
+    from ..data import cached_object, object_ids_for
 
     if cfg.objects:
         ids = object_ids_for(cfg.objects, cfg.families)
         clouds = [
-            resolve_object(o).sample_surface(cfg.n_points, seed=0)[0]
+            cached_object(o).sample_surface(cfg.n_points, seed=0)[0]
             for o in tqdm(ids, desc="objects", disable=not progress)
         ]
         return list(ids), np.stack(clouds)
