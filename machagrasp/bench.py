@@ -272,40 +272,59 @@ class BenchSynthArgs:
     """Proposals per (hand, object)."""
     workers: int = 1
     objects_per_shard: int = 2
+    preshapes: int = 4
+    """The best-of-N generator's pre-shapes per proposal (the shipped train set's 4), measured beside the
+    single-pre-shape oracle (N = 1) on the same objects."""
+    tilt_deg: float = 20.0
+    """The best-of-N generator's proposal tilt (the shipped train set's 20 deg)."""
     json: JsonFlag = False
 
 
-def bench_synth(args: BenchSynthArgs) -> dict[str, Any]:
+GENERATORS = {"oracle": {}, "best_of_n": {"replays": True}}
+"""The generators ``bench synth`` measures: the single-pre-shape closing oracle, and best-of-N pre-shapes
+on tilted proposals with a recorded perturbed replay (what the v2 data sets use)."""
+
+
+def _synth_rate(args: BenchSynthArgs, spec: str, out: Path, extra: dict[str, Any]) -> dict[str, Any]:
+    """Synthesise one hand's objects with one generator; its yield and stable grasps per CPU-hour."""
     from .data import SynthConfig
     from .data._synth import iter_synthesis, pending_shards, prepare
 
-    per_hand: dict[str, dict[str, Any]] = {}
+    cfg = SynthConfig(
+        hands=(spec,),
+        objects=args.objects,
+        proposals_per_object=args.proposals,
+        objects_per_shard=args.objects_per_shard,
+        **extra,
+    )
+    manifest = prepare(cfg, out)
+    t = time.perf_counter()
+    stable = attempts = 0
+    cpu = 0.0
+    for res in iter_synthesis(out, manifest, pending_shards(out, manifest, None), args.workers):
+        stable += res["stable"]
+        attempts += res["attempts"]
+        cpu += res["cpu_seconds"]
+    return {
+        "hand": manifest["hands"][0]["name"],
+        "stable": stable,
+        "attempts": attempts,
+        "yield": round(stable / attempts, 4) if attempts else None,
+        "cpu_seconds": round(cpu, 4),
+        "wall_seconds": round(time.perf_counter() - t, 2),
+        "stable_per_cpu_hour": round(stable / cpu * 3600, 1) if cpu > 0 else None,
+    }
+
+
+def bench_synth(args: BenchSynthArgs) -> dict[str, Any]:
+    per_generator: dict[str, dict[str, dict[str, Any]]] = {}
     with tempfile.TemporaryDirectory(prefix="machagrasp-bench-synth-") as tmp:
-        for spec in args.hands:
-            cfg = SynthConfig(
-                hands=(spec,),
-                objects=args.objects,
-                proposals_per_object=args.proposals,
-                objects_per_shard=args.objects_per_shard,
-            )
-            out = Path(tmp) / Path(spec).stem
-            manifest = prepare(cfg, out)
-            t = time.perf_counter()
-            stable = attempts = 0
-            cpu = 0.0
-            for res in iter_synthesis(out, manifest, pending_shards(out, manifest, None), args.workers):
-                stable += res["stable"]
-                attempts += res["attempts"]
-                cpu += res["cpu_seconds"]
-            name = manifest["hands"][0]["name"]
-            per_hand[name] = {
-                "stable": stable,
-                "attempts": attempts,
-                "yield": round(stable / attempts, 4) if attempts else None,
-                "cpu_seconds": round(cpu, 4),
-                "wall_seconds": round(time.perf_counter() - t, 2),
-                "stable_per_cpu_hour": round(stable / cpu * 3600, 1) if cpu > 0 else None,
-            }
+        for gen, extra in GENERATORS.items():
+            if gen == "best_of_n":
+                extra = {**extra, "preshapes": args.preshapes, "tilt_deg": args.tilt_deg}
+            for spec in args.hands:
+                r = _synth_rate(args, spec, Path(tmp) / gen / Path(spec).stem, extra)
+                per_generator.setdefault(gen, {})[r.pop("hand")] = r
     kids = peak_rss_mb(children=True) if args.workers > 1 else None
     return {
         "peak_rss_workers_mb": kids or None,
@@ -314,7 +333,10 @@ def bench_synth(args: BenchSynthArgs) -> dict[str, Any]:
         "proposals_per_object": args.proposals,
         "workers": args.workers,
         "protocol": "strict",
-        "per_hand": per_hand,
+        "preshapes": args.preshapes,
+        "tilt_deg": args.tilt_deg,
+        "per_generator": per_generator,
+        "per_hand": per_generator["oracle"],
     }
 
 
@@ -322,11 +344,18 @@ def bench_synth_main(argv: list[str]) -> int:
     args = tyro.cli(BenchSynthArgs, args=argv, prog="machagrasp bench synth")
     r = bench_synth(args)
     lines = [f"bench synth: {r['objects']}, {r['proposals_per_object']} proposals per object, strict"]
-    for name, h in r["per_hand"].items():
-        lines.append(
-            f"  {name:<14} {h['stable_per_cpu_hour'] or 0:9.0f} stable / CPU-hour   yield "
-            f"{100 * (h['yield'] or 0):5.1f} % ({h['stable']}/{h['attempts']}), {h['cpu_seconds']} CPU-s"
+    for gen, hands in r["per_generator"].items():
+        title = (
+            "single pre-shape oracle"
+            if gen == "oracle"
+            else f"best of {args.preshapes}, tilt {args.tilt_deg:g} deg, replay"
         )
+        lines.append(f" {title}:")
+        for name, h in hands.items():
+            lines.append(
+                f"  {name:<14} {h['stable_per_cpu_hour'] or 0:9.0f} stable / CPU-hour   yield "
+                f"{100 * (h['yield'] or 0):5.1f} % ({h['stable']}/{h['attempts']}), {h['cpu_seconds']} CPU-s"
+            )
     _emit(r, args.json, lines)
     return 0
 

@@ -69,6 +69,10 @@ def test_bench_synth(capsys):
     assert h["yield"] == pytest.approx(h["stable"] / 2)
     if h["stable"]:
         assert h["stable_per_cpu_hour"] == pytest.approx(h["stable"] / h["cpu_seconds"] * 3600, rel=0.01)
+    best = r["per_generator"]["best_of_n"]["barrett"]
+    assert r["per_generator"]["oracle"]["barrett"] == h and r["preshapes"] == 4
+    assert best["attempts"] == 2 and 0 <= best["stable"] <= 2
+    assert best["cpu_seconds"] > h["cpu_seconds"]  # up to four closings and tests per proposal
 
 
 def test_bench_proposals(capsys):
