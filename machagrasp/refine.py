@@ -8,17 +8,33 @@ flex joints together along their closing direction: open while a link holds an o
 ``tolerance`` deep, close (``close=True``) while no link touches the cloud, with the step halved whenever
 a finger turns back (a bisection onto the surface). Spread and wrist joints never move; a finger that
 misses the object closes at most ``max_close`` of its range past the prediction.
+
+How it is fast (the q is the plain algorithm's in float64, tested against it in ``tests/test_refine.py``):
+
+* The cloud is the same for every grasp of an object, so it is indexed once, in the object frame
+  (:class:`ObjectCloud`: a balanced tree of bounding spheres over leaves of 16 points, cached by the
+  cloud's bytes), and the link primitives move into the object frame instead of every point into every
+  link frame: FK composes inverse poses from ``T_object_wrist^-1`` down, giving each primitive the one
+  ``[R^T | -R^T t]`` that maps object points into it.
+* Per iteration only the fingers whose joints moved are tested: node spheres against primitive spheres,
+  children against the primitive's box, then the points of the leaves left, in float32. Only what a
+  decision can read is computed: points shallower than the lower threshold are pruned, and a finger whose
+  leaf representatives already lie deeper than the upper threshold is settled without its other points.
+* float32 decides only where it must agree with float64: a finger whose float32 depth lies within
+  ``ObjectCloud.eps`` of a threshold is tested again in float64.
 """
 
 from __future__ import annotations
 
+import hashlib
+import itertools
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
-import torch
 
 from .hand import HandModel
-from .hand._types import BOX, CYLINDER, SPHERE
+from .hand._types import BOX, CYLINDER, SPHERE, Primitive
 
 
 @dataclass(frozen=True)
@@ -36,194 +52,546 @@ class RefineConfig:
     """Fraction of the range a finger may close past the prediction."""
 
 
-CHUNK = 32
-"""Grasps refined together."""
+CHUNK = 128
+"""Grasps refined together (bounds the working set; larger batches are refined chunk by chunk)."""
+LEAF = 16
+"""Points per leaf of an :class:`ObjectCloud`."""
+BRANCH = 4
+"""Children per node of an :class:`ObjectCloud` below its top level."""
+DEPTH = 2
+"""Levels of an :class:`ObjectCloud` below its top (a top node holds LEAF * BRANCH**DEPTH points)."""
+EXACT_SLACK = 1e-9
+"""m: slack of the float64 bounding tests (they only prune; float64 rounding is ~1e-17 m here)."""
+_CLOUDS: OrderedDict[tuple[str, tuple[int, ...], bytes], ObjectCloud] = OrderedDict()
+_CLOUDS_MAX = 16
 
 
-class PointClusters:
-    """B point clouds of N points grouped into clusters by the voxels of item 0. Made for the same cloud
-    in B rigidly moved frames (then the clusters are tight in every item); correct for any batch."""
+# -----------------------------------------------------------------------------------------------------
+# the object's cloud, indexed once
+# -----------------------------------------------------------------------------------------------------
+@dataclass(frozen=True, eq=False)
+class _Tree:
+    """One precision's copy of an :class:`ObjectCloud`: top nodes, DEPTH levels of BRANCH children each,
+    the last of them leaves of LEAF points. Points and centres are stored as homogeneous column vectors,
+    so that one matrix product ``[R^T | -R^T t] @ p`` moves a group into a primitive's frame."""
 
-    def __init__(self, points: torch.Tensor, voxel: float = 0.015) -> None:
-        cell = torch.floor(points[0] / voxel).long()
-        cell = cell - cell.min(dim=0).values
-        span = int(cell.max()) + 1
-        key = (cell[:, 0] * span + cell[:, 1]) * span + cell[:, 2]  # 1-D unique is far cheaper than dim=0
-        _, cluster = torch.unique(key, return_inverse=True)  # (N,) cluster per point
-        C = int(cluster.max()) + 1
-        self.order = torch.argsort(cluster, stable=True)
-        """(N,) point indices sorted by cluster."""
-        self.count = torch.bincount(cluster, minlength=C)
-        self.start = torch.cumsum(self.count, 0) - self.count
-        """(C,) where each cluster's points begin in ``order``."""
-        sums = torch.zeros(points.shape[0], C, 3).index_add_(1, cluster, points)
-        self.centres = sums / self.count[None, :, None]  # (B, C, 3)
-        offsets = (points - self.centres[:, cluster]).norm(dim=-1)  # (B, N)
-        self.radius = torch.zeros(points.shape[0], C).scatter_reduce(
-            1, cluster[None].expand_as(offsets), offsets, reduce="amax"
+    top: tuple[np.ndarray, np.ndarray]
+    """(G, 3) centres and (G,) radii of the top nodes' bounding spheres."""
+    levels: tuple[tuple[np.ndarray, np.ndarray], ...]
+    """Per level below the top: (n, 4, BRANCH) centres of each parent's children (homogeneous columns)
+    and (n, BRANCH) their radii; n = the parent level's size, child ``j`` of node ``i`` is ``i * BRANCH + j``
+    on its level."""
+    points: np.ndarray
+    """(C, 4, LEAF) points (x, y, z, 1 down the columns) leaf by leaf; each leaf's first point is the one
+    nearest its centre (its representative)."""
+    reps: np.ndarray
+    """(C, 4, 1) each leaf's representative point."""
+    slack: float
+    """m: added to every bounding test in this precision, so that pruning never drops a point inside."""
+
+    def cast(self, dtype: type, slack: float) -> _Tree:
+        """The same tree in another precision with another slack."""
+
+        def c(a: np.ndarray) -> np.ndarray:
+            return np.ascontiguousarray(a, dtype=dtype)
+
+        top = (c(self.top[0]), c(self.top[1]))
+        return _Tree(top, tuple((c(x), c(r)) for x, r in self.levels), c(self.points), c(self.reps), slack)
+
+
+@dataclass(frozen=True, eq=False)
+class ObjectCloud:
+    """An object's surface points in the object frame, indexed for the refinement (build once per object).
+
+    The points are padded with duplicates to a multiple of a top node's size (a duplicate changes no
+    maximum) and grouped by recursive median splits along the widest axis, so every node is compact. The
+    refinement tests points in float32 (``fast``) and redoes in float64 (``exact``) any finger whose
+    float32 depth lies within ``eps`` of a threshold, so that its decisions are float64's."""
+
+    exact: _Tree
+    fast: _Tree
+    eps: float
+    """m: bound on the float32 depth error, 2e-6 (1 + the cloud's extent E in m). The error of ``R^T p -
+    R^T t`` in float32 for a point near a primitive (|p|, |t| <~ E) is at most ~5e-7 E (rounding of R, p,
+    t, the products and the cancelling sum, 2^-24 each): a margin of 4x at any extent, 25x at 15 cm."""
+    n_points: int
+
+    @classmethod
+    def build(cls, points: np.ndarray) -> ObjectCloud:
+        """(N, 3) points, N >= 1 -> the indexed cloud."""
+        p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        sizes = [LEAF * BRANCH**k for k in range(DEPTH, -1, -1)]  # points per node, top to leaves
+        padded = p[np.arange(-(-len(p) // sizes[0]) * sizes[0]) % len(p)]
+        order = _median_groups(padded, np.arange(len(padded)), sizes[0])
+        for parent, size in itertools.pairwise(sizes):  # split each parent's run on its own: nodes nest
+            runs = [order[i : i + parent] for i in range(0, len(order), parent)]
+            order = np.concatenate([_median_groups(padded, run, size) for run in runs])
+        grouped = padded[order]
+        top = _bounding_spheres(grouped.reshape(-1, sizes[0], 3))
+        levels = []
+        for size in sizes[1:]:
+            centre, radius = _bounding_spheres(grouped.reshape(-1, size, 3))
+            columns = np.concatenate([centre, np.ones((len(centre), 1))], axis=1).reshape(-1, BRANCH, 4)
+            levels.append((columns.transpose(0, 2, 1), radius.reshape(-1, BRANCH)))
+        leaves = _nearest_first(grouped.reshape(-1, LEAF, 3))
+        homogeneous = np.concatenate([leaves, np.ones((*leaves.shape[:2], 1))], axis=2).transpose(0, 2, 1)
+        exact = _Tree(top, tuple(levels), homogeneous, homogeneous[:, :, :1], EXACT_SLACK)
+        exact = exact.cast(np.float64, EXACT_SLACK)  # contiguous
+        eps = 2e-6 * (1.0 + float(np.abs(p).max()))
+        return cls(exact, exact.cast(np.float32, 10 * eps), eps, len(p))
+
+
+def _nearest_first(leaves: np.ndarray) -> np.ndarray:
+    """(C, K, 3) leaves -> the same with each leaf's point nearest its bounding-box centre first."""
+    centre = (leaves.min(axis=1) + leaves.max(axis=1)) / 2
+    first = np.square(leaves - centre[:, None]).sum(-1).argmin(axis=1)  # (C,)
+    out = leaves.copy()
+    rows = np.arange(len(leaves))
+    out[rows, 0], out[rows, first] = leaves[rows, first], leaves[rows, 0]
+    return out
+
+
+def _median_groups(points: np.ndarray, index: np.ndarray, size: int) -> np.ndarray:
+    """(N, 3) points, (n,) indices into them (n a multiple of ``size``) -> the indices reordered so that
+    each run of ``size`` is a compact group: split at a multiple of ``size`` near the median of the widest
+    axis, depth first, until groups have ``size`` points."""
+    out, stack = [], [index]
+    while stack:
+        idx = stack.pop()
+        if len(idx) <= size:
+            out.append(idx)
+            continue
+        p = points[idx]
+        axis = int(np.argmax(np.ptp(p, axis=0)))
+        o = idx[np.argsort(p[:, axis], kind="stable")]
+        cut = (len(idx) // size // 2) * size
+        stack += [o[cut:], o[:cut]]  # the lower half is taken first
+    return np.concatenate(out)
+
+
+def _bounding_spheres(groups: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(G, n, 3) point groups -> (G, 3) box centres and (G,) radii of the spheres about them."""
+    centre = (groups.min(axis=1) + groups.max(axis=1)) / 2
+    radius = np.sqrt(np.square(groups - centre[:, None]).sum(-1)).max(axis=1)
+    return centre, radius
+
+
+def object_cloud(points: np.ndarray | ObjectCloud) -> ObjectCloud:
+    """(N >= 1, 3) points -> their :class:`ObjectCloud`, from a small cache keyed by the points' bytes."""
+    if isinstance(points, ObjectCloud):
+        return points
+    p = np.ascontiguousarray(points)
+    key = (p.dtype.str, p.shape, hashlib.blake2b(p.tobytes(), digest_size=16).digest())
+    if key in _CLOUDS:
+        _CLOUDS.move_to_end(key)
+        return _CLOUDS[key]
+    cloud = _CLOUDS[key] = ObjectCloud.build(p)
+    if len(_CLOUDS) > _CLOUDS_MAX:
+        _CLOUDS.popitem(last=False)
+    return cloud
+
+
+# -----------------------------------------------------------------------------------------------------
+# kinematics of the finger links, rooted at the object frame
+# -----------------------------------------------------------------------------------------------------
+class _LinkChain:
+    """Float64 FK of the frames on the paths wrist -> given links, as inverse poses: per item, the
+    (4, 4) map from the root's frame (the object's, for the root ``T_object_wrist^-1``) into each frame.
+
+    A frame's pose in its parent is ``F M(theta)``: F its joint's fixed origin, M the joint's motion,
+    ``theta = A q + b`` (mimic followers included); its inverse is ``M(-theta) F^-1``, which for a
+    revolute joint (axis k) is ``c P0 + s P1 + (1 - c) P2`` with ``P0 = F^-1``, ``P1 = -[k]x P0``,
+    ``P2 = k k^T P0`` on the top three rows, and for a prismatic one ``P0 + theta P3``. Inverse poses
+    compose from the root down, ``W_child = L_child^-1 W_parent``, one batched product per level (the
+    depth from the wrist)."""
+
+    def __init__(self, hand: HandModel, links: list[str]) -> None:
+        by_child = {j.child: j for j in hand.joints}
+        depth_of: dict[str, int] = {}
+        for lk in links:
+            path, node = [], lk
+            while node in by_child and node != hand.wrist_link:
+                path.append(node)
+                node = by_child[node].parent
+            for d, name in enumerate(reversed(path)):
+                depth_of[name] = d
+        frames = sorted(depth_of, key=lambda n: (depth_of[n], n))
+        index = {n: i for i, n in enumerate(frames)}
+        self.frame_of = np.array([index[lk] for lk in links], dtype=np.int64)
+        """(len(links),) frame of each requested link."""
+        joints = [by_child[n] for n in frames]
+        parent = np.array([index.get(j.parent, -1) for j in joints], dtype=np.int64)
+        levels = [
+            np.flatnonzero([depth_of[n] == d for n in frames]) for d in range(max(depth_of.values()) + 1)
+        ]
+        self.levels = [(lvl, parent[lvl]) for lvl in levels]
+        """Per depth: (frames, their parents); the first level's parent is the root."""
+        self._init_motion(hand, joints)
+
+    def _init_motion(self, hand: HandModel, joints: list) -> None:
+        """theta = A q + b per frame, and the terms of each frame's inverse local transform."""
+        row = {n: i for i, n in enumerate(hand.movable_names)}
+        n = len(joints)
+        self.A, self.b = np.zeros((n, hand.dof)), np.zeros(n)
+        self.P = np.zeros((4, n, 4, 4))
+        """(4, n_frames, 4, 4): P0 (with its last row 0), P1, P2, P3."""
+        self.revolute = np.array([j.movable and j.type != "prismatic" for j in joints])
+        self.prismatic = np.array([j.type == "prismatic" for j in joints])
+        for i, j in enumerate(joints):
+            F_inv = np.linalg.inv(np.asarray(j.T_parent_joint, dtype=np.float64))
+            self.P[0, i, :3] = F_inv[:3]
+            if not j.movable:
+                continue
+            self.A[i], self.b[i] = hand.mimic_A[row[j.name]], hand.mimic_b[row[j.name]]
+            k = np.asarray(j.axis, dtype=np.float64) / np.linalg.norm(j.axis)
+            if j.type == "prismatic":
+                self.P[3, i, :3, 3] = -k
+            else:
+                skew = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+                self.P[1, i, :3] = -skew @ F_inv[:3]
+                self.P[2, i, :3] = np.outer(k, k) @ F_inv[:3]
+        self._unit = np.zeros((4, 4))
+        self._unit[3, 3] = 1.0
+
+    def local_inverse(self, q: np.ndarray) -> np.ndarray:
+        """(B, D) q -> (B, n_frames, 4, 4) each frame's parent-to-frame transform ``(F M(theta))^-1``."""
+        theta = q @ self.A.T + self.b  # (B, n_frames)
+        c = np.where(self.revolute, np.cos(theta), 1.0)[..., None, None]
+        s = np.where(self.revolute, np.sin(theta), 0.0)[..., None, None]
+        P0, P1, P2, P3 = self.P
+        L = c * P0 + s * P1 + (1.0 - c) * P2 + self._unit
+        if self.prismatic.any():
+            L += np.where(self.prismatic, theta, 0.0)[..., None, None] * P3
+        return L
+
+    def inverse_poses(self, q: np.ndarray, root: np.ndarray) -> np.ndarray:
+        """(B, D) q, (B, 4, 4) the root-to-wrist transform -> (B, n_links, 4, 4) root-to-link transforms
+        of the requested links."""
+        L = self.local_inverse(q)
+        W = np.empty_like(L)
+        (first, _), *deeper = self.levels
+        W[:, first] = L[:, first] @ root[:, None]
+        for lvl, par in deeper:
+            W[:, lvl] = L[:, lvl] @ W[:, par]
+        return W[:, self.frame_of]
+
+
+# -----------------------------------------------------------------------------------------------------
+# link primitives
+# -----------------------------------------------------------------------------------------------------
+@dataclass(frozen=True, eq=False)
+class _Prims:
+    """The tested links' primitives in one precision, as the terms of :meth:`inside_depth`."""
+
+    half: np.ndarray
+    """(L, 3) half extents of a box about the primitive's centre that holds it."""
+    radius: np.ndarray
+    """(L,) radius of the primitive's bounding sphere about its centre."""
+    flat: np.ndarray
+    """(L, 3) per axis, the half extent of the primitive's face pair (inf: none)."""
+    round_axes: np.ndarray
+    """(L, 3) 1 on the axes the round surface's radius is measured over."""
+    round: np.ndarray
+    """(L,) radius of the round surface (inf: none, a box)."""
+
+    @classmethod
+    def of(cls, prims: list[Primitive]) -> _Prims:
+        terms = [_primitive_terms(p.code, np.asarray(p.size, dtype=np.float64)) for p in prims]
+        col = [np.array([t[i] for t in terms], dtype=np.float64) for i in range(5)]
+        return cls(col[0].reshape(-1, 3), col[3], col[1].reshape(-1, 3), col[2].reshape(-1, 3), col[4])
+
+    def cast(self, dtype: type) -> _Prims:
+        return _Prims(
+            *(a.astype(dtype) for a in (self.half, self.radius, self.flat, self.round_axes, self.round))
         )
-        """(B, C) bounding radius of each cluster (the same in every item for rigid copies; correct, if
-        loose, for any other batch)."""
+
+    def inside_depth(self, link: np.ndarray, local: np.ndarray) -> np.ndarray:
+        """(Q,) primitive indices, (Q, 3, K) points (columns) in those primitives' frames -> (Q, K) signed
+        depth inside (> 0: inside; the distance to the nearest face for boxes and cylinders)."""
+        a = self.flat[link][:, :, None] - np.abs(local)
+        d = np.minimum(np.minimum(a[:, 0], a[:, 1]), a[:, 2])
+        if np.isfinite(self.round[link]).any():
+            w = local * self.round_axes[link][:, :, None]
+            r = np.sqrt(w[:, 0] * w[:, 0] + w[:, 1] * w[:, 1] + w[:, 2] * w[:, 2])
+            d = np.minimum(d, self.round[link][:, None] - r)
+        return d
 
 
+def _primitive_terms(code: int, size: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float, float]:
+    """A primitive's (box: (length, width, height); cylinder: (length, radius); sphere: (radius,)) terms:
+    (3,) half extents of a box about its centre holding it, (3,) half extent of each axis's face pair (inf:
+    none), (3,) the axes of its round surface, its bounding sphere's radius, the round surface's radius
+    (inf: none)."""
+    inf = np.inf
+    if code == BOX:
+        h = size[:3] / 2
+        return h, h, np.zeros(3), float(np.linalg.norm(h)), inf
+    if code == CYLINDER:
+        length, r = size[0], size[1]
+        flat = np.array([inf, inf, length / 2])
+        return (
+            np.array([r, r, length / 2]),
+            flat,
+            np.array([1.0, 1.0, 0.0]),
+            float(np.hypot(length / 2, r)),
+            r,
+        )
+    r = size[0]
+    return np.full(3, r), np.full(3, inf), np.ones(3), float(r), r
+
+
+@dataclass(frozen=True)
+class _Query:
+    """What a depth query needs exactly: points shallower than ``floor`` may be dropped (every decision
+    compares against thresholds >= floor), and a finger whose lower bound exceeds ``decided`` is settled
+    (deeper than every threshold) without testing its other points."""
+
+    floor: float = 0.0
+    decided: float = np.inf
+
+
+def _deepest(
+    M: np.ndarray,
+    t: np.ndarray,
+    link: np.ndarray,
+    group: np.ndarray,
+    n_groups: int,
+    tree: _Tree,
+    prims: _Prims,
+    query: _Query,
+) -> np.ndarray:
+    """Primitives in the object frame, (Mi, 3, 4) ``[R^T | -R^T t]`` and (Mi, 3) ``t``, (Mi,) their links
+    and (Mi,) groups (fingers, flat) -> (n_groups,) the deepest signed depth of a point in a group's
+    primitives (-inf where no point is near). Exact for every group whose result is above
+    ``query.floor`` and not above ``query.decided``; at least ``query.decided`` (a point's depth) for the
+    others."""
+    out = np.full(n_groups, -np.inf, dtype=M.dtype)
+    m, node = _near_top(t, link, tree, prims)
+    for centres, radii in tree.levels:
+        m, node = _near_children(M, link, m, node, centres, radii, tree.slack, prims, query.floor)
+    if len(m) == 0:
+        return out
+    rep = prims.inside_depth(link[m], M[m] @ tree.reps[node])[:, 0]  # a lower bound per group
+    np.maximum.at(out, group[m], rep)
+    todo = out[group[m]] <= query.decided
+    m, node = m[todo], node[todo]
+    if len(m):
+        np.maximum.at(out, group[m], prims.inside_depth(link[m], M[m] @ tree.points[node]).max(axis=1))
+    return out
+
+
+def _near_top(t: np.ndarray, link: np.ndarray, tree: _Tree, prims: _Prims) -> tuple[np.ndarray, np.ndarray]:
+    """(Mi, 3) primitive centres, (Mi,) their links -> (m, top node) pairs whose bounding spheres meet."""
+    centre, radius = tree.top
+    d = t[:, None] - centre  # (Mi, G, 3)
+    reach = prims.radius[link][:, None] + radius + tree.slack
+    m, node = np.nonzero(d[..., 0] ** 2 + d[..., 1] ** 2 + d[..., 2] ** 2 < reach**2)
+    return m, node
+
+
+def _near_children(
+    M: np.ndarray,
+    link: np.ndarray,
+    m: np.ndarray,
+    node: np.ndarray,
+    centres: np.ndarray,
+    radii: np.ndarray,
+    slack: float,
+    prims: _Prims,
+    floor: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """(m, node) pairs, the (n, 4, BRANCH) centres and (n, BRANCH) radii of the nodes' children -> (m,
+    child) pairs whose child sphere meets the primitive's box shrunk by ``floor`` (which holds every point
+    deeper than ``floor - slack``)."""
+    local = M[m] @ centres[node]  # (P, 3, BRANCH) child centres in the primitive frames
+    half = prims.half[link[m]] - (floor - 2 * slack)
+    np.abs(local, out=local)
+    local -= half[:, :, None]
+    np.maximum(local, 0.0, out=local)  # the gap to the box, per axis
+    local *= local
+    gap2 = local[:, 0] + local[:, 1]
+    gap2 += local[:, 2]
+    reach = radii[node] + slack
+    i, j = np.nonzero(gap2 <= reach * reach)
+    return m[i], node[i] * BRANCH + j
+
+
+# -----------------------------------------------------------------------------------------------------
+# the refiner
+# -----------------------------------------------------------------------------------------------------
 class ContactRefiner:
-    """Per-hand precomputation (link primitives, finger membership) for :meth:`refine`."""
+    """Per-hand precomputation (link primitives, finger membership, FK of the finger links) for
+    :meth:`refine`."""
 
     def __init__(self, hand: HandModel, config: RefineConfig | None = None) -> None:
         self.hand = hand
         self.cfg = config or RefineConfig()
-        self.kin = hand.kinematics(torch.float32)
-        finger_of_link = {}
-        parent = {j.child: j for j in hand.joints}
-        for f, tip in enumerate(hand.fingertips):
-            node = tip
-            while node != hand.palm_link and node in parent:
-                finger_of_link[node] = f
-                node = parent[node].parent
-        rows = []
-        for i, lk in enumerate(hand.links):
-            p = lk.primitive
-            if p.code in (BOX, CYLINDER, SPHERE) and lk.name in finger_of_link:
-                rows.append((i, finger_of_link[lk.name], p))
-        self.link_index = torch.tensor([r[0] for r in rows], dtype=torch.long)
-        self.link_finger = torch.tensor([r[1] for r in rows], dtype=torch.long)
-        self.T_link_prim = torch.tensor(
-            np.stack([r[2].T_link_prim for r in rows]) if rows else np.zeros((0, 4, 4)), dtype=torch.float32
-        )
-        self.code = torch.tensor([r[2].code for r in rows], dtype=torch.long)
-        self.size = torch.tensor(
-            np.stack([r[2].size for r in rows]) if rows else np.zeros((0, 3)), dtype=torch.float32
-        )
-        self.radius = torch.tensor(
-            [_bounding_radius(r[2].code, r[2].size) for r in rows], dtype=torch.float32
-        )
-        """(L,) m: radius of each primitive's bounding sphere about its centre (points outside cannot be in)."""
-        # (n_fingers, D): the flex DoF each finger opens
-        n_f = len(hand.fingertips)
-        self.finger_dofs = torch.zeros(n_f, hand.dof)
+        rows = _tested_links(hand)
+        self.link_finger = np.array([r[1] for r in rows], dtype=np.int64)
+        """(L,) the finger of each tested link."""
+        self.code = np.array([r[2].code for r in rows], dtype=np.int64)
+        """(L,) primitive code of each tested link."""
+        T = np.stack([r[2].T_link_prim for r in rows]) if rows else np.zeros((0, 4, 4))
+        self._prim_link = np.linalg.inv(T)
+        """(L, 4, 4) link-to-primitive transforms."""
+        self._exact = _Prims.of([r[2] for r in rows])
+        self._fast = self._exact.cast(np.float32)
+        self._chain = _LinkChain(hand, [hand.links[r[0]].name for r in rows]) if rows else None
+        self.finger_dofs = np.zeros((len(hand.fingertips), hand.dof))
+        """(n_fingers, D) 1 where a DoF is one of the finger's flex joints."""
         for f, dofs in enumerate(hand.finger_dofs):
             for d in dofs:
                 if hand.closing_direction[d] != 0:
                     self.finger_dofs[f, d] = 1.0
-        self._span = torch.tensor((hand.upper - hand.lower) * hand.closing_direction, dtype=torch.float32)
-        self._lower = torch.tensor(hand.lower, dtype=torch.float32)
-        self._upper = torch.tensor(hand.upper, dtype=torch.float32)
+        self._span = (hand.upper - hand.lower) * hand.closing_direction
+        self._lower, self._upper = np.asarray(hand.lower, np.float64), np.asarray(hand.upper, np.float64)
+        self._thresholds = sorted({th for th in (self.cfg.tolerance, self.cfg.min_depth) if th >= 0})
+        """The thresholds a decision compares depth (>= 0) with (a negative one always reads the same)."""
 
+    # ------------------------------------------------------------------------------------------------
     def depth(
-        self,
-        q: torch.Tensor,
-        points_wrist: torch.Tensor,
-        clusters: PointClusters | None = None,
-        fingers: torch.Tensor | None = None,
-    ) -> torch.Tensor:
-        """(B, D) q, (B, N, 3) object points in the wrist frame -> (B, n_fingers) deepest penetration (m).
+        self, q: np.ndarray, T_object_wrist: np.ndarray, points: np.ndarray | ObjectCloud
+    ) -> np.ndarray:
+        """(B, D) q, (B, 4, 4) wrist poses, (N, 3) object points (object frame) -> (B, n_fingers) the
+        deepest penetration (m, float64) of an object point in any link of each finger (0 where none is
+        inside)."""
+        q = np.atleast_2d(np.asarray(q, dtype=np.float64))
+        T = np.asarray(T_object_wrist, dtype=np.float64).reshape(-1, 4, 4)
+        everything = np.ones((len(q), len(self.finger_dofs)), dtype=bool)
+        if _n_points(points) == 0:
+            return np.zeros(everything.shape)
+        return np.maximum(self._raw_depth(q, _inverse(T), object_cloud(points), everything, None), 0.0)
 
-        Points are grouped into voxel clusters (pass ``clusters`` to reuse them across calls); a
-        bounding-sphere test between link primitives and clusters picks the few (link, point) pairs that
-        can overlap, and only those get the exact point-in-primitive test. ``fingers`` (B, n_fingers) bool
-        restricts the work to those fingers (the others read 0)."""
-        B = q.shape[0]
-        n_f, L = self.finger_dofs.shape[0], len(self.link_index)
-        if L == 0:
-            return torch.zeros(B, n_f)
-        cl = clusters or PointClusters(points_wrist)
-        poses = self.kin.link_poses(q)[:, self.link_index]  # (B, L, 4, 4)
-        T = poses @ self.T_link_prim  # (B, L, 4, 4) primitive frames in the wrist frame
-        R, t = T[..., :3, :3], T[..., :3, 3]
-        # matmul-based distances carry ~1e-5 m of rounding: pad by 1 mm, the exact test decides
-        reach = self.radius[None, :, None] + cl.radius[:, None, :] + 1e-3
-        near = torch.cdist(t, cl.centres) < reach  # (B, L, C)
-        if fingers is not None:
-            near &= fingers[:, self.link_finger][:, :, None]
-        b, lk, c = near.nonzero(as_tuple=True)  # (link, cluster) pairs
-        per_link = torch.zeros(B * L)
-        if len(b):
-            count = cl.count[c]
-            pair = torch.repeat_interleave(torch.arange(len(c)), count)
-            first = torch.cumsum(count, 0) - count
-            n = cl.order[(cl.start[c] - first).repeat_interleave(count) + torch.arange(int(count.sum()))]
-            flat = (b * L + lk)[pair]  # flat (item, link) index; index_select beats advanced indexing
-            offset = points_wrist.reshape(-1, 3).index_select(0, b[pair] * points_wrist.shape[1] + n)
-            offset = offset - t.reshape(-1, 3).index_select(0, flat)
-            lk = lk[pair]
-            keep = (offset.square().sum(-1) < self.radius.index_select(0, lk).square()).nonzero().squeeze(1)
-            flat, offset, lk = flat[keep], offset[keep], lk[keep]  # points inside the bounding spheres
-            local = torch.bmm(offset[:, None, :], R.reshape(-1, 3, 3).index_select(0, flat))[
-                :, 0
-            ]  # R^T (p - t)
-            d = self._inside_depth(lk, local)
-            per_link = per_link.scatter_reduce(0, flat, d.clamp_min(0.0), reduce="amax")
-        out = torch.zeros(B, n_f)
-        return out.scatter_reduce(1, self.link_finger[None].expand(B, -1), per_link.view(B, L), reduce="amax")
+    def _decided_depth(
+        self, q: np.ndarray, root: np.ndarray, cloud: ObjectCloud, fingers: np.ndarray
+    ) -> np.ndarray:
+        """(B, n_fingers) depths for ``fingers`` (B, n_fingers) bool (0 elsewhere) that the refinement's
+        decisions (against ``tolerance`` and ``min_depth``) read as float64 depths: tested in float32,
+        and again in float64 where that lies within ``cloud.eps`` of a threshold. Exact between the
+        thresholds; below the lower one any value below it, above the upper one any value above it."""
+        query = _Query(min(self._thresholds, default=0.0), max(self._thresholds, default=0.0) + cloud.eps)
+        raw = self._raw_depth(q, root, cloud, fingers, query)
+        near = np.zeros_like(fingers)
+        for threshold in self._thresholds:
+            near |= np.abs(raw - threshold) <= cloud.eps
+        near &= fingers
+        if near.any():
+            raw = np.where(near, self._raw_depth(q, root, cloud, near, None), raw)
+        return np.maximum(raw, 0.0)
 
-    def _inside_depth(self, link: torch.Tensor, local: torch.Tensor) -> torch.Tensor:
-        """(K,) primitive indices, (K, 3) points in those primitives' frames -> (K,) signed depth inside
-        (> 0: inside, the distance to the nearest face for boxes and cylinders)."""
-        code, size = self.code.index_select(0, link), self.size.index_select(0, link)
-        box = (size / 2 - local.abs()).min(dim=-1).values
-        cyl = torch.minimum(size[:, 1] - local[:, :2].norm(dim=-1), size[:, 0] / 2 - local[:, 2].abs())
-        sph = size[:, 0] - local.norm(dim=-1)
-        none = torch.full_like(box, -1.0)
-        return torch.where(
-            code == BOX, box, torch.where(code == CYLINDER, cyl, torch.where(code == SPHERE, sph, none))
-        )
+    def _raw_depth(
+        self, q: np.ndarray, root: np.ndarray, cloud: ObjectCloud, fingers: np.ndarray, query: _Query | None
+    ) -> np.ndarray:
+        """(B, D) q, (B, 4, 4) object-to-wrist transforms, the cloud, (B, n_fingers) bool fingers to test
+        -> (B, n_fingers) deepest signed depth of a point in a finger's links (-inf where no point is near,
+        and for fingers not tested): in float32 for ``query`` (see :class:`_Query`), exact in float64 for
+        ``None``."""
+        n_f = len(self.finger_dofs)
+        out = np.full(fingers.shape, -np.inf)
+        rows = np.flatnonzero(fingers.any(axis=1))
+        if self._chain is None or len(rows) == 0:
+            return out
+        W = self._chain.inverse_poses(q[rows], root[rows])  # (B', L, 4, 4) object -> link frames
+        b, lk = np.nonzero(fingers[rows][:, self.link_finger])
+        M = (self._prim_link[lk] @ W[b, lk])[:, :3]  # (Mi, 3, 4): p -> R^T (p - t), primitive frames
+        t = -(M[:, :, :3].transpose(0, 2, 1) @ M[:, :, 3:])[..., 0]  # (Mi, 3) primitive centres
+        group = b * n_f + self.link_finger[lk]
+        if query is None:
+            per = _deepest(
+                np.ascontiguousarray(M), t, lk, group, len(rows) * n_f, cloud.exact, self._exact, _Query()
+            )
+        else:
+            f32 = np.float32
+            per = _deepest(
+                M.astype(f32), t.astype(f32), lk, group, len(rows) * n_f, cloud.fast, self._fast, query
+            )
+        out[rows] = per.reshape(len(rows), n_f)
+        return out
 
-    @torch.no_grad()
-    def refine(self, q: np.ndarray, T_object_wrist: np.ndarray, points: np.ndarray) -> np.ndarray:
-        """(B, D) q, (B, 4, 4) wrist poses, (N, 3) object points (object frame) -> refined (B, D) q."""
-        q = np.atleast_2d(q)
-        T = np.asarray(T_object_wrist).reshape(-1, 4, 4)
-        if len(q) <= CHUNK:
-            return self._refine(q, T, points)
-        # chunks keep the (link, point) working set in cache: 2x faster per grasp than one big batch here
+    # ------------------------------------------------------------------------------------------------
+    def refine(
+        self, q: np.ndarray, T_object_wrist: np.ndarray, points: np.ndarray | ObjectCloud
+    ) -> np.ndarray:
+        """(B, D) q, (B, 4, 4) wrist poses, (N, 3) object points (object frame) or their
+        :class:`ObjectCloud` -> refined (B, D) q (float64). An empty batch, an empty cloud or a hand
+        without tested links or flex joints returns q unchanged."""
+        q = np.atleast_2d(np.asarray(q, dtype=np.float64))
+        T = np.asarray(T_object_wrist, dtype=np.float64).reshape(-1, 4, 4)
+        if len(q) == 0 or _n_points(points) == 0 or self._chain is None or not self.finger_dofs.any():
+            return q.copy()
+        cloud = object_cloud(points)
         return np.concatenate(
-            [self._refine(q[i : i + CHUNK], T[i : i + CHUNK], points) for i in range(0, len(q), CHUNK)]
+            [
+                self._refine(q[i : i + CHUNK], _inverse(T[i : i + CHUNK]), cloud)
+                for i in range(0, len(q), CHUNK)
+            ]
         )
 
-    def _refine(self, q: np.ndarray, T_object_wrist: np.ndarray, points: np.ndarray) -> np.ndarray:
-        cfg = self.cfg
-        qt = torch.as_tensor(np.atleast_2d(q), dtype=torch.float32).clone()
-        q0 = qt.clone()
-        T = torch.as_tensor(np.asarray(T_object_wrist, dtype=np.float32).reshape(-1, 4, 4))
-        P = torch.as_tensor(np.asarray(points, dtype=np.float32))
-        pw = torch.einsum("bji,bnj->bni", T[:, :3, :3], P[None] - T[:, None, :3, 3])  # (B, N, 3)
-        B, n_f = qt.shape[0], self.finger_dofs.shape[0]
-        clusters = PointClusters(pw)
-        step = torch.full((B, n_f), cfg.step)
-        last = torch.zeros(B, n_f)  # last move per finger: +1 closed, -1 opened, 0 none
-        budget = cfg.max_close * torch.ones(B, n_f)  # closing allowed past the prediction
-        depth = self.depth(qt, pw, clusters)  # (B, n_f)
-        amount = torch.zeros(B, n_f)
+    def _refine(self, q0: np.ndarray, root: np.ndarray, cloud: ObjectCloud) -> np.ndarray:
+        """(B, D) q, (B, 4, 4) object-to-wrist transforms, the cloud -> refined (B, D) q."""
+        cfg, F = self.cfg, self.finger_dofs
+        B, n_f = len(q0), len(F)
+        q = q0.copy()
+        step = np.full((B, n_f), cfg.step)
+        last = np.zeros((B, n_f))  # last move per finger: +1 closed, -1 opened, 0 none
+        budget = np.full((B, n_f), cfg.max_close)  # closing allowed past the prediction
+        depth = self._decided_depth(q, root, cloud, np.ones((B, n_f), dtype=bool))
+        amount = np.zeros((B, n_f))
         for it in range(cfg.max_iters):
             if it:  # only fingers whose joints just moved can change depth
-                changed = ((amount @ self.finger_dofs) != 0).float() @ self.finger_dofs.T > 0  # (B, n_f)
-                depth = torch.where(changed, self.depth(qt, pw, clusters, changed), depth)
-            move = torch.zeros(B, n_f)
-            move[depth > cfg.tolerance] = -1.0
-            if cfg.close:
-                closing = (depth <= cfg.min_depth) & (budget > 1e-6)
-                move[closing] = 1.0
+                changed = ((amount @ F) != 0).astype(np.float64) @ F.T > 0  # (B, n_f)
+                depth = np.where(changed, self._decided_depth(q, root, cloud, changed), depth)
+            move = self._moves(depth, budget)
             if not move.any():
                 break
             turned = (move != 0) & (last != 0) & (move != last)
-            step = torch.where(turned, step / 2, step)
+            step = np.where(turned, step / 2, step)
             amount = move * step
-            budget = budget - amount.clamp_min(0.0)
-            qt = qt + (amount @ self.finger_dofs) * self._span
-            qt = torch.maximum(torch.minimum(qt, self._upper), self._lower)
-            last = torch.where(move != 0, move, last)
+            budget = budget - np.maximum(amount, 0.0)
+            q = np.maximum(np.minimum(q + (amount @ F) * self._span, self._upper), self._lower)
+            last = np.where(move != 0, move, last)
         # never close past the prediction by more than max_close (also for fingers that turned)
-        limit = q0 + cfg.max_close * self._span.abs() * torch.sign(self._span)
-        over = (qt - limit) * torch.sign(self._span) > 0
-        qt = torch.where(over, limit, qt)
-        return np.clip(qt.double().numpy(), self.hand.lower, self.hand.upper)  # float32 rounding
+        limit = q0 + cfg.max_close * np.abs(self._span) * np.sign(self._span)
+        q = np.where((q - limit) * np.sign(self._span) > 0, limit, q)
+        return np.clip(q, self.hand.lower, self.hand.upper)
+
+    def _moves(self, depth: np.ndarray, budget: np.ndarray) -> np.ndarray:
+        """(B, n_f) depths and closing budgets -> (B, n_f) moves: -1 open (too deep), +1 close (not touching,
+        budget left), 0 stay."""
+        cfg = self.cfg
+        move = np.where(depth > cfg.tolerance, -1.0, 0.0)
+        if cfg.close:
+            move = np.where((depth <= cfg.min_depth) & (budget > 1e-6), 1.0, move)
+        return move
 
 
-def _bounding_radius(code: int, size: np.ndarray) -> float:
-    """Radius of the sphere about a primitive's centre that contains it (box: full extents; cylinder:
-    length, radius; sphere: radius)."""
-    if code == BOX:
-        return float(np.linalg.norm(np.asarray(size) / 2))
-    if code == CYLINDER:
-        return float(np.hypot(size[0] / 2, size[1]))
-    return float(size[0])
+def _n_points(points: np.ndarray | ObjectCloud) -> int:
+    """The number of points of an (N, 3) array or an :class:`ObjectCloud`."""
+    return points.n_points if isinstance(points, ObjectCloud) else len(np.asarray(points).reshape(-1, 3))
+
+
+def _inverse(T: np.ndarray) -> np.ndarray:
+    """(B, 4, 4) rigid transforms -> their inverses ``[R^T | -R^T t]``."""
+    out = np.zeros_like(T)
+    Rt = T[:, :3, :3].transpose(0, 2, 1)
+    out[:, :3, :3] = Rt
+    out[:, :3, 3] = -(Rt @ T[:, :3, 3:])[..., 0]
+    out[:, 3, 3] = 1.0
+    return out
+
+
+def _tested_links(hand: HandModel) -> list[tuple[int, int, Primitive]]:
+    """(link index, finger, primitive) of every finger link (on a path palm -> fingertip) whose primitive
+    is a box, cylinder or sphere."""
+    finger_of_link = {}
+    parent = {j.child: j for j in hand.joints}
+    for f, tip in enumerate(hand.fingertips):
+        node = tip
+        while node != hand.palm_link and node in parent:
+            finger_of_link[node] = f
+            node = parent[node].parent
+    return [
+        (i, finger_of_link[lk.name], lk.primitive)
+        for i, lk in enumerate(hand.links)
+        if lk.primitive.code in (BOX, CYLINDER, SPHERE) and lk.name in finger_of_link
+    ]
