@@ -1,5 +1,6 @@
-"""The four bundled hand URDFs (``static_assets/hands``): well-formed, loadable by yourdfpy,
-pytorch_kinematics and MuJoCo, physically plausible, and closing as their joint values increase."""
+"""The four bundled hand URDFs (``static_assets/hands``): well-formed, collision primitives only (visuals may
+be their generated meshes), loadable by yourdfpy, pytorch_kinematics and MuJoCo, physically plausible, and
+closing as their joint values increase."""
 
 from __future__ import annotations
 
@@ -111,7 +112,9 @@ def test_xml_structure(hand: tuple[str, Spec, yourdfpy.URDF]) -> None:
     assert len(set(children)) == len(children)
     roots = [link for link in links if link not in children]
     assert roots == ["palm"]
-    assert root.findall(".//mesh") == [] and root.findall(".//mimic") == []
+    assert root.findall(".//collision//mesh") == [] and root.findall(".//mimic") == []
+    for mesh in root.findall(".//visual//mesh"):  # generated visual meshes (build_hands.py), next to the URDF
+        assert (urdf_path(name).parent / mesh.get("filename", "")).is_file()
     for j in joints:
         assert j.get("type") in ("revolute", "fixed")
         for e in j.iter():
@@ -131,12 +134,15 @@ def test_yourdfpy(hand: tuple[str, Spec, yourdfpy.URDF]) -> None:
     for j in urdf.actuated_joint_names:
         lim = urdf.joint_map[j].limit
         assert lim.effort > 0 and lim.velocity > 0
-    # The palm is a real link with a box; every link with geometry uses primitives only, visual == collision.
+    # The palm is a real link with a box; every collision is a primitive, with one visual each (a primitive or
+    # the generated mesh of that primitive).
     assert any(c.geometry.box is not None for c in urdf.link_map["palm"].collisions)
     for link in urdf.link_map.values():
-        for g in [c.geometry for c in link.collisions] + [v.geometry for v in link.visuals]:
+        for g in [c.geometry for c in link.collisions]:
             assert g.mesh is None
             assert sum(x is not None for x in (g.box, g.cylinder, g.sphere)) == 1
+        for g in [v.geometry for v in link.visuals]:
+            assert sum(x is not None for x in (g.box, g.cylinder, g.sphere, g.mesh)) == 1
         assert len(link.visuals) == len(link.collisions) <= 2
         if link.collisions:
             assert link.inertial is not None and link.inertial.mass > 0

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _support import get_hand, hand_path
+from _support import ALL_HANDS, FIXTURES, get_hand, hand_path
 
 from machagrasp.cli import main as cli_main
 from machagrasp.hand import D_MAX, TOKEN_DIM, bundled_hands, hand_batch, load_hand, load_hand_from_string
@@ -25,6 +25,8 @@ EXPECTED_DOF = {
     "shared:barrett": 4,
     "shared:shadowhand": 24,
     "shared:robotiq_3finger": 11,
+    "more:schunk_svh_hand": 9,
+    "more:panda_gripper": 1,
 }
 
 
@@ -167,7 +169,7 @@ def test_palm_and_approach(any_hand):
 
 
 # Closing ground truth: which way each flex joint curls the finger (manufacturer convention; the shared
-# robotiq_3finger URDF closes towards its lower limits).
+# robotiq_3finger URDF closes towards its lower limits, the Panda gripper's fingers meet at 0).
 CLOSES_UP = {
     "bundled:shadowhand": 1,
     "bundled:allegro": 1,
@@ -177,36 +179,76 @@ CLOSES_UP = {
     "shared:barrett": 1,
     "shared:robotiq_3finger": -1,
     "shared:shadowhand": 1,
+    "more:schunk_svh_hand": 1,
+    "more:panda_gripper": -1,
 }
+REDUNDANT_SINCE_THE_CHECK = {"bundled:shadowhand": {"LFJ3", "LFJ2", "LFJ1"}}
+"""Config entries the automatic analysis no longer needs: the mid-range rule gets the Shadow Hand's little
+finger wrong (its cupped tip reaches past the grasp centre at mid-range), and since issue 11 the curl check
+overrules it. The entries in static_assets/hands/shadowhand/shadowhand.hand.toml can go."""
 
 
 @pytest.mark.parametrize("spec", sorted(CLOSES_UP))
 def test_closing_directions(spec):
-    """Every flex joint closes the right way; for bundled hands the automatic rule is right or the hand's
-    config overrides exactly where it is wrong (shadowhand's little finger)."""
+    """Every flex joint closes the right way, automatically (a config entry is never needed, and none but
+    the known ones is redundant)."""
     hand = get_hand(spec)
     flex = [d for d in range(hand.dof) if hand.roles[d] == "flex"]
     assert flex
-    overridden = set(hand.config.closing)
-    known_miss = {"LFJ3", "LFJ2", "LFJ1"} if spec == "shared:shadowhand" else set()
     for d in flex:
-        if hand.dof_names[d] not in known_miss:
-            assert hand.closing_direction[d] == CLOSES_UP[spec], (spec, hand.dof_names[d])
-    for name in overridden:
-        d = hand.dof_names.index(name)
-        assert hand.closing_auto[d] != hand.closing_direction[d], f"{spec}: config entry {name} is redundant"
-    if spec == "shared:shadowhand":  # no config ships with third-party data: the rule's known miss
-        lf = [hand.dof_names.index(n) for n in ("LFJ3", "LFJ2", "LFJ1")]
-        assert np.all(hand.closing_auto[lf] == -1)
+        assert hand.closing_direction[d] == CLOSES_UP[spec], (spec, hand.dof_names[d])
+        assert hand.closing_auto[d] == CLOSES_UP[spec], (spec, hand.dof_names[d])
+    redundant = {
+        n for n in hand.config.closing if hand.closing_auto[hand.dof_names.index(n)] == hand.config.closing[n]
+    }
+    assert redundant <= REDUNDANT_SINCE_THE_CHECK.get(spec, set()), (
+        f"{spec}: config entries {redundant} are redundant"
+    )
 
 
-def test_spread_joints_recognised(any_hand):
-    """Abduction joints (axis across the finger's distal axis) are marked spread and have no closing sign."""
-    hand = any_hand
+def test_check_overrules_the_mid_range_rule_where_it_misses(shared_dir):
+    """The shared Shadow Hand's little finger and the SVH's pinky are curled past the grasp centre at
+    mid-range, so the mid-range gradient points the wrong way; the check's answer is taken, with a warning
+    naming the [closing] key, and the check agrees with the rule everywhere else."""
+    for spec, missed in (
+        ("shared:shadowhand", {"LFJ3", "LFJ2", "LFJ1"}),
+        ("more:schunk_svh_hand", {"right_hand_Pinky"}),
+    ):
+        hand = get_hand(spec)
+        warned = {w.subject for w in hand.warnings}
+        assert warned == missed, spec
+        for w in hand.warnings:
+            assert w.key == f"closing.{w.subject}" and "taken from the check" in w.message
+            assert "[closing]" in str(w) and ".hand.toml" in str(w)
+        for d, name in enumerate(hand.dof_names):
+            if hand.roles[d] == "flex":
+                assert np.sign(hand.closing_check[d]) == hand.closing_auto[d], (spec, name)
+
+
+EXPECTED_SPREAD = {
+    "bundled:allegro": {"joint_0", "joint_4", "joint_8", "joint_12", "joint_13"},
+    "bundled:barrett": {"j11", "j21"},
+    "bundled:robotiq3f": {"palm_finger_B_joint", "palm_finger_C_joint"},
+    "bundled:shadowhand": {"FFJ4", "MFJ4", "RFJ4", "LFJ5", "LFJ4", "THJ5", "THJ4", "THJ3"},
+    "shared:allegro": {"joint_0.0", "joint_4.0", "joint_8.0", "joint_12.0", "joint_13.0"},
+    "shared:barrett": {"bh_j11_joint"},
+    "shared:robotiq_3finger": {"gripper_fingerB_knuckle", "gripper_fingerC_knuckle"},
+    "shared:shadowhand": {"FFJ4", "MFJ4", "RFJ4", "LFJ5", "LFJ4", "THJ5", "THJ4", "THJ3"},
+    "more:schunk_svh_hand": {"right_hand_Thumb_Opposition", "right_hand_Finger_Spread"},
+    "more:panda_gripper": set(),  # one prismatic DoF: nothing to spread
+}
+"""Abduction, thumb rotation and cupping joints (axis across the finger's distal flexion axis)."""
+
+
+@pytest.mark.parametrize("spec", ALL_HANDS)
+def test_spread_joints_recognised(spec):
+    """Exactly the abduction joints are marked spread, and only flex joints have a closing sign."""
+    hand = get_hand(spec)
     for d, role in enumerate(hand.roles):
         if role != "flex":
             assert hand.closing_direction[d] == 0
-    assert any(r == "spread" for r in hand.roles) or hand.name == "barrett"
+    spread = {n for n, r in zip(hand.dof_names, hand.roles) if r == "spread"}
+    assert spread == EXPECTED_SPREAD[spec]
 
 
 def test_cli_inspect_json(capsys, any_hand):
@@ -246,16 +288,105 @@ def test_hand_identity_ignores_visuals_and_formatting_but_not_physics() -> None:
     """Data sets, checkpoints and calibrations are keyed by the physics hash: re-styled visuals keep them."""
     from machagrasp.hand import load_hand_from_string
 
-    text = Path(bundled_hands()["allegro"]).read_text()
-    base = load_hand_from_string(text, source=str(bundled_hands()["allegro"])).urdf_hash
+    path = Path(bundled_hands()["allegro"])
+    text = path.read_text()
+
+    def identity(urdf: str) -> str:
+        return load_hand_from_string(urdf, source=str(path), urdf_dir=path.parent).urdf_hash
+
+    base = identity(text)
     styled = text.replace(
         "</link>",
         '<visual><geometry><sphere radius="0.01"/></geometry></visual></link>',
         1,
     )
     reformatted = "\n\n".join(text.splitlines())
-    assert load_hand_from_string(styled, source=str(bundled_hands()["allegro"])).urdf_hash == base
-    assert load_hand_from_string(reformatted, source=str(bundled_hands()["allegro"])).urdf_hash == base
+    assert identity(styled) == base
+    assert identity(reformatted) == base
     first_upper = text.index('upper="')
     moved = text[: first_upper + 7] + "0" + text[first_upper + 7 :]  # a joint limit changes
-    assert load_hand_from_string(moved, source=str(bundled_hands()["allegro"])).urdf_hash != base
+    assert identity(moved) != base
+
+
+# --- a tree the LCA rule got wrong (issue 11): fingers on a small mount fixed to the palm -------------
+THUMB_MOUNT = FIXTURES / "thumb_mount_hand.urdf"
+FINGERS = ("index", "middle", "ring", "pinky")
+
+
+def test_thumb_mount_hand_palm_is_the_rigid_body_not_the_mount():
+    """All five fingers hang off thumb_base, a small mount fixed to the palm: the palm is the rigid body
+    {base, thumb_base} (base_link, the geometry-less root, is skipped), and base (the big box nearest where
+    the fingers attach) stands for it, not the fingers' lowest common ancestor."""
+    hand = load_hand(THUMB_MOUNT)
+    assert hand.wrist_link == "base"
+    assert hand.palm_link == "base" and set(hand.palm_links) == {"base", "thumb_base"}
+    assert hand.fingertips == (*[f"{f}_L2" for f in FINGERS], "thumb_L2")
+    assert np.allclose(hand.tip_points, [[0, 0, 0.05]] * 4 + [[-0.06, 0, 0]])  # the *_tip frames
+    # the fingers' chains start below the palm body: the mount's fixed joint is not part of a finger
+    assert all(len(d) == 1 for d in hand.finger_dofs[:4])
+
+
+def test_thumb_mount_hand_closes_towards_the_upper_limits():
+    """q2 = 1.06 q1 + 0.72 curls the fingers past the grasp centre at mid-range, so the mid-range rule says
+    'lower limit'; the check overrules it (with a warning naming the key), the thumb's swing is held."""
+    hand = load_hand(THUMB_MOUNT)
+    roles = dict(zip(hand.dof_names, hand.roles))
+    closing = dict(zip(hand.dof_names, hand.closing_direction))
+    assert roles == {**{f"{f}_q1": "flex" for f in FINGERS}, "thumb_q1": "spread", "thumb_q2": "flex"}
+    assert closing == {**{f"{f}_q1": 1 for f in FINGERS}, "thumb_q1": 0, "thumb_q2": 1}
+    warned = {w.key: w for w in hand.warnings}
+    assert set(warned) == {f"closing.{f}_q1" for f in FINGERS}
+    for w in warned.values():
+        assert "mid-range rule lower limit" in w.message and w.suggestion.endswith("= +1")
+
+
+def test_thumb_mount_hand_approach_leaves_the_palm_front():
+    """The approach axis leaves the palm's front (-y) towards the fingers (+z) and agrees with the
+    fingertip cloud; the palm surface is on the palm box."""
+    hand = load_hand(THUMB_MOUNT)
+    assert hand.approach_axis @ np.array([0.0, -1.0, 0.0]) > np.cos(np.radians(45))
+    assert hand.approach_axis[2] > 0
+    assert not any(w.key == "approach_axis" for w in hand.warnings)
+    assert hand.palm_surface[1] == pytest.approx(-0.015, abs=1e-6)  # the box's front face
+
+
+def test_config_settles_the_warnings_and_sets_the_approach_axis(tmp_path):
+    """The keys the warnings name settle them; approach_axis replaces the automatic axis."""
+    urdf = tmp_path / "thumb_mount_hand.urdf"
+    urdf.write_text(THUMB_MOUNT.read_text())
+    lines = ["approach_axis = [0.0, -1.0, 0.0]", "[closing]"] + [
+        w.suggestion for w in load_hand(urdf).warnings
+    ]
+    (tmp_path / "thumb_mount_hand.hand.toml").write_text("\n".join(lines) + "\n")
+    hand = load_hand(urdf)
+    assert hand.warnings == ()
+    assert np.allclose(hand.approach_axis, [0.0, -1.0, 0.0])
+    assert np.allclose(hand.palm_surface, [0.0, -0.015, hand.palm_centre[2]])
+    assert cli_main(["hand", "inspect", str(urdf)]) == 0
+
+
+@pytest.mark.parametrize(
+    "value", ["[0, 0]", "[0, 0, 0]", '["x", 0, 1]', "[0, 0, nan]", "1.0", "[true, 0, 0]"]
+)
+def test_bad_approach_axis_is_a_config_error(tmp_path, value):
+    from machagrasp.errors import HandConfigError
+
+    cfg = tmp_path / "c.hand.toml"
+    cfg.write_text(f"approach_axis = {value}\n")
+    with pytest.raises(HandConfigError) as info:
+        load_hand(THUMB_MOUNT, config=cfg)
+    assert "approach_axis" in str(info.value) and "->" in str(info.value)
+
+
+def test_inspect_names_the_key_that_settles_each_warning(capsys):
+    assert cli_main(["hand", "inspect", str(THUMB_MOUNT)]) == 0
+    text = capsys.readouterr().out
+    assert "analysis unsure (4)" in text and "thumb_mount_hand.hand.toml" in text
+    for f in FINGERS:
+        assert f"[closing] {f}_q1 = +1" in text
+    assert cli_main(["hand", "inspect", str(THUMB_MOUNT), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert {w["key"] for w in out["warnings"]} == {f"closing.{f}_q1" for f in FINGERS}
+    assert out["palm_links"] == ["base", "thumb_base"] and len(out["closing_check"]) == 6
+    assert cli_main(["hand", "inspect", "allegro"]) == 0
+    assert "sure of every closing direction" in capsys.readouterr().out

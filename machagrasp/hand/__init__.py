@@ -1,7 +1,9 @@
 """Any hand URDF -> an immutable :class:`HandModel`, its tokens, graph and kinematics."""
 
 from ._bundled import bundled_hands as bundled_hands
+from ._bundled import more_hands as more_hands
 from ._bundled import shared_hands as shared_hands
+from ._checks import HandWarning as HandWarning
 from ._config import HandConfig as HandConfig
 from ._kinematics import KAL_LAMBDA as KAL_LAMBDA
 from ._kinematics import KAL_LENGTH_UNIT as KAL_LENGTH_UNIT

@@ -1,4 +1,5 @@
-"""The hands shipped in ``static_assets/hands/`` (authored by this project)."""
+"""The hands shipped in ``static_assets/hands/`` (authored by this project), and the real third-party hands
+in ``../shared/assets`` that tests and evaluations use."""
 
 from __future__ import annotations
 
@@ -17,11 +18,22 @@ def bundled_hands() -> dict[str, Path]:
 
 def shared_hands() -> dict[str, Path]:
     """The real third-party hands in ``../shared/assets/hands`` (test and evaluation data), if present."""
+    return _hands_under("hands")
+
+
+def more_hands() -> dict[str, Path]:
+    """The further real hands in ``../shared/assets/more_hands`` (a Schunk SVH with 11 mimic joints, a Panda
+    parallel gripper with a prismatic DoF and GLB visuals), if present."""
+    return _hands_under("more_hands")
+
+
+def _hands_under(folder: str) -> dict[str, Path]:
+    """Hand name -> ``<shared assets>/<folder>/<name>/<name>.urdf``."""
     root = shared_assets()
-    if root is None or not (root / "hands").is_dir():
+    if root is None or not (root / folder).is_dir():
         return {}
     return {
         d.name: d / f"{d.name}.urdf"
-        for d in sorted((root / "hands").iterdir())
+        for d in sorted((root / folder).iterdir())
         if (d / f"{d.name}.urdf").is_file()
     }

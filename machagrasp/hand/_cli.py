@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import time
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Annotated
 
 import numpy as np
@@ -41,6 +42,7 @@ def hand_summary(hand: HandModel, load_seconds: float | None = None) -> dict:
         },
         "wrist_link": hand.wrist_link,
         "palm_link": hand.palm_link,
+        "palm_links": list(hand.palm_links),
         "fingertips": list(hand.fingertips),
         "token_joints": list(toks.joint_names),
         "tokens_shape": list(toks.tokens.shape),
@@ -50,9 +52,14 @@ def hand_summary(hand: HandModel, load_seconds: float | None = None) -> dict:
         "closing_auto": hand.closing_auto.astype(int).tolist(),
         "roles": list(hand.roles),
         "sign_stability": [round(float(s), 3) for s in hand.sign_stability],
+        "closing_check": [round(float(c), 3) for c in hand.closing_check],
         "approach_axis": hand.approach_axis.round(6).tolist(),
         "standoff_scale": round(hand.standoff_scale, 6),
         "config": hand.config.source,
+        "warnings": [
+            {"subject": w.subject, "message": w.message, "key": w.key, "suggestion": w.suggestion}
+            for w in hand.warnings
+        ],
     }
     if load_seconds is not None:
         out["load_seconds"] = round(load_seconds, 4)
@@ -68,7 +75,10 @@ def _table(hand: HandModel, s: dict) -> str:
         f"{hand.standoff_scale * 100:.1f} cm   loaded in {s.get('load_seconds', 0):.2f} s",
         "",
     ]
-    head = f"  {'#':>2}  {'joint':<28} {'type':<10} {'lower':>7} {'upper':>7}  {'role':<6} {'close':>5} {'KAL w':>6}"
+    head = (
+        f"  {'#':>2}  {'joint':<28} {'type':<10} {'lower':>7} {'upper':>7}  {'role':<6} {'close':>5} "
+        f"{'check':>6} {'KAL w':>6}"
+    )
     lines += [head, "  " + "-" * (len(head) - 2)]
     types = {j.name: j.type for j in hand.joints}
     for i, n in enumerate(hand.dof_names):
@@ -77,7 +87,7 @@ def _table(hand: HandModel, s: dict) -> str:
         close = {1: "+", -1: "-", 0: "."}[c] + mark
         lines.append(
             f"  {i:>2}  {n:<28} {types[n]:<10} {hand.lower[i]:>7.3f} {hand.upper[i]:>7.3f}  "
-            f"{hand.roles[i]:<6} {close:>5} {s['kal_weights'][i]:>6.2f}"
+            f"{hand.roles[i]:<6} {close:>5} {hand.closing_check[i]:>+6.2f} {s['kal_weights'][i]:>6.2f}"
         )
     if s["mimic"]:
         lines.append("")
@@ -88,9 +98,27 @@ def _table(hand: HandModel, s: dict) -> str:
     lines.append("")
     lines.append(
         "  close: + towards the upper limit, - towards the lower, . held (spread/wrist); "
-        "* = set by the hand config (automatic rule differs)"
+        "* = set by the hand config (automatic rule differs); check: the independent closing check "
+        "(+ / - the upper / lower end closes)"
     )
+    lines += _warning_lines(hand)
     return "\n".join(lines)
+
+
+def _warning_lines(hand: HandModel) -> list[str]:
+    """The table's closing section: where the analysis is unsure, and the config key that settles it."""
+    if not hand.warnings:
+        return ["", "  analysis: sure of every closing direction and the approach axis"]
+    cfg = (
+        f"{Path(hand.source).stem}.hand.toml next to the URDF"
+        if hand.source != "<string>"
+        else "a .hand.toml"
+    )
+    out = ["", f"  analysis unsure ({len(hand.warnings)}); settle each in {cfg}:"]
+    for w in hand.warnings:
+        out.append(f"    {w.subject}: {w.message}")
+        out.append(f"      -> {w.fix}")
+    return out
 
 
 def inspect_main(argv: list[str]) -> int:

@@ -12,23 +12,23 @@ import functools
 import hashlib
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Literal
 
 import numpy as np
 import torch
 
 from ..errors import HandConfigError, HandError, NoMovableJointError, UnknownHandError
+from ._analysis import Analysis, HandFrame, Role, analyse
+from ._checks import HandWarning
 from ._config import HandConfig, config_path_for
 from ._kinematics import HandKinematics
+from ._palm import Palm, find_palm, palm_of
 from ._spatial import axis_angle_to_matrix, make_transform, matrix_to_rpy
-from ._types import BOX, CYLINDER, SPHERE, Joint, Link, Primitive, frozen_array
+from ._tree import LinkTree
+from ._types import BOX, CYLINDER, Joint, Link, frozen_array
 from ._urdf import ParsedURDF, parse_urdf
-
-Role = Literal["flex", "spread", "wrist"]
-PARALLEL_COS = math.cos(math.radians(30.0))  # axes within 30 degrees count as parallel
 
 
 @dataclass(frozen=True, eq=False)
@@ -70,8 +70,13 @@ class HandModel:
     tip_points: np.ndarray
     """(n_tips, 3) the contact-end point of each fingertip, in its tip link frame."""
     palm_link: str
+    """The link that stands for the palm: the link, with geometry, of the fingers' rigid base body nearest to
+    where the fingers attach (see ``hand/_palm.py``)."""
+    palm_links: tuple[str, ...]
+    """Every link of the palm's rigid body (joined to ``palm_link`` by fixed joints), file order."""
     finger_dofs: tuple[tuple[int, ...], ...]
-    """For each fingertip, the DoF indices on the chain palm -> tip."""
+    """For each fingertip, the DoF indices on the chain palm -> tip, in chain order (a mimic leader where its
+    first follower or itself first appears)."""
     closing_direction: np.ndarray
     """(D,) +1 closes towards the upper limit, -1 towards the lower, 0 for spread and wrist joints."""
     roles: tuple[Role, ...]
@@ -80,6 +85,9 @@ class HandModel:
     """(D,) the automatic closing rule's result before any config override (the check)."""
     sign_stability: np.ndarray
     """(D,) share of random poses at which the closing gradient agrees with the mid-range sign."""
+    closing_check: np.ndarray
+    """(D,) the pose-range closing check in [-1, 1]: + where the upper end of the range brings the
+    fingertips nearer the grasp centre, the palm and each other (``hand/_checks.py``); 0 off the fingers."""
     palm_centre: np.ndarray
     """(3,) centre of the palm primitive at the mid-range pose (wrist frame)."""
     palm_surface: np.ndarray
@@ -87,9 +95,12 @@ class HandModel:
     grasp_centre: np.ndarray
     """(3,) centre of the fingertips' bounding box at the mid-range pose."""
     approach_axis: np.ndarray
-    """(3,) unit vector palm centre -> grasp centre (wrist frame)."""
+    """(3,) unit vector palm centre -> grasp centre (wrist frame), or the config's ``approach_axis``."""
     standoff_scale: float
     """D: distance palm surface -> grasp centre (m). Proposals place the palm surface k·D off the object."""
+    warnings: tuple[HandWarning, ...]
+    """Where the automatic analysis is unsure and the config does not settle it, each naming the
+    ``.hand.toml`` key that would (``machagrasp hand inspect`` lists them)."""
     config: HandConfig
 
     # ------------------------------------------------------------------------------------------------
@@ -221,19 +232,32 @@ def load_hand_from_string(
     parsed = parse_urdf(text, source=source, urdf_dir=urdf_dir)
     wrist, T_base_wrist, joints = _find_wrist(parsed)
     joints = _apply_locks(joints, cfg)
-    tree = _Tree.of(joints)
+    tree = LinkTree.of(joints)
     below = tree.below(wrist)
     links = tuple(lk for lk in parsed.links if lk.name in below)
     link_by = {lk.name: lk for lk in links}
     dofs = _map_dofs(joints, source)
     tips = _fingertips(cfg, tree, links, link_by, wrist, source)
     tip_points = np.array([_tip_point(link_by[t], _tip_marker(tree, link_by, t)) for t in tips])
-    palm = _palm(cfg, tree, tips, link_by)
-    finger_paths = [tree.path_joints(t, palm) for t in tips]
-    finger_dofs = _finger_dofs(finger_paths, dofs)
     kin = _kinematics(joints, wrist, links, dofs, tips, tip_points)
+    palm = _palm(cfg, tree, tips, link_by, _mid_poses(kin, links, dofs))
+    finger_paths = [tree.path_to_body(t, palm.body) for t in tips]
+    finger_dofs = _finger_dofs(finger_paths, dofs)
     movable_paths = [[j for j in path if j.movable] for path in finger_paths]
-    analysis = _analyse(kin, links, palm, dofs, finger_dofs, movable_paths, joints)
+    frame = HandFrame(
+        kin,
+        links,
+        joints,
+        palm.link,
+        dofs.names,
+        dofs.lower,
+        dofs.upper,
+        finger_dofs,
+        movable_paths,
+        [j.name for j in dofs.movable],
+        dofs.A,
+    )
+    analysis = analyse(frame, None if cfg.approach_axis is None else np.array(cfg.approach_axis))
     closing, roles = _apply_closing_config(cfg, analysis, dofs)
     approach = analysis.approach
     return HandModel(
@@ -253,17 +277,20 @@ def load_hand_from_string(
         mimic_b=frozen_array(dofs.b),
         fingertips=tuple(tips),
         tip_points=frozen_array(tip_points),
-        palm_link=palm,
+        palm_link=palm.link,
+        palm_links=tuple(lk.name for lk in links if lk.name in palm.body),
         finger_dofs=tuple(finger_dofs),
         closing_direction=frozen_array(closing),
         roles=tuple(roles),
         closing_auto=frozen_array(analysis.closing),
         sign_stability=frozen_array(analysis.stability),
+        closing_check=frozen_array(analysis.check.score),
         palm_centre=frozen_array(approach.palm_centre),
         palm_surface=frozen_array(approach.palm_surface),
         grasp_centre=frozen_array(approach.grasp_centre),
         approach_axis=frozen_array(approach.axis),
         standoff_scale=float(approach.standoff),
+        warnings=_unsettled(analysis, cfg, link_by[palm.link]),
         config=cfg,
     )
 
@@ -367,57 +394,6 @@ def _lock_joint(j: Joint, value: float) -> Joint:
 
 
 @dataclass(frozen=True)
-class _Tree:
-    """The joint tree below the wrist: which joints hang below which link."""
-
-    children: dict[str, list[Joint]]
-    """Link name -> the joints that have it as parent, in file order."""
-    parent_joint: dict[str, Joint]
-    """Link name -> the joint that has it as child (the wrist has none)."""
-
-    @staticmethod
-    def of(joints: Sequence[Joint]) -> _Tree:
-        """The tree of ``joints``."""
-        children: dict[str, list[Joint]] = {}
-        parent_joint: dict[str, Joint] = {}
-        for j in joints:
-            children.setdefault(j.parent, []).append(j)
-            parent_joint[j.child] = j
-        return _Tree(children, parent_joint)
-
-    def below(self, link: str) -> set[str]:
-        """``link`` and every link below it."""
-        below = {link}
-        stack = [link]
-        while stack:
-            for j in self.children.get(stack.pop(), []):
-                below.add(j.child)
-                stack.append(j.child)
-        return below
-
-    def ancestors(self, link: str) -> list[str]:
-        """The links above ``link``, nearest first, ending at the wrist."""
-        out = []
-        while link in self.parent_joint:
-            link = self.parent_joint[link].parent
-            out.append(link)
-        return out
-
-    def moves(self, link: str) -> bool:
-        """Whether a movable joint lies between the wrist and ``link``."""
-        chain = [link, *self.ancestors(link)[:-1]]
-        return any(self.parent_joint[x].movable for x in chain if x in self.parent_joint)
-
-    def path_joints(self, tip: str, palm: str) -> list[Joint]:
-        """The joints on the chain ``palm`` -> ``tip``, palm first."""
-        out, node = [], tip
-        while node != palm and node in self.parent_joint:
-            out.append(self.parent_joint[node])
-            node = self.parent_joint[node].parent
-        return out[::-1]
-
-
-@dataclass(frozen=True)
 class _Dofs:
     """The hand's degrees of freedom: the independent movable joints and the mimic map onto all movable ones."""
 
@@ -468,7 +444,7 @@ def _map_dofs(joints: Sequence[Joint], source: str) -> _Dofs:
 
 def _fingertips(
     cfg: HandConfig,
-    tree: _Tree,
+    tree: LinkTree,
     links: Sequence[Link],
     link_by: dict[str, Link],
     wrist: str,
@@ -486,10 +462,11 @@ def _fingertips(
 
 
 def _auto_fingertips(
-    tree: _Tree, links: Sequence[Link], link_by: dict[str, Link], wrist: str, source: str
+    tree: LinkTree, links: Sequence[Link], link_by: dict[str, Link], wrist: str, source: str
 ) -> list[str]:
     """From every leaf, walk up past geometry-less links; keep the moving candidates that are no other
-    candidate's ancestor."""
+    candidate's ancestor and are not rigidly fixed to one (a plate fixed to a palm that wrist joints move is
+    part of the palm, not a finger)."""
     cands: list[str] = []
     for lk in links:
         if tree.children.get(lk.name):
@@ -501,6 +478,7 @@ def _auto_fingertips(
             cands.append(node)
     anc_sets = {c: set(tree.ancestors(c)) for c in cands}
     tips = [c for c in cands if not any(c in anc_sets[o] for o in cands if o != c)]
+    tips = [c for c in tips if not any(tree.rigid_body(c) & anc_sets[o] for o in tips if o != c)]
     if not tips:
         raise HandError(
             "no fingertip found: no link with geometry is moved by a joint",
@@ -511,7 +489,7 @@ def _auto_fingertips(
     return tips
 
 
-def _tip_marker(tree: _Tree, link_by: dict[str, Link], tip: str) -> np.ndarray | None:
+def _tip_marker(tree: LinkTree, link_by: dict[str, Link], tip: str) -> np.ndarray | None:
     """(3,) the origin of the one empty child link on a fixed joint that marks the tip point (shadowhand's
     ``*tip`` links), or ``None``."""
     empty = [
@@ -543,8 +521,20 @@ def _tip_point(link: Link, has_empty_child: np.ndarray | None) -> np.ndarray:
     return c + d * half
 
 
-def _palm(cfg: HandConfig, tree: _Tree, tips: Sequence[str], link_by: dict[str, Link]) -> str:
-    """The config's palm link, or else the lowest common ancestor of the fingertips that has geometry."""
+def _mid_poses(kin: HandKinematics, links: Sequence[Link], dofs: _Dofs) -> dict[str, np.ndarray]:
+    """Link name -> (4, 4) pose in the wrist frame at the mid-range pose."""
+    poses = kin.link_poses(torch.as_tensor((dofs.lower + dofs.upper) / 2))[0].numpy()
+    return {lk.name: poses[i] for i, lk in enumerate(links)}
+
+
+def _palm(
+    cfg: HandConfig,
+    tree: LinkTree,
+    tips: Sequence[str],
+    link_by: dict[str, Link],
+    poses: dict[str, np.ndarray],
+) -> Palm:
+    """The config's palm link (with its rigid body), or else the automatic palm (``hand/_palm.py``)."""
     if cfg.palm_link:
         if cfg.palm_link not in link_by:
             raise HandConfigError(
@@ -552,25 +542,22 @@ def _palm(cfg: HandConfig, tree: _Tree, tips: Sequence[str], link_by: dict[str, 
                 source=cfg.source,
                 element="palm_link",
             )
-        return cfg.palm_link
-    chains = [[t, *tree.ancestors(t)] for t in tips]
-    common = set(chains[0]).intersection(*chains[1:]) if len(chains) > 1 else set(chains[0][1:])
-    palm = next(x for x in chains[0] if x in common)
-    while not link_by[palm].has_geometry and palm in tree.parent_joint:
-        palm = tree.parent_joint[palm].parent
-    return palm
+        return palm_of(tree, cfg.palm_link)
+    return find_palm(tree, tips, link_by, poses)
 
 
 def _finger_dofs(finger_paths: Sequence[list[Joint]], dofs: _Dofs) -> list[tuple[int, ...]]:
-    """For each finger (its joints palm -> tip), the sorted DoF indices that move a joint on it."""
+    """For each finger (its joints palm -> tip), the DoF indices that move a joint on it, in chain order."""
     mov_row = {j.name: r for r, j in enumerate(dofs.movable)}
     return [
-        tuple(sorted({int(d) for j in path if j.movable for d in np.nonzero(dofs.A[mov_row[j.name]])[0]}))
+        tuple(
+            dict.fromkeys(int(d) for j in path if j.movable for d in np.nonzero(dofs.A[mov_row[j.name]])[0])
+        )
         for path in finger_paths
     ]
 
 
-def _apply_closing_config(cfg: HandConfig, analysis: _Analysis, dofs: _Dofs) -> tuple[np.ndarray, list[Role]]:
+def _apply_closing_config(cfg: HandConfig, analysis: Analysis, dofs: _Dofs) -> tuple[np.ndarray, list[Role]]:
     """(D,) closing directions and (D,) roles after the config's ``closing`` overrides: a non-zero sign makes
     a DoF ``flex``, a zero one turns a ``flex`` DoF into ``spread``."""
     closing = analysis.closing.copy()
@@ -589,172 +576,19 @@ def _apply_closing_config(cfg: HandConfig, analysis: _Analysis, dofs: _Dofs) -> 
     return closing, roles
 
 
-# -----------------------------------------------------------------------------------------------------
-# Analysis at the mid-range pose
-# -----------------------------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class _Approach:
-    """Where the hand approaches an object from, at the mid-range pose (wrist frame)."""
-
-    palm_centre: np.ndarray
-    """(3,) centre of the palm primitive."""
-    palm_surface: np.ndarray
-    """(3,) where the approach axis leaves the palm primitive."""
-    grasp_centre: np.ndarray
-    """(3,) centre of the fingertips' bounding box."""
-    axis: np.ndarray
-    """(3,) unit vector palm centre -> grasp centre."""
-    standoff: float
-    """Distance palm surface -> grasp centre (m)."""
-
-
-@dataclass(frozen=True)
-class _Analysis:
-    """The automatic closing rule and the approach geometry of a hand."""
-
-    closing: np.ndarray
-    """(D,) +1 closes towards the upper limit, -1 towards the lower, 0 for spread and wrist DoF."""
-    roles: tuple[Role, ...]
-    """(D,) the role of each DoF."""
-    stability: np.ndarray
-    """(D,) share of random poses at which the closing gradient's sign agrees with the mid-range one."""
-    approach: _Approach
-
-
-def _analyse(
-    kin: HandKinematics,
-    links: Sequence[Link],
-    palm: str,
-    dofs: _Dofs,
-    finger_dofs: Sequence[tuple[int, ...]],
-    finger_paths: Sequence[list[Joint]],
-    joints: Sequence[Joint],
-) -> _Analysis:
-    """Closing directions, roles and the approach geometry, from kinematics at the mid-range pose.
-
-    ``finger_paths``: for each finger, its movable joints palm -> tip.
-    """
-    mid = (dofs.lower + dofs.upper) / 2
-    names = [lk.name for lk in links]
-    poses = kin.link_poses(torch.as_tensor(mid))[0].numpy()
-    approach = _approach_geometry(kin, links, names, poses, palm, mid)
-    g_mid = _closing_gradient(kin, approach.grasp_centre, mid[None])[0]
-    rng = np.random.default_rng(0)
-    signs = np.sign(
-        _closing_gradient(
-            kin, approach.grasp_centre, rng.uniform(dofs.lower, dofs.upper, size=(16, len(dofs.lower)))
-        )
+def _unsettled(analysis: Analysis, cfg: HandConfig, palm: Link) -> tuple[HandWarning, ...]:
+    """The analysis' warnings that the config does not settle, and one for a palm link without geometry."""
+    settled = {f"closing.{name}" for name in cfg.closing} | (
+        {"approach_axis"} if cfg.approach_axis else set()
     )
-    stability = (signs == np.sign(g_mid)[None]).mean(axis=0)
-    by_name = {j.name: j for j in joints}
-
-    def axis_of(jname: str) -> np.ndarray:
-        """(3,) the axis of joint ``jname`` in the wrist frame at mid-range."""
-        j = by_name[jname]
-        T = poses[names.index(j.parent)] @ j.T_parent_joint
-        return T[:3, :3] @ j.axis
-
-    closing, roles = _closing_rule(g_mid, axis_of, dofs.names, finger_dofs, finger_paths)
-    return _Analysis(closing, tuple(roles), stability, approach)
-
-
-def _approach_geometry(
-    kin: HandKinematics,
-    links: Sequence[Link],
-    names: Sequence[str],
-    poses: np.ndarray,
-    palm: str,
-    mid: np.ndarray,
-) -> _Approach:
-    """The approach from the palm primitive's centre towards the fingertips' centre; ``poses`` (n_links, 4, 4)
-    are the links' poses (order ``names``) at the mid-range pose ``mid`` (D,)."""
-    T_palm = poses[names.index(palm)]
-    palm_prim = next(lk for lk in links if lk.name == palm).primitive
-    palm_centre = (T_palm @ palm_prim.T_link_prim)[:3, 3]
-    tips = kin.tip_positions(torch.as_tensor(mid))[0].numpy()
-    grasp_centre = (tips.min(axis=0) + tips.max(axis=0)) / 2
-    v = grasp_centre - palm_centre
-    approach = v / max(np.linalg.norm(v), 1e-9)
-    exit_dist = _ray_exit(palm_prim, T_palm, palm_centre, approach)
-    palm_surface = palm_centre + approach * exit_dist
-    standoff = float(np.linalg.norm(grasp_centre - palm_surface))
-    return _Approach(palm_centre, palm_surface, grasp_centre, approach, standoff)
-
-
-def _closing_gradient(kin: HandKinematics, grasp_centre: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """(B, D) poses -> (B, D) d(sum over tips of distance tip -> grasp centre)/dq."""
-    qt = torch.as_tensor(q)
-    p = kin.tip_positions(qt).numpy()  # (B, T, 3)
-    J = kin.tip_jacobians(qt).numpy()  # (B, T, 6, D)
-    u = p - grasp_centre
-    u = u / np.maximum(np.linalg.norm(u, axis=-1, keepdims=True), 1e-9)
-    return np.einsum("bti,btid->bd", u, J[:, :, :3, :])
-
-
-def _closing_rule(
-    g_mid: np.ndarray,
-    axis_of: Callable[[str], np.ndarray],
-    dof_names: Sequence[str],
-    finger_dofs: Sequence[tuple[int, ...]],
-    finger_paths: Sequence[list[Joint]],
-) -> tuple[np.ndarray, list[Role]]:
-    """(D,) closing directions and (D,) roles from the mid-range closing gradient ``g_mid`` (D,).
-
-    A DoF on no finger is ``wrist``. One whose axis (a mimic leader: its own joint's axis) is parallel to the
-    most distal movable joint of one of its fingers, and that moves the tips, is ``flex`` and closes against
-    the gradient; any other is ``spread``.
-    """
-    D = len(dof_names)
-    dof_fingers: dict[int, list[int]] = {d: [] for d in range(D)}
-    for f, dofs in enumerate(finger_dofs):
-        for d in dofs:
-            dof_fingers[d].append(f)
-    distal_axis = [axis_of(path[-1].name) if path else None for path in finger_paths]
-    closing = np.zeros(D)
-    roles: list[Role] = []
-    for d in range(D):
-        fingers = dof_fingers[d]
-        if not fingers:
-            roles.append("wrist")
-            continue
-        ax = axis_of(dof_names[d])
-        parallel = any(
-            distal_axis[f] is not None and abs(float(ax @ distal_axis[f])) >= PARALLEL_COS for f in fingers
+    out = [w for w in analysis.warnings if w.key not in settled]
+    if not palm.has_geometry and not cfg.palm_link:
+        out.append(
+            HandWarning(
+                "palm_link",
+                f"the palm link {palm.name!r} has no collision geometry, so the palm centre is its origin",
+                "palm_link",
+                'palm_link = "<the link with the palm\'s geometry>"',
+            )
         )
-        if not parallel or abs(g_mid[d]) < 1e-9:
-            roles.append("spread")
-            continue
-        roles.append("flex")
-        closing[d] = -np.sign(g_mid[d])
-    return closing, roles
-
-
-# -----------------------------------------------------------------------------------------------------
-# Geometry helpers
-# -----------------------------------------------------------------------------------------------------
-def _ray_exit(prim: Primitive, T_wrist_link: np.ndarray, origin: np.ndarray, direction: np.ndarray) -> float:
-    """Distance along ``direction`` from ``origin`` (inside the primitive) to where the ray leaves it."""
-    T = T_wrist_link @ prim.T_link_prim
-    R, t = T[:3, :3], T[:3, 3]
-    o, d = R.T @ (origin - t), R.T @ direction
-    if prim.code == BOX:
-        half = prim.size / 2
-        ok = np.abs(d) > 1e-12
-        ts = np.full(3, np.inf)
-        ts[ok] = (np.sign(d[ok]) * half[ok] - o[ok]) / d[ok]
-        return float(max(0.0, ts.min()))
-    if prim.code == CYLINDER:
-        length, r = prim.size[0], prim.size[1]
-        t_cap = ((np.sign(d[2]) * length / 2 - o[2]) / d[2]) if abs(d[2]) > 1e-12 else np.inf
-        a = d[0] ** 2 + d[1] ** 2
-        t_side = np.inf
-        if a > 1e-12:
-            bq = 2 * (o[0] * d[0] + o[1] * d[1])
-            cq = o[0] ** 2 + o[1] ** 2 - r * r
-            t_side = (-bq + math.sqrt(max(bq * bq - 4 * a * cq, 0.0))) / (2 * a)
-        return float(max(0.0, min(t_cap, t_side)))
-    if prim.code == SPHERE:
-        r = prim.size[0]
-        bq = float(o @ d)
-        return float(max(0.0, -bq + math.sqrt(max(bq * bq - (o @ o - r * r), 0.0))))
-    return 0.0
+    return tuple(out)
