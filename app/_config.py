@@ -19,12 +19,20 @@ class ViewerConfig:
     compare: Path | None = None
     """The checkpoint drawn as the second hand; default: the matching MSE model."""
     host: str = "127.0.0.1"
-    """Interface to bind (``0.0.0.0`` to serve other machines)."""
+    """Interface to bind (``0.0.0.0`` to serve other machines). Beyond loopback, server-side paths are off
+    unless ``--allow-paths`` names the folder they must stay in."""
+    allow_paths: Path | None = None
+    """The folder that typed hand and object paths (and every mesh a URDF names) must lie in, symlinks
+    resolved. Needed for paths when ``--host`` is not loopback; on loopback it confines them too."""
     port: int = 8080
     n_points: int = 2048
     """Surface samples drawn as the object's point cloud."""
     max_upload_mb: float = 20.0
-    """Uploaded object meshes larger than this are refused."""
+    """Uploads (object meshes, zipped hands) larger than this are refused before they are buffered."""
+    max_unpacked_mb: float = 200.0
+    """A zipped hand may unpack to at most this much."""
+    gallery_size: int = 8
+    """Proposals in a gallery, by default (the panel's "Proposals" number changes it)."""
     proposal_seed: int = 0
     """Seed of the "next proposal" sampler."""
     torch_threads: int = 1

@@ -7,6 +7,7 @@ which model fills which :class:`~app._state.Slot` and records why one is missing
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import numpy as np
@@ -134,8 +135,16 @@ class ModelSlots:
         if slot.predictor is None:
             return
         st = self._state
+        t0 = time.perf_counter()
         slot.amplitudes, slot.q = predict_one(slot.predictor, st.hand, st.obj, st.T)
+        slot.model_ms = (time.perf_counter() - t0) * 1000.0
         self.n_predictions += 1
+
+    def refines(self, slot: Slot) -> bool | None:
+        """Whether ``slot``'s model runs the contact refinement on the current hand (``None``: unknown, a model
+        without ``decode_mode``)."""
+        mode = getattr(slot.predictor, "decode_mode", None)
+        return bool(mode(self._state.hand).refine) if callable(mode) else None
 
     def drive_manual(self, amplitudes: np.ndarray) -> bool:
         """Decode ``amplitudes`` (K,) into the main hand (cut or zero-padded to the model's K, and to the

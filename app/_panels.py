@@ -32,10 +32,53 @@ class HandObjectPanel:
     object_path: viser.GuiTextHandle
     load_object: viser.GuiButtonHandle
     upload: viser.GuiUploadButtonHandle
+    upload_hand: viser.GuiUploadButtonHandle
     status: viser.GuiMarkdownHandle
     show_object: viser.GuiCheckboxHandle
     show_points: viser.GuiCheckboxHandle
     show_primitives: viser.GuiCheckboxHandle
+
+
+@dataclass
+class AnalysisPanel:
+    """What the hand analysis decided (drawn in 3D too), and the overrides that change it."""
+
+    show: viser.GuiCheckboxHandle
+    summary: viser.GuiMarkdownHandle
+    roles: viser.GuiMarkdownHandle
+    unsure: viser.GuiMarkdownHandle
+    palm: viser.GuiDropdownHandle[str]
+    fingertips: viser.GuiTextHandle
+    closing: viser.GuiTextHandle
+    lock: viser.GuiTextHandle
+    apply: viser.GuiButtonHandle
+    save: viser.GuiButtonHandle
+    status: viser.GuiMarkdownHandle
+
+
+@dataclass
+class GalleryPanel:
+    size: viser.GuiNumberHandle[int]
+    fill: viser.GuiButtonHandle
+    cancel: viser.GuiButtonHandle
+    progress: GuiProgressBarHandle
+    status: viser.GuiMarkdownHandle
+    only_successes: viser.GuiCheckboxHandle
+    previous: viser.GuiButtonHandle
+    next: viser.GuiButtonHandle
+    rows_folder: viser.GuiFolderHandle
+    rows: list[viser.GuiButtonHandle]
+    """One button per listed grasp, best first (rebuilt as results arrive)."""
+
+
+@dataclass
+class ExportPanel:
+    json: viser.GuiButtonHandle
+    mjcf: viser.GuiButtonHandle
+    gallery: viser.GuiButtonHandle
+    python: viser.GuiButtonHandle
+    snippet: viser.GuiHtmlHandle
+    status: viser.GuiMarkdownHandle
 
 
 @dataclass
@@ -52,6 +95,7 @@ class ModelPanel:
     checkpoint: viser.GuiTextHandle
     load_checkpoint: viser.GuiButtonHandle
     info: viser.GuiMarkdownHandle
+    timing: viser.GuiMarkdownHandle
 
 
 @dataclass
@@ -91,11 +135,14 @@ class KalPanel:
 @dataclass
 class Panels:
     hand_object: HandObjectPanel
+    analysis: AnalysisPanel
     wrist: WristPanel
     model: ModelPanel
     eigengrasps: EigengraspPanel
     compare: ComparePanel
     hold: HoldPanel
+    gallery: GalleryPanel
+    export: ExportPanel
     kal: KalPanel
 
 
@@ -108,15 +155,24 @@ def build_panels(
     object_name: str,
     n_sliders: int,
     max_upload_mb: float,
+    paths: str,
+    paths_enabled: bool,
+    gallery_size: int,
 ) -> Panels:
-    """Every panel, top to bottom. ``hands`` / ``objects``: the dropdown choices (bundled ones)."""
+    """Every panel, top to bottom. ``hands`` / ``objects``: the dropdown choices (bundled ones); ``paths``:
+    where typed paths may point (the path fields are disabled when ``paths_enabled`` is false)."""
     return Panels(
-        hand_object=_hand_object_panel(gui, hands, hand, objects, object_name, max_upload_mb),
+        hand_object=_hand_object_panel(
+            gui, hands, hand, objects, object_name, max_upload_mb, paths=paths, paths_enabled=paths_enabled
+        ),
+        analysis=_analysis_panel(gui),
         wrist=_wrist_panel(gui),
         model=_model_panel(gui),
         eigengrasps=_eigengrasp_panel(gui, n_sliders),
         compare=_compare_panel(gui),
         hold=_hold_panel(gui),
+        gallery=_gallery_panel(gui, gallery_size),
+        export=_export_panel(gui),
         kal=_kal_panel(gui),
     )
 
@@ -128,27 +184,100 @@ def _hand_object_panel(
     objects: Sequence[str],
     object_name: str,
     max_upload_mb: float,
+    *,
+    paths: str,
+    paths_enabled: bool,
 ) -> HandObjectPanel:
     hand_choices = list(hands) if hand in hands else [*hands, hand]
     object_choices = list(objects) if object_name in objects else [*objects, object_name]
+    off = not paths_enabled
     with gui.add_folder("Hand & object"):
         return HandObjectPanel(
             hand=gui.add_dropdown("Hand", hand_choices, initial_value=hand),
-            hand_path=gui.add_text("Hand URDF path", "", hint="a .urdf file on the server"),
-            load_hand=gui.add_button("Load hand from path"),
+            hand_path=gui.add_text(
+                "Hand URDF path", "", hint=f"a .urdf file on the server: {paths}", disabled=off
+            ),
+            load_hand=gui.add_button("Load hand from path", disabled=off),
             object=gui.add_dropdown("Object", object_choices, initial_value=object_name),
             seed=gui.add_number("Procedural seed", 0, min=0, max=10_000, step=1),
-            object_path=gui.add_text("Object mesh path", "", hint="a mesh file on the server"),
-            load_object=gui.add_button("Load object from path"),
+            object_path=gui.add_text(
+                "Object mesh path", "", hint=f"a mesh file on the server: {paths}", disabled=off
+            ),
+            load_object=gui.add_button("Load object from path", disabled=off),
             upload=gui.add_upload_button(
                 f"Upload object mesh (≤ {max_upload_mb:g} MB)",
                 hint=".obj .stl .ply .off .glb (metres)",
                 icon=viser.Icon.UPLOAD,
             ),
+            upload_hand=gui.add_upload_button(
+                f"Upload hand (.zip ≤ {max_upload_mb:g} MB)",
+                hint="a zip of the URDF and its meshes (relative paths)",
+                icon=viser.Icon.UPLOAD,
+                mime_type="application/zip",
+            ),
             status=gui.add_markdown(""),
             show_object=gui.add_checkbox("Show object mesh", True),
             show_points=gui.add_checkbox("Show point cloud", True),
             show_primitives=gui.add_checkbox("Show collision primitives", False),
+        )
+
+
+def _analysis_panel(gui: viser.GuiApi) -> AnalysisPanel:
+    with gui.add_folder("Hand analysis"):
+        show = gui.add_checkbox(
+            "Draw the analysis",
+            False,
+            hint="palm (purple), approach axis (blue), fingertips (red), closing direction of each joint "
+            "(green: flex, orange: spread axis)",
+        )
+        summary = gui.add_markdown("")
+        roles = gui.add_markdown("")
+        unsure = gui.add_markdown("")
+        with gui.add_folder("Overrides (.hand.toml)", expand_by_default=False):
+            return AnalysisPanel(
+                show=show,
+                summary=summary,
+                roles=roles,
+                unsure=unsure,
+                palm=gui.add_dropdown("Palm link", ("(automatic)",), initial_value="(automatic)"),
+                fingertips=gui.add_text(
+                    "Fingertips", "", hint="link names, comma-separated; empty: automatic"
+                ),
+                closing=gui.add_text(
+                    "Closing signs", "", hint="joint=+1 (closes up), joint=-1, joint=0 (spread)"
+                ),
+                lock=gui.add_text("Locked joints", "", hint="joint=value (radians): held, no longer a DoF"),
+                apply=gui.add_button("Apply overrides"),
+                save=gui.add_button("Save .hand.toml"),
+                status=gui.add_markdown(""),
+            )
+
+
+def _gallery_panel(gui: viser.GuiApi, size: int) -> GalleryPanel:
+    with gui.add_folder("Grasp gallery"):
+        n = gui.add_number(
+            "Proposals", size, min=1, max=32, step=1, hint="wrist proposals to predict and test"
+        )
+        fill = gui.add_button("Fill gallery", icon=viser.Icon.LAYOUT_GRID)
+        cancel = gui.add_button("Cancel gallery", disabled=True)
+        progress = gui.add_progress_bar(0.0, visible=False)
+        status = gui.add_markdown("")
+        only = gui.add_checkbox("Only successes", False)
+        previous = gui.add_button("Previous grasp (K)", icon=viser.Icon.ARROW_UP)
+        nxt = gui.add_button("Next grasp (J)", icon=viser.Icon.ARROW_DOWN)
+        rows_folder = gui.add_folder("Ranked grasps")
+    return GalleryPanel(n, fill, cancel, progress, status, only, previous, nxt, rows_folder, [])
+
+
+def _export_panel(gui: viser.GuiApi) -> ExportPanel:
+    with gui.add_folder("Export"):
+        return ExportPanel(
+            json=gui.add_button("Grasp as JSON", icon=viser.Icon.DOWNLOAD),
+            mjcf=gui.add_button("MuJoCo scene (MJCF)", icon=viser.Icon.DOWNLOAD),
+            gallery=gui.add_button("Gallery as .npz", icon=viser.Icon.DOWNLOAD),
+            python=gui.add_button("Copy as Python", icon=viser.Icon.CODE),
+            snippet=gui.add_html(""),
+            status=gui.add_markdown(""),
         )
 
 
@@ -169,6 +298,7 @@ def _model_panel(gui: viser.GuiApi) -> ModelPanel:
             checkpoint=gui.add_text("Checkpoint", "", hint="path of the main checkpoint"),
             load_checkpoint=gui.add_button("Load checkpoint"),
             info=gui.add_markdown(""),
+            timing=gui.add_markdown(""),
         )
 
 

@@ -9,6 +9,7 @@ import viser.transforms as vtf
 
 from machagrasp.hand import HandModel
 
+from ._analysis import roles_markdown, summary_markdown, unsure_markdown
 from ._hand_drawing import NO_JOINT_COLOR, kal_color
 from ._models import ModelSlots
 from ._panels import Panels, set_value
@@ -61,6 +62,26 @@ def kal_legend(hand: HandModel, weights: np.ndarray) -> str:
     return legend + "\n".join(rows)
 
 
+def timing_text(slots: list[Slot], refines: list[bool | None], update_ms: float, recent: np.ndarray) -> str:
+    """Markdown: each model's time in the last update (and what it includes), the update latency and its
+    recent percentiles."""
+    parts = []
+    for slot, refine in zip(slots, refines, strict=True):
+        if slot.predictor is None or not np.isfinite(slot.model_ms):
+            continue
+        what = {True: "network + contact refinement", False: "network, no refinement", None: "model"}[refine]
+        parts.append(f"{slot.label} {slot.model_ms:.1f} ms ({what})")
+    if not parts:
+        return ""
+    text = "**Last update:** " + ", ".join(parts)
+    if np.isfinite(update_ms):
+        text += f"; main hand sent {update_ms:.1f} ms after the move"
+    if len(recent) >= 5:
+        p50, p95 = np.percentile(recent, [50, 95])
+        text += f"  \nlast {len(recent)} updates: p50 {p50:.1f} ms, p95 {p95:.1f} ms"
+    return text
+
+
 class Readouts:
     """Writes the panels from the state; call under ``state.lock``."""
 
@@ -69,6 +90,20 @@ class Readouts:
         self._state = state
         self._models = models
         self._scene = scene
+
+    def timing(self, recent: np.ndarray) -> None:
+        """The model panel's timing line (``recent``: the last update latencies, ms)."""
+        st = self._state
+        slots = st.visible_slots()
+        refines = [self._models.refines(s) for s in slots]
+        self._panels.model.timing.content = timing_text(slots, refines, st.update_ms, recent)
+
+    def analysis(self) -> None:
+        """The hand-analysis panel's text for the current hand."""
+        a, hand = self._panels.analysis, self._state.hand
+        a.summary.content = summary_markdown(hand)
+        a.roles.content = roles_markdown(hand)
+        a.unsure.content = unsure_markdown(hand)
 
     def status(self, text: str) -> None:
         """The status line under the hand and object choices."""

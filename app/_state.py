@@ -13,9 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
+from machagrasp.export import Grasp
 from machagrasp.hand import HandModel
 from machagrasp.objects import ObjectModel
 
+from ._archive import UnpackedHand
 from ._hand_drawing import HandDrawing
 from ._hold_jobs import HoldOutcome
 from ._panels import LAYOUT_OVERLAID, LAYOUT_SIDE, MODE_LIVE
@@ -41,12 +43,42 @@ class Slot:
     """(D,)."""
     drawing: HandDrawing | None = None
     outcome: HoldOutcome | None = None
+    model_ms: float = float("nan")
+    """Wall time of the model's last prediction (network, and the contact refinement where it runs)."""
 
     @property
     def label(self) -> str:
         if self.predictor is None:
             return "hand" if self.name == PRIMARY else "compare"
         return str(self.predictor.name)
+
+
+@dataclass(frozen=True)
+class HandOrigin:
+    """Where the shown hand came from: what the overrides are saved beside and what a snippet loads."""
+
+    kind: str
+    """``bundled``, ``path`` (a URDF on the server) or ``upload`` (a zipped hand)."""
+    ref: str
+    """What ``load_hand`` takes to load it again: the bundled name, the URDF path, or for an upload the URDF's
+    path inside the archive (where it lies once unzipped)."""
+    urdf: Path
+    """The URDF file read (for an upload: in its private temporary folder)."""
+    upload: UnpackedHand | None = None
+
+
+@dataclass
+class Gallery:
+    """The grasp gallery of the current hand and object: hold-tested proposals, best first."""
+
+    grasps: list[Grasp] = field(default_factory=list)
+    selected: Grasp | None = None
+    """The grasp shown in the scene (``None``: the live view)."""
+    only_successes: bool = False
+
+    def shown(self) -> list[Grasp]:
+        """The rows listed: every grasp, or the passed ones only."""
+        return [g for g in self.grasps if g.success] if self.only_successes else list(self.grasps)
 
 
 @dataclass
@@ -63,6 +95,12 @@ class ViewState:
     """The "Show compare hand" checkbox."""
     T: np.ndarray = field(default_factory=lambda: np.eye(4))
     """(4, 4) the wrist pose, object frame."""
+    origin: HandOrigin | None = None
+    object_ref: str = ""
+    """What ``load_object`` takes to load the object again (a demo name, a path, an id; an upload's file name)."""
+    gallery: Gallery = field(default_factory=Gallery)
+    update_ms: float = float("nan")
+    """The last wrist update: request -> main hand sent."""
     lock: threading.RLock = field(default_factory=threading.RLock)
 
     @property

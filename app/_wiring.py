@@ -59,7 +59,7 @@ def _wire_hand_object(viewer: GraspViewer) -> None:
             return
         status(f"loading hand {ho.hand.value} …")
         try:
-            viewer.load_hand(ho.hand.value)
+            viewer.load_hand_choice(ho.hand.value)
         except Exception:
             if viewer.hand.name in ho.hand.options:  # show the hand that is still loaded
                 set_value(ho.hand, viewer.hand.name)
@@ -72,7 +72,7 @@ def _wire_hand_object(viewer: GraspViewer) -> None:
         if not path:
             raise MachaGraspError("type a URDF path first", fix="or pick a bundled hand above")
         status(f"loading hand {path} …")
-        viewer.load_hand(path)
+        viewer.load_hand_choice(path)
 
     @ho.object.on_update
     @guarded
@@ -80,13 +80,13 @@ def _wire_hand_object(viewer: GraspViewer) -> None:
         if event.client is None:
             return
         status(f"loading object {ho.object.value} …")
-        viewer.load_object(ho.object.value, seed=int(ho.seed.value))
+        viewer.load_object_choice(ho.object.value, seed=int(ho.seed.value))
 
     @ho.seed.on_update
     @guarded
     def _(event: viser.GuiEvent) -> None:
         if event.client is not None and is_procedural_choice(ho.object.value):
-            viewer.load_object(ho.object.value, seed=int(ho.seed.value))
+            viewer.load_object_choice(ho.object.value, seed=int(ho.seed.value))
 
     @ho.load_object.on_click
     @guarded
@@ -95,7 +95,7 @@ def _wire_hand_object(viewer: GraspViewer) -> None:
         if not path:
             raise MachaGraspError("type a mesh path first", fix="or pick an object above, or upload one")
         status(f"loading object {path} …")
-        viewer.load_object(path)
+        viewer.load_object_choice(path)
 
     @ho.upload.on_upload
     @guarded

@@ -231,10 +231,10 @@ def test_hand_config_toml_round_trip(tmp_path: Path) -> None:
     with pytest.raises(HandConfigError, match="finite"):
         export.hand_config_toml(HandConfig(lock={"j11": float("nan")}))
     # Saved next to a URDF, load_hand reads it.
-    urdf = tmp_path / "barrett.urdf"
-    shutil.copy(bundled_hands()["barrett"], urdf)
+    shutil.copytree(bundled_hands()["barrett"].parent, tmp_path / "barrett")  # the URDF and its visual meshes
+    urdf = tmp_path / "barrett" / "barrett.urdf"
     path = export.save_hand_config(urdf, HandConfig(lock={"j11": 0.5}))
-    assert path == tmp_path / "barrett.hand.toml"
+    assert path == tmp_path / "barrett" / "barrett.hand.toml"
     hand = load_hand(urdf)
     assert "j11" not in hand.dof_names and hand.dof == 7
 

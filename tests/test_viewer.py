@@ -3,27 +3,47 @@
 The models are tiny untrained checkpoints written to a temporary folder (the tests check the wiring, not
 grasp quality), loaded through the same ``--checkpoint`` / ``--compare`` path the command line uses.
 The module starts one server (and later the latency benchmark's, ``machagrasp-viewer --bench``, after the
-first has stopped), never two at once. Screenshots go to ``test-artifacts/``.
+first has stopped), never two at once. Screenshots go to ``test-artifacts/``. The path policy and the
+archive checks are also tested without a browser (last in the file).
 """
 
 from __future__ import annotations
 
+import io
 import json
+import re
+import shutil
 import socket
 import time
+import tomllib
 import urllib.request
 import warnings
+import zipfile
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 
 from app import LAYOUT_OVERLAID, LAYOUT_SIDE, MODE_LIVE, MODE_MANUAL, GraspViewer, ViewerConfig
+from app._access import PathPolicy
+from app._archive import ArchiveLimits, unpack_hand_archive
+from app._loading import load_hand_spec, load_object_spec
 from app._panels import set_value
-from app.bench import figure_lines, free_port
+from app.bench import WsClient, figure_lines, free_port, measure_drag_load
 from app.main import main as viewer_main
-from machagrasp.errors import MachaGraspError
+from machagrasp.errors import (
+    HandArchiveError,
+    MachaGraspError,
+    PathNotAllowedError,
+    UnsafeArchiveError,
+)
+from machagrasp.hand import bundled_hands, load_hand
+from machagrasp.sim import build_scene
+
+MAX_UPLOAD_MB = 2.0
+"""The test server's upload cap (small, so that an oversize upload is cheap to send)."""
 
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = [
@@ -80,7 +100,15 @@ def viewer(checkpoints: tuple[Path, Path]) -> Iterator[GraspViewer]:
         pytest.skip("Debian's chromium (/usr/bin/chromium) is absent")
     kal, mse = checkpoints
     v = GraspViewer(
-        ViewerConfig(hand="robotiq3f.urdf", object="box", checkpoint=kal, compare=mse, port=free_port())
+        ViewerConfig(
+            hand="robotiq3f.urdf",
+            object="box",
+            checkpoint=kal,
+            compare=mse,
+            port=free_port(),
+            max_upload_mb=MAX_UPLOAD_MB,
+            gallery_size=3,
+        )
     )
     yield v
     v.stop()
@@ -132,6 +160,28 @@ class Page:
     def count(self, selector: str) -> int:
         return int(self.page.evaluate(f"document.querySelectorAll({selector!r}).length"))
 
+    def upload(self, index: int, name: str, data: bytes, mime: str = "application/zip") -> None:
+        """Choose a file for the ``index``-th upload button (0: object mesh, 1: zipped hand)."""
+        self.page.locator("input[type=file]").nth(index).set_input_files(
+            files=[{"name": name, "mimeType": mime, "buffer": data}]
+        )
+
+    def download(self, label: str, timeout: float = 60.0) -> bytes:
+        """Click the button ``label`` and return the file the viewer sends."""
+        with self.page.expect_download(timeout=timeout * 1000) as info:
+            self.button(label).click()  # type: ignore[attr-defined]
+        return Path(info.value.path()).read_bytes()
+
+    def open_folder(self, title: str, inner: str) -> None:
+        """Expand the folder ``title`` unless the button ``inner`` inside it is already visible."""
+        if not self.button(inner).is_visible():  # type: ignore[attr-defined]
+            self.page.get_by_text(title).first.click()
+        self.button(inner).wait_for(state="visible", timeout=20_000)  # type: ignore[attr-defined]
+
+    def click_id(self, uuid: str) -> None:
+        """Click the widget whose DOM id is a viser handle's uuid (checkboxes)."""
+        self.page.locator(f"[id='{uuid}']").click()
+
 
 @pytest.fixture(scope="module")
 def tab(browser: object, viewer: GraspViewer) -> Iterator[Page]:
@@ -154,13 +204,17 @@ def test_page_loads_without_console_errors(tab: Page, viewer: GraspViewer) -> No
 @needs_browser
 def test_panels_exist(tab: Page) -> None:
     text = tab.text()
-    panels = ("Hand & object", "Wrist", "Model", "Eigengrasps", "Compare", "Hold test", "KAL weights")
+    panels = ("Hand & object", "Hand analysis", "Wrist", "Model", "Eigengrasps", "Compare", "Hold test")
+    panels += ("Grasp gallery", "Export", "KAL weights")
     buttons = ("Next proposal", "Reset wrist", "Predict now", "Run hold test", "Load hand from path")
-    widgets = ("Hand", "Object", "Upload object mesh", "Mode", "Show compare hand", "Layout")
+    buttons += ("Fill gallery", "Grasp as JSON", "MuJoCo scene (MJCF)", "Gallery as .npz", "Copy as Python")
+    widgets = ("Hand", "Object", "Upload object mesh", "Upload hand", "Mode", "Show compare hand", "Layout")
+    widgets += ("Draw the analysis", "Proposals", "Only successes")
     for label in (*panels, *buttons, *widgets, *(f"a{k}" for k in range(1, 10))):
         assert label in text, label
     assert "finger_A_joint_1" in text  # the joint-angle read-out
-    assert tab.count("input[type=file]") == 1  # the upload button
+    assert "approach axis" in text and "| flex |" not in text  # the analysis, rendered as a table
+    assert tab.count("input[type=file]") == 2  # the object and the hand upload buttons
     # 9 amplitude sliders + the playback frame slider; robotiq3f has 11 DoF, so all 9 are enabled.
     assert tab.count("[role=slider]") == 10
     assert tab.count("[role=slider][aria-disabled=true]") == 1  # only the frame slider (no hold test yet)
@@ -199,6 +253,11 @@ def test_wrist_move_triggers_prediction(tab: Page, viewer: GraspViewer) -> None:
         float(np.clip(a[0], -3, 3)), abs=0.006
     )
     assert viewer.latencies_ms[-1] < 1000.0
+    # The panel shows each model's time in this update and the latency.
+    wait_for(lambda: "Last update:" in tab.text(), what="the timing line")
+    timing = str(viewer.panels.model.timing.content)
+    assert re.search(r"KAL \d+\.\d ms \(network", timing) and re.search(r"MSE \d+\.\d ms", timing), timing
+    assert "main hand sent" in timing
 
 
 @needs_browser
@@ -284,14 +343,268 @@ def test_kal_colours_primitives_layout_and_hand_switch(tab: Page, viewer: GraspV
     assert viewer.wait_idle() and viewer.hand.dof == 11
 
 
+def large_screenshot(tab: Page, path: Path) -> None:
+    path.parent.mkdir(exist_ok=True)
+    tab.page.set_viewport_size(LARGE)
+    try:
+        time.sleep(1.5)
+        tab.page.screenshot(path=str(path))
+    finally:
+        tab.page.set_viewport_size(SMALL)
+    assert path.stat().st_size > 10_000
+
+
+@needs_browser
+def test_gallery_fills_ranks_and_steps(tab: Page, viewer: GraspViewer) -> None:
+    assert int(viewer.panels.gallery.size.value) == 3  # --gallery-size
+    tab.button("Fill gallery").click()  # type: ignore[attr-defined]
+    wait_for(
+        lambda: len(viewer.gallery) == 3 and not viewer.gallery_jobs.busy, timeout=120.0, what="3 grasps"
+    )
+    grasps = viewer.gallery
+    assert all(g.result is not None and g.result.protocol == "strict" for g in grasps)
+    assert all(g.model == "KAL" and g.hand is viewer.hand for g in grasps)
+    ok = [g.success for g in grasps]
+    assert ok == sorted(ok, reverse=True)  # successes first (then by margin, failures by contacts)
+    wait_for(lambda: "3 grasps" in tab.text(), what="the gallery's summary in the panel")
+    rows = [str(b.label) for b in viewer.panels.gallery.rows]
+    assert [r.split(".")[0] for r in rows] == ["1", "2", "3"]
+    assert all(
+        ("✓ holds" in r) == g.success and f"{g.result.contact_count} contacts" in r
+        for r, g in zip(rows, grasps)
+    )  # type: ignore[union-attr]
+    # Click the second row: its wrist pose and articulation are in the scene, and its verdict in the panel.
+    tab.page.get_by_role("button", name=re.compile(r"(^|\s)2\. [✓✗]")).click()
+    wait_for(lambda: viewer.state.gallery.selected is grasps[1], what="row 2 shown")
+    assert np.array_equal(viewer.q(), grasps[1].q) and np.array_equal(
+        viewer.T_object_wrist, grasps[1].T_object_wrist
+    )
+    assert str(viewer.panels.gallery.rows[1].label).startswith("▶ 2.")
+    gizmo = viewer.scene.gizmo
+    assert np.allclose(gizmo.position, grasps[1].T_object_wrist[:3, 3])
+    # Keys step through the list: J down, K up.
+    tab.page.keyboard.press("j")
+    wait_for(lambda: viewer.state.gallery.selected is grasps[2], what="J: the next row")
+    tab.page.keyboard.press("k")
+    tab.page.keyboard.press("k")
+    wait_for(lambda: viewer.state.gallery.selected is grasps[0], what="K K: the first row")
+    # Only successes.
+    tab.click_id(viewer.panels.gallery.only_successes._impl.uuid)
+    wait_for(lambda: len(viewer.panels.gallery.rows) == sum(ok), what="only the successes listed")
+    tab.click_id(viewer.panels.gallery.only_successes._impl.uuid)
+    wait_for(lambda: len(viewer.panels.gallery.rows) == 3, what="every grasp listed again")
+    large_screenshot(tab, ARTIFACTS / "viewer_gallery.png")
+
+
+@needs_browser
+def test_export_json_mjcf_gallery_and_python(tab: Page, viewer: GraspViewer, tmp_path: Path) -> None:
+    g = viewer.state.gallery.selected
+    assert g is not None and g.result is not None  # the gallery row shown by the previous test
+    rec = json.loads(tab.download("Grasp as JSON"))
+    assert (
+        rec["hand"]["urdf_hash"] == viewer.hand.urdf_hash
+        and rec["object"]["object_id"] == viewer.obj.object_id
+    )
+    assert [rec["q"][n] for n in viewer.hand.dof_names] == viewer.q().tolist()
+    assert np.array_equal(rec["T_object_wrist"]["matrix"], viewer.T_object_wrist)
+    assert (
+        rec["hold"]["protocol"] == "strict" and rec["hold"]["protocol_version"] == g.result.protocol_version
+    )
+    assert rec["hold"]["success"] == g.result.success and rec["model"] == "KAL"
+    # MJCF: MuJoCo opens the downloaded file on its own, and its keyframe is the grasp.
+    xml = tmp_path / "grasp.xml"
+    xml.write_bytes(tab.download("MuJoCo scene (MJCF)"))
+    m = mujoco.MjModel.from_xml_path(str(xml))
+    sc = build_scene(viewer.hand, viewer.obj)
+    assert m.nkey == 1 and np.array_equal(m.key_qpos[0][sc.dof_qpos], viewer.q())
+    assert np.array_equal(m.key_qpos[0][sc.root_qpos : sc.root_qpos + 3], viewer.T_object_wrist[:3, 3])
+    z = np.load(io.BytesIO(tab.download("Gallery as .npz")), allow_pickle=False)
+    assert np.array_equal(z["q"], np.stack([x.q for x in viewer.gallery])) and z[
+        "dof_names"
+    ].tolist() == list(viewer.hand.dof_names)
+    # Copy as Python: the snippet in the page rebuilds the grasp with the public API.
+    tab.button("Copy as Python").click()  # type: ignore[attr-defined]
+    box = tab.page.locator("textarea[readonly]")
+    box.wait_for(timeout=20_000)
+    assert tab.page.get_by_role("button", name="Copy to clipboard").count() == 1
+    ns: dict[str, object] = {}
+    exec(compile(box.input_value(), "grasp.py", "exec"), ns)
+    assert np.array_equal(ns["q"], viewer.q()) and np.array_equal(ns["T_object_wrist"], viewer.T_object_wrist)  # type: ignore[arg-type]
+    assert np.allclose(ns["predicted"], viewer.q(), atol=1e-5)  # type: ignore[arg-type]
+    assert ns["result"].success == g.result.success and ns["result"].reason == g.result.reason  # type: ignore[attr-defined]
+    assert tab.errors == []
+
+
+def zip_folder(folder: Path, prefix: str) -> bytes:
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+        for f in sorted(folder.rglob("*")):
+            if f.is_file():
+                z.write(f, f"{prefix}/{f.relative_to(folder).as_posix()}")
+    return buf.getvalue()
+
+
+@needs_browser
+def test_upload_zipped_hand_shows_its_analysis(tab: Page, viewer: GraspViewer, shared_dir: Path) -> None:
+    data = zip_folder(shared_dir / "hands" / "barrett", "barrett")  # the real Barrett: meshes and <mimic>
+    tab.upload(1, "barrett.zip", data)
+    wait_for(
+        lambda: viewer.state.origin is not None and viewer.state.origin.kind == "upload",
+        timeout=60.0,
+        what="the uploaded hand",
+    )
+    origin = viewer.state.origin
+    assert origin is not None and origin.upload is not None and viewer.hand.name == "barrett"
+    folder = origin.upload.folder
+    assert folder.is_dir() and (folder.stat().st_mode & 0o777) == 0o700
+    assert all(
+        g.mesh_path is None or g.mesh_path.is_relative_to(folder.resolve())
+        for lk in viewer.hand.links
+        for g in lk.collisions
+    )
+    wait_for(lambda: "uploaded (barrett.zip)" in tab.text(), what="the status line")
+    text = tab.text()
+    assert f"palm {viewer.hand.palm_link}" in text.replace("`", "") and "approach axis" in text
+    for name, role in zip(viewer.hand.dof_names, viewer.hand.roles):
+        assert name in text and role in text
+    assert "Unsure" in text
+    # Draw the analysis: palm, approach axis, fingertips and one closing arrow per flex / spread DoF.
+    tab.click_id(viewer.panels.analysis.show._impl.uuid)
+    d = viewer.analysis_drawing
+    wait_for(lambda: d is not None and d.visible and d.arrows is not None, what="the analysis drawn")
+    assert d is not None and d.tips is not None and d.arrows is not None
+    assert len(d.tips.points) == len(viewer.hand.fingertips)
+    assert len(d.arrows.points) == sum(r in ("flex", "spread") for r in viewer.hand.roles)
+    large_screenshot(tab, ARTIFACTS / "viewer_uploaded_hand.png")
+    # Its overrides are offered as a download (an upload has no folder of its own on the server).
+    tab.open_folder("Overrides (.hand.toml)", "Save .hand.toml")  # collapsed at first
+    set_value(viewer.panels.analysis.closing, f"{viewer.hand.dof_names[1]}=-1")
+    toml = tomllib.loads(tab.download("Save .hand.toml").decode())
+    assert toml["closing"] == {viewer.hand.dof_names[1]: -1}
+    assert int(viewer.hand.closing_direction[1]) == -1  # and applied
+    tab.click_id(viewer.panels.analysis.show._impl.uuid)  # hide it again
+    # Back to a bundled hand: the upload's private folder is gone.
+    viewer.load_hand("robotiq3f")
+    assert not folder.exists()
+
+
+def evil_zip(members: dict[str, bytes]) -> bytes:
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+        for name, data in members.items():
+            z.writestr(name, data)
+    return buf.getvalue()
+
+
+TINY_URDF = (
+    b'<robot name="r"><link name="palm"><collision><geometry><mesh filename="MESH"/></geometry></collision>'
+    b'</link><link name="f"><collision><geometry><box size="0.01 0.01 0.04"/></geometry></collision></link>'
+    b'<joint name="j" type="revolute"><parent link="palm"/><child link="f"/><axis xyz="0 1 0"/>'
+    b'<limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>'
+)
+
+
+@needs_browser
+def test_malicious_uploads_are_refused(tab: Page, viewer: GraspViewer, tmp_path: Path) -> None:
+    hand = viewer.hand
+    traversal = evil_zip({"hand/../../evil.urdf": b"<robot/>", "hand/hand.urdf": b"<robot/>"})
+    tab.upload(1, "traversal.zip", traversal)
+    wait_for(lambda: "path traversal" in tab.text(), what="the traversal refused in the panel")
+    bomb = evil_zip(
+        {"hand/hand.urdf": TINY_URDF, "hand/zeros.stl": bytes(30_000_000)}
+    )  # 30 MB of zeros, ~30 kB
+    assert len(bomb) < 100_000
+    tab.upload(1, "bomb.zip", bomb)
+    wait_for(lambda: "zip bomb" in tab.text(), what="the bomb refused in the panel")
+    outside = tmp_path / "secret.stl"
+    shutil.copy(next((Path(bundled_hands()["barrett"]).parent / "meshes").glob("*.obj")), outside)
+    escape = evil_zip({"hand/hand.urdf": TINY_URDF.replace(b"MESH", str(outside).encode())})
+    tab.upload(1, "escape.zip", escape)
+    wait_for(
+        lambda: "must be a file inside the hand's folder" in tab.text(), what="the escaping mesh refused"
+    )
+    assert viewer.hand is hand and not any(Path("/tmp").glob("machagrasp-hand-*/hand"))  # folders removed
+    # Larger than the cap: refused from its announcement, before a byte is buffered.
+    before = len(viewer.upload_guard.refused)
+    tab.upload(1, "big.zip", bytes(int(MAX_UPLOAD_MB * 1e6) + 600_000))
+    wait_for(lambda: len(viewer.upload_guard.refused) > before, what="the oversize upload refused")
+    wait_for(lambda: "more than the server accepts" in tab.text(), what="its error in the panel")
+    # A client that announces a small file and sends more is dropped at the first part over.
+    uuid = viewer.panels.hand_object.upload_hand._impl.uuid
+    client = WsClient(viewer.url)
+    try:
+        client.send("FileTransferStartUpload", source_component_uuid=uuid, transfer_uuid="liar", filename="liar.zip",
+                    mime_type="application/zip", part_count=2, size_bytes=1000)  # fmt: skip
+        client.send(
+            "FileTransferPart",
+            source_component_uuid=uuid,
+            transfer_uuid="liar",
+            part_index=0,
+            content=bytes(600_000),
+        )
+        wait_for(
+            lambda: any("sent more bytes than it announced" in r for r in viewer.upload_guard.refused),
+            what="the liar",
+        )
+    finally:
+        client.close()
+    states = viewer.server.gui._current_file_upload_states
+    assert "liar" not in states and not states  # nothing of theirs is kept
+    assert viewer.hand is hand
+    with urllib.request.urlopen(viewer.url, timeout=10) as r:
+        assert r.status == 200
+    n0 = viewer.n_predictions
+    tab.button("Next proposal").click()  # type: ignore[attr-defined]
+    wait_for(lambda: viewer.n_predictions > n0, what="a prediction after the refusals")
+
+
+@needs_browser
+def test_overrides_are_saved_beside_a_urdf_loaded_from_a_path(
+    tab: Page, viewer: GraspViewer, tmp_path: Path
+) -> None:
+    folder = tmp_path / "barrett"
+    shutil.copytree(Path(bundled_hands()["barrett"]).parent, folder)
+    (folder / "barrett.hand.toml").unlink(missing_ok=True)
+    urdf = folder / "barrett.urdf"
+    field = tab.page.locator("xpath=//label[normalize-space()='Hand URDF path']/following::input[1]")
+    field.fill(str(urdf))
+    wait_for(
+        lambda: viewer.panels.hand_object.hand_path.value == str(urdf), what="the typed path on the server"
+    )
+    tab.button("Load hand from path").click()  # type: ignore[attr-defined]
+    wait_for(
+        lambda: "from a path" in str(viewer.panels.hand_object.status.content), what="the path hand installed"
+    )
+    assert viewer.hand.source == str(urdf)
+    set_value(viewer.panels.analysis.lock, "j11=0.5")
+    tab.open_folder("Overrides (.hand.toml)", "Save .hand.toml")
+    tab.button("Save .hand.toml").click()  # type: ignore[attr-defined]
+    saved = folder / "barrett.hand.toml"
+    wait_for(saved.is_file, what="barrett.hand.toml beside the URDF")
+    assert tomllib.loads(saved.read_text()) == {"lock": {"j11": 0.5}}
+    assert "j11" not in viewer.hand.dof_names and load_hand(urdf).dof == viewer.hand.dof == 7
+    wait_for(lambda: "saved" in tab.text(), what="the saved note")
+    viewer.load_hand("robotiq3f")
+
+
+@needs_browser
+def test_five_clients_dragging_at_once(viewer: GraspViewer) -> None:
+    """Bounded load test on loopback: 5 websocket clients each dragging the wrist at 10 Hz for 3 s."""
+    result = measure_drag_load(viewer, clients=5, hz=10.0, seconds=3.0)
+    print(json.dumps(result))
+    assert result["errors"] == [] and result["idle_after"]
+    assert result["sent"] == 150 and 0 < result["applied"] <= result["sent"]
+    assert result["last_pose_is_a_sent_one"]  # the newest pose won, no torn state
+    assert result["p95_ms"] < 2000.0
+    assert len(viewer.q()) == viewer.hand.dof and np.all(np.isfinite(viewer.q()))
+    with urllib.request.urlopen(viewer.url, timeout=10) as r:
+        assert r.status == 200
+
+
 @needs_browser
 def test_bad_upload_shows_error_and_server_keeps_serving(tab: Page, viewer: GraspViewer) -> None:
     obj_before = viewer.obj.object_id
-    tab.page.locator("input[type=file]").set_input_files(
-        files=[
-            {"name": "broken.stl", "mimeType": "model/stl", "buffer": b"solid nonsense\nthis is not a mesh"}
-        ]
-    )
+    tab.upload(0, "broken.stl", b"solid nonsense\nthis is not a mesh", mime="model/stl")
     wait_for(lambda: "broken.stl:" in tab.text(), what="the upload error in the panel")
     assert viewer.obj.object_id == obj_before
     # Still serving: HTTP answers, and the GUI still drives the model.
@@ -327,17 +640,38 @@ def test_port_is_free_after_stop(tab: Page, viewer: GraspViewer) -> None:
 
 def test_update_latency_benchmark(capsys: pytest.CaptureFixture[str]) -> None:
     """``machagrasp-viewer --bench``; runs after the browser tests' server has stopped (one server at a time)."""
-    assert viewer_main(["--bench", "--n", "8", "--object", "box", "--warmup", "2", "--json"]) == 0
+    argv = [
+        "--bench",
+        "--n",
+        "8",
+        "--object",
+        "box",
+        "--warmup",
+        "2",
+        "--json",
+        "--clients",
+        "2",
+        "--seconds",
+        "1",
+    ]
+    assert viewer_main(argv) == 0
     out = capsys.readouterr().out.strip().splitlines()
     assert len(out) == 1, out  # the figures only: the server's banner goes to stderr
     result = json.loads(out[0])
     assert result["bench"] == "viewer" and result["n"] == 8
-    assert result["predictions"] == 16  # both hands, every move
+    assert result["predictions"] == 16 and result["compare_shown"]  # both hands, every move
     assert 0.0 < result["p50_ms"] <= result["p95_ms"] <= result["max_ms"]
     assert 0.0 < result["peak_rss_mb"] < 1500.0
+    one, two = result["load"]  # the drag load test with 1 and with 2 websocket clients
+    assert (one["clients"], two["clients"]) == (1, 2) and (one["sent"], two["sent"]) == (10, 20)
+    assert all(
+        x["errors"] == [] and 0 < x["applied"] <= x["sent"] and x["last_pose_is_a_sent_one"]
+        for x in (one, two)
+    )
     lines = figure_lines(result)
     assert f"p50 {result['p50_ms']} ms" in lines[1] and f"max {result['max_ms']} ms" in lines[1]
     assert f"server peak RSS {result['peak_rss_mb']} MB" in lines[2]
+    assert lines[4].startswith("  2 client(s) dragging at 10 Hz") and f"p95 {two['p95_ms']} ms" in lines[4]
 
 
 @pytest.mark.parametrize(
@@ -353,3 +687,111 @@ def test_bench_bad_input_is_a_one_line_error(
     assert viewer_main(["--bench", *args]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err[-1].startswith(message) and "Traceback" not in "".join(err)
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Without a browser: which paths a visitor may name, and the archive checks
+# ---------------------------------------------------------------------------------------------------------
+def test_paths_are_off_beyond_loopback_unless_allowed(tmp_path: Path) -> None:
+    inside_dir = tmp_path / "allowed"
+    shutil.copytree(Path(bundled_hands()["barrett"]).parent, inside_dir / "barrett")
+    urdf = inside_dir / "barrett" / "barrett.urdf"
+    lan = PathPolicy.make("0.0.0.0", None)
+    assert not lan.enabled and "off" in lan.describe()
+    with pytest.raises(PathNotAllowedError, match="server-side paths are off"):
+        load_hand_spec(str(urdf), policy=lan)
+    with pytest.raises(PathNotAllowedError, match="server-side paths are off"):
+        load_object_spec("/etc/hostname", policy=lan)
+    hand, origin = load_hand_spec("allegro", policy=lan)  # bundled names and demo objects stay available
+    assert origin.kind == "bundled" and hand.name == "allegro"
+    assert load_object_spec("mug", policy=lan).name == "mug"
+    assert load_object_spec("procedural:box:3", policy=lan).object_id == "procedural:box:3"
+    # --allow-paths DIR: inside works (relative paths are relative to it), outside is refused, symlinks too.
+    confined = PathPolicy.make("0.0.0.0", inside_dir)
+    assert confined.enabled and load_hand_spec("barrett/barrett.urdf", policy=confined)[0].dof == 8
+    with pytest.raises(PathNotAllowedError, match="outside the folder"):
+        load_hand_spec(str(bundled_hands()["barrett"]), policy=confined)
+    with pytest.raises(PathNotAllowedError, match="outside the folder"):
+        load_hand_spec("../allowed/../../etc/passwd", policy=confined)
+    (inside_dir / "link.urdf").symlink_to(bundled_hands()["allegro"])
+    with pytest.raises(PathNotAllowedError, match="outside the folder"):
+        load_hand_spec("link.urdf", policy=confined)
+    with pytest.raises(PathNotAllowedError, match="outside the folder"):
+        load_object_spec("mesh:$SHARED/objects/anything.stl", policy=confined)
+    # A URDF inside whose meshes point outside (absolute, ../, or through a symlinked folder) is refused
+    # before any mesh is read, with the same words whether the file outside exists or not.
+    mesh = next((urdf.parent / "meshes").glob("*.obj"))
+    outside = tmp_path / "outside.obj"
+    shutil.copy(mesh, outside)
+    for ref in (str(outside), "../../outside.obj", str(tmp_path / "missing.obj")):
+        bad = inside_dir / "bad.urdf"
+        bad.write_bytes(TINY_URDF.replace(b"MESH", ref.encode()))
+        with pytest.raises(PathNotAllowedError, match="must be a file inside the hand's folder"):
+            load_hand_spec("bad.urdf", policy=confined)
+    with pytest.raises(MachaGraspError, match="not a folder"):
+        PathPolicy.make("0.0.0.0", tmp_path / "nope")
+    # Loopback without --allow-paths: the user's own machine, any path.
+    assert load_hand_spec(str(urdf), policy=PathPolicy.make("127.0.0.1", None))[1].kind == "path"
+
+
+def test_archive_checks(tmp_path: Path) -> None:
+    limits = ArchiveLimits(max_bytes=1_000_000, max_unpacked_bytes=5_000_000, max_files=10)
+    good = evil_zip(
+        {"h/h.urdf": TINY_URDF.replace(b"MESH", b"m.stl"), "h/m.stl": b"solid x\nendsolid x\n", "h/": b""}
+    )
+    u = unpack_hand_archive(good, "good.zip", limits)
+    try:
+        assert u.urdf_in_archive == "h/h.urdf" and (u.folder / "h" / "m.stl").is_file()
+    finally:
+        u.remove()
+    assert not u.folder.exists()
+    cases: list[tuple[bytes, type[Exception], str]] = [
+        (b"not a zip", HandArchiveError, "not a zip archive"),
+        (evil_zip({"readme.txt": b"x"}), HandArchiveError, "no .urdf"),
+        (evil_zip({"a/a.urdf": b"x", "b/b.urdf": b"y"}), HandArchiveError, "several URDF"),
+        (
+            evil_zip({f"f{i}.stl": b"x" for i in range(11)} | {"h.urdf": b"x"}),
+            HandArchiveError,
+            "members, more than",
+        ),
+        (evil_zip({"/abs/h.urdf": b"x"}), UnsafeArchiveError, "path traversal"),
+        (evil_zip({"C:/h.urdf": b"x"}), UnsafeArchiveError, "path traversal"),
+        (evil_zip({"..\\h.urdf": b"x"}), UnsafeArchiveError, "path traversal"),
+        (evil_zip({"h.urdf": b"x", "big.bin": bytes(6_000_000)}), UnsafeArchiveError, "more than the 5 MB"),
+        (bytes(1_000_001), HandArchiveError, "more than 1 MB"),
+    ]
+    link = zipfile.ZipInfo("h/link.stl")
+    link.external_attr = 0o120777 << 16
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w") as z:
+        z.writestr("h/h.urdf", b"x")
+        z.writestr(link, "/etc/passwd")
+    cases.append((buf.getvalue(), UnsafeArchiveError, "symbolic link"))
+    for data, kind, words in cases:
+        with pytest.raises(kind, match=re.escape(words)):
+            unpack_hand_archive(data, "evil.zip", limits)
+    # A header that lies about its size: caught while streaming, and nothing is left behind.
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("h/h.urdf", b"x")
+        z.writestr("h/m.stl", bytes(200_000))
+    raw = bytearray(buf.getvalue())
+    for sig in (b"PK\x03\x04", b"PK\x01\x02"):  # shrink the declared size of h/m.stl in both headers
+        at = raw.find(sig, raw.find(b"h/m.stl") - 60 if sig == b"PK\x03\x04" else 0)
+        while at >= 0:
+            name_len = int.from_bytes(raw[at + (26 if sig == b"PK\x03\x04" else 28) :][:2], "little")
+            start = at + (30 if sig == b"PK\x03\x04" else 46)
+            if bytes(raw[start : start + name_len]) == b"h/m.stl":
+                off = 22 if sig == b"PK\x03\x04" else 24
+                raw[at + off : at + off + 4] = (1000).to_bytes(4, "little")
+            at = raw.find(sig, at + 4)
+    before = set(Path(tempfile_dir()).glob("machagrasp-hand-*"))
+    with pytest.raises((UnsafeArchiveError, HandArchiveError)):
+        unpack_hand_archive(bytes(raw), "liar.zip", limits)
+    assert set(Path(tempfile_dir()).glob("machagrasp-hand-*")) == before
+
+
+def tempfile_dir() -> str:
+    import tempfile
+
+    return tempfile.gettempdir()
