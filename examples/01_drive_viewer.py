@@ -1,7 +1,8 @@
 """01 · Drive the grasp explorer from a script
 
 Start ``machagrasp-viewer`` in-process, put the wrist beside the object, predict the articulation with the
-KAL and MSE models, hold-test both hands in MuJoCo, and save a screenshot of the browser view.
+KAL and MSE models, hold-test both hands in MuJoCo, fill a small grasp gallery, export its best grasp (JSON,
+MuJoCo MJCF with a keyframe at the grasp, and a Python snippet), and save a screenshot of the browser view.
 
     python examples/01_drive_viewer.py --hand robotiq3f --object mug --out test-artifacts/01_drive_viewer.png
 
@@ -79,7 +80,20 @@ def main(
         for outcome in viewer.run_hold_test(wait=True):
             print(format_outcome(outcome).replace("**", ""))
 
-        # 5. Screenshot: open the page in headless Chromium, let the scene arrive, save it.
+        # 5. A gallery: 4 wrist proposals, predicted and hold-tested in the background, best first. Show the
+        #    best one and export it next to the screenshot (the files the Export panel downloads).
+        gallery = viewer.fill_gallery(4, wait=True)
+        for i, g in enumerate(gallery):
+            verdict = "holds" if g.success else g.result.reason if g.result else "untested"
+            print(f"gallery #{i + 1}: {verdict}, margin {g.margin:.2f}")
+        viewer.show_grasp(gallery[0])
+        out.parent.mkdir(parents=True, exist_ok=True)
+        for name, data in (viewer.export_json(), viewer.export_mjcf()):
+            (out.parent / name).write_bytes(data)
+            print(f"exported {out.parent / name}")
+        (out.parent / "01_grasp.py").write_text(viewer.export_snippet())
+
+        # 6. Screenshot: open the page in headless Chromium, let the scene arrive, save it.
         if not CHROMIUM.exists():
             print(f"{CHROMIUM} not found: no screenshot")
             return
