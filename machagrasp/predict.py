@@ -105,6 +105,8 @@ class MachaGrasp:
         self._refiners: dict[tuple[str, float, float, float], Any] = {}
         self._hands: OrderedDict[str, tuple[MorphologyOutput, torch.Tensor, torch.Tensor]] = OrderedDict()
         self._objects: OrderedDict[str, torch.Tensor] = OrderedDict()
+        self._clouds: OrderedDict[str, Any] = OrderedDict()
+        """Object id or point-cloud hash -> the refinement's indexed cloud (refine.ObjectCloud)."""
 
     @classmethod
     def from_checkpoint(cls, path: Path | str, name: str | None = None) -> MachaGrasp:
@@ -238,13 +240,7 @@ class MachaGrasp:
         mode = self.decode_mode(hand)
         q = self._finish(hand, decode(a, morph.E), mode.margin)
         if mode.refine:
-            # a denser cloud than the network's: sparse points let a finger edge slip between them
-            pts = (
-                obj.sample_surface(REFINE_POINTS, seed=1)[0]
-                if isinstance(obj, ObjectModel)
-                else self.object_points(obj)[1]
-            )
-            q = self._refiner(hand, mode).refine(q, T, pts)
+            q = self._refiner(hand, mode).refine(q, T, self._refine_cloud(obj))
         return Prediction(q, a.numpy().copy(), hand.dof_names, T)
 
     def _refiner(self, hand: HandModel, mode: DecodeMode):  # -> ContactRefiner
@@ -255,6 +251,25 @@ class MachaGrasp:
             cfg = RefineConfig(min_depth=mode.min_depth, tolerance=mode.tolerance, max_close=mode.max_close)
             self._refiners[key] = ContactRefiner(hand, cfg)
         return self._refiners[key]
+
+    def _refine_cloud(self, obj: ObjectModel | np.ndarray):  # -> refine.ObjectCloud
+        """The refinement's cloud of ``obj``, indexed once (:class:`~machagrasp.refine.ObjectCloud`) and
+        cached per object id or point-cloud hash, as f_obj is. For an ObjectModel a denser cloud than the
+        network's (REFINE_POINTS): sparse points let a finger edge slip between them."""
+        from .refine import object_cloud
+
+        if isinstance(obj, ObjectModel):
+            key = obj.object_id
+            if key not in self._clouds:
+                self._clouds[key] = object_cloud(obj.sample_surface(REFINE_POINTS, seed=1)[0])
+        else:
+            key, pts = self.object_points(obj)
+            if key not in self._clouds:
+                self._clouds[key] = object_cloud(pts)
+        self._clouds.move_to_end(key)
+        if len(self._clouds) > 64:
+            self._clouds.popitem(last=False)
+        return self._clouds[key]
 
     def contact_refine(
         self,
@@ -267,9 +282,9 @@ class MachaGrasp:
         """The decode-time contact refinement of any start ``q`` (B, D) at ``T_object_wrist`` (B, 4, 4), with
         ``mode`` (default: the hand's calibrated one): how the baselines get the same decode as the model."""
         mode = mode or self.decode_mode(hand)
-        pts = obj.sample_surface(REFINE_POINTS, seed=1)[0]
         T = np.asarray(T_object_wrist, dtype=np.float64).reshape(-1, 4, 4)
-        return self._refiner(hand, mode).refine(np.asarray(q, dtype=np.float64).reshape(len(T), -1), T, pts)
+        q = np.asarray(q, dtype=np.float64).reshape(len(T), -1)
+        return self._refiner(hand, mode).refine(q, T, self._refine_cloud(obj))
 
 
 # -----------------------------------------------------------------------------------------------------

@@ -60,6 +60,8 @@ BRANCH = 4
 """Children per node of an :class:`ObjectCloud` below its top level."""
 DEPTH = 2
 """Levels of an :class:`ObjectCloud` below its top (a top node holds LEAF * BRANCH**DEPTH points)."""
+SHORTCUT = 512
+"""(primitive, top node) pairs up to which the leaves are tested directly (fewer calls for small batches)."""
 EXACT_SLACK = 1e-9
 """m: slack of the float64 bounding tests (they only prune; float64 rounding is ~1e-17 m here)."""
 _CLOUDS: OrderedDict[tuple[str, tuple[int, ...], bytes], ObjectCloud] = OrderedDict()
@@ -70,17 +72,28 @@ _CLOUDS_MAX = 16
 # the object's cloud, indexed once
 # -----------------------------------------------------------------------------------------------------
 @dataclass(frozen=True, eq=False)
+class _Level:
+    """The children of every node of one tree level, for the test against a primitive's box."""
+
+    centres: np.ndarray
+    """(n, 4, k) each node's k children's centres (homogeneous columns); child ``j`` of node ``i`` is
+    ``i * k + j`` on its level."""
+    reach2: np.ndarray
+    """(n, k) (child radius + slack)^2."""
+
+
+@dataclass(frozen=True, eq=False)
 class _Tree:
     """One precision's copy of an :class:`ObjectCloud`: top nodes, DEPTH levels of BRANCH children each,
     the last of them leaves of LEAF points. Points and centres are stored as homogeneous column vectors,
     so that one matrix product ``[R^T | -R^T t] @ p`` moves a group into a primitive's frame."""
 
-    top: tuple[np.ndarray, np.ndarray]
-    """(G, 3) centres and (G,) radii of the top nodes' bounding spheres."""
-    levels: tuple[tuple[np.ndarray, np.ndarray], ...]
-    """Per level below the top: (n, 4, BRANCH) centres of each parent's children (homogeneous columns)
-    and (n, BRANCH) their radii; n = the parent level's size, child ``j`` of node ``i`` is ``i * BRANCH + j``
-    on its level."""
+    top: _Level
+    """The top nodes, as the G children of one root."""
+    levels: tuple[_Level, ...]
+    """The DEPTH levels below the top, down to the leaves."""
+    shortcut: _Level
+    """Each top node's leaves directly (k = BRANCH**DEPTH): one test instead of DEPTH for few pairs."""
     points: np.ndarray
     """(C, 4, LEAF) points (x, y, z, 1 down the columns) leaf by leaf; each leaf's first point is the one
     nearest its centre (its representative)."""
@@ -89,14 +102,32 @@ class _Tree:
     slack: float
     """m: added to every bounding test in this precision, so that pruning never drops a point inside."""
 
-    def cast(self, dtype: type, slack: float) -> _Tree:
-        """The same tree in another precision with another slack."""
+    @classmethod
+    def of(cls, grouped: np.ndarray, sizes: list[int], dtype: type, slack: float) -> _Tree:
+        """(N, 3) points grouped into nested runs of ``sizes`` points (top nodes first, leaves last) -> the
+        tree in ``dtype`` with ``slack``."""
+        levels = [
+            _children(grouped, parent, size, dtype, slack) for parent, size in itertools.pairwise(sizes)
+        ]
+        leaves = _nearest_first(grouped.reshape(-1, LEAF, 3))
+        points = np.concatenate([leaves, np.ones((*leaves.shape[:2], 1))], axis=2).transpose(0, 2, 1)
+        return cls(
+            _children(grouped, len(grouped), sizes[0], dtype, slack),
+            tuple(levels),
+            _children(grouped, sizes[0], LEAF, dtype, slack),
+            np.ascontiguousarray(points, dtype=dtype),
+            np.ascontiguousarray(points[:, :, :1], dtype=dtype),
+            slack,
+        )
 
-        def c(a: np.ndarray) -> np.ndarray:
-            return np.ascontiguousarray(a, dtype=dtype)
 
-        top = (c(self.top[0]), c(self.top[1]))
-        return _Tree(top, tuple((c(x), c(r)) for x, r in self.levels), c(self.points), c(self.reps), slack)
+def _children(grouped: np.ndarray, parent: int, size: int, dtype: type, slack: float) -> _Level:
+    """(N, 3) nested runs -> the level of groups of ``size`` points under groups of ``parent`` points."""
+    centre, radius = _bounding_spheres(grouped.reshape(-1, size, 3))
+    k = parent // size
+    columns = np.concatenate([centre, np.ones((len(centre), 1))], axis=1).reshape(-1, k, 4)
+    reach2 = np.square(radius.reshape(-1, k) + slack)
+    return _Level(np.ascontiguousarray(columns.transpose(0, 2, 1), dtype=dtype), reach2.astype(dtype))
 
 
 @dataclass(frozen=True, eq=False)
@@ -127,18 +158,9 @@ class ObjectCloud:
             runs = [order[i : i + parent] for i in range(0, len(order), parent)]
             order = np.concatenate([_median_groups(padded, run, size) for run in runs])
         grouped = padded[order]
-        top = _bounding_spheres(grouped.reshape(-1, sizes[0], 3))
-        levels = []
-        for size in sizes[1:]:
-            centre, radius = _bounding_spheres(grouped.reshape(-1, size, 3))
-            columns = np.concatenate([centre, np.ones((len(centre), 1))], axis=1).reshape(-1, BRANCH, 4)
-            levels.append((columns.transpose(0, 2, 1), radius.reshape(-1, BRANCH)))
-        leaves = _nearest_first(grouped.reshape(-1, LEAF, 3))
-        homogeneous = np.concatenate([leaves, np.ones((*leaves.shape[:2], 1))], axis=2).transpose(0, 2, 1)
-        exact = _Tree(top, tuple(levels), homogeneous, homogeneous[:, :, :1], EXACT_SLACK)
-        exact = exact.cast(np.float64, EXACT_SLACK)  # contiguous
         eps = 2e-6 * (1.0 + float(np.abs(p).max()))
-        return cls(exact, exact.cast(np.float32, 10 * eps), eps, len(p))
+        exact = _Tree.of(grouped, sizes, np.float64, EXACT_SLACK)
+        return cls(exact, _Tree.of(grouped, sizes, np.float32, 10 * eps), eps, len(p))
 
 
 def _nearest_first(leaves: np.ndarray) -> np.ndarray:
@@ -199,11 +221,12 @@ class _LinkChain:
     (4, 4) map from the root's frame (the object's, for the root ``T_object_wrist^-1``) into each frame.
 
     A frame's pose in its parent is ``F M(theta)``: F its joint's fixed origin, M the joint's motion,
-    ``theta = A q + b`` (mimic followers included); its inverse is ``M(-theta) F^-1``, which for a
-    revolute joint (axis k) is ``c P0 + s P1 + (1 - c) P2`` with ``P0 = F^-1``, ``P1 = -[k]x P0``,
-    ``P2 = k k^T P0`` on the top three rows, and for a prismatic one ``P0 + theta P3``. Inverse poses
-    compose from the root down, ``W_child = L_child^-1 W_parent``, one batched product per level (the
-    depth from the wrist)."""
+    ``theta = A q + b`` (mimic followers included); its inverse is ``M(-theta) F^-1``: for a revolute
+    joint (axis k) ``c P0 + s P1 + (1 - c) P2`` with ``P0 = F^-1``, ``P1 = -[k]x P0``, ``P2 = k k^T P0``
+    (top three rows), for a prismatic one ``P0 + theta P3`` with ``P3 = [0 | -k]``, for a fixed one
+    ``P0``; written ``K + c Q + s P1 + theta P3``. Inverse poses compose from the root down,
+    ``W_child = L_child^-1 W_parent``, one batched product per level (depth from the wrist); frames are
+    numbered level by level, so a level is a slice."""
 
     def __init__(self, hand: HandModel, links: list[str]) -> None:
         by_child = {j.child: j for j in hand.joints}
@@ -221,59 +244,55 @@ class _LinkChain:
         """(len(links),) frame of each requested link."""
         joints = [by_child[n] for n in frames]
         parent = np.array([index.get(j.parent, -1) for j in joints], dtype=np.int64)
-        levels = [
-            np.flatnonzero([depth_of[n] == d for n in frames]) for d in range(max(depth_of.values()) + 1)
-        ]
-        self.levels = [(lvl, parent[lvl]) for lvl in levels]
-        """Per depth: (frames, their parents); the first level's parent is the root."""
+        depth = np.array([depth_of[n] for n in frames])
+        starts = np.searchsorted(depth, np.arange(depth.max() + 2))
+        self.levels = [(slice(a, b), parent[a:b]) for a, b in itertools.pairwise(starts)]
+        """Per depth: (its frames, their parents); the first level's parent is the root."""
         self._init_motion(hand, joints)
 
     def _init_motion(self, hand: HandModel, joints: list) -> None:
-        """theta = A q + b per frame, and the terms of each frame's inverse local transform."""
+        """theta = A q + b per frame (0 for fixed joints), and the terms K, Q, P1, P3 of each frame's
+        inverse local transform."""
         row = {n: i for i, n in enumerate(hand.movable_names)}
         n = len(joints)
         self.A, self.b = np.zeros((n, hand.dof)), np.zeros(n)
-        self.P = np.zeros((4, n, 4, 4))
-        """(4, n_frames, 4, 4): P0 (with its last row 0), P1, P2, P3."""
-        self.revolute = np.array([j.movable and j.type != "prismatic" for j in joints])
-        self.prismatic = np.array([j.type == "prismatic" for j in joints])
+        self.K, self.Q, self.P1, self.P3 = (np.zeros((n, 4, 4)) for _ in range(4))
+        """(n_frames, 4, 4) each."""
+        self.K[:, 3, 3] = 1.0
         for i, j in enumerate(joints):
-            F_inv = np.linalg.inv(np.asarray(j.T_parent_joint, dtype=np.float64))
-            self.P[0, i, :3] = F_inv[:3]
-            if not j.movable:
-                continue
-            self.A[i], self.b[i] = hand.mimic_A[row[j.name]], hand.mimic_b[row[j.name]]
-            k = np.asarray(j.axis, dtype=np.float64) / np.linalg.norm(j.axis)
-            if j.type == "prismatic":
-                self.P[3, i, :3, 3] = -k
-            else:
+            P0 = np.linalg.inv(np.asarray(j.T_parent_joint, dtype=np.float64))[:3]
+            if j.movable:
+                self.A[i], self.b[i] = hand.mimic_A[row[j.name]], hand.mimic_b[row[j.name]]
+            k = np.asarray(j.axis, dtype=np.float64) / max(float(np.linalg.norm(j.axis)), 1e-300)
+            if j.movable and j.type != "prismatic":
                 skew = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-                self.P[1, i, :3] = -skew @ F_inv[:3]
-                self.P[2, i, :3] = np.outer(k, k) @ F_inv[:3]
-        self._unit = np.zeros((4, 4))
-        self._unit[3, 3] = 1.0
+                P2 = np.outer(k, k) @ P0
+                self.K[i, :3], self.Q[i, :3], self.P1[i, :3] = P2, P0 - P2, -skew @ P0
+            else:
+                self.K[i, :3] = P0
+                if j.type == "prismatic":
+                    self.P3[i, :3, 3] = -k
+        self.any_prismatic = bool(self.P3.any())
 
     def local_inverse(self, q: np.ndarray) -> np.ndarray:
         """(B, D) q -> (B, n_frames, 4, 4) each frame's parent-to-frame transform ``(F M(theta))^-1``."""
         theta = q @ self.A.T + self.b  # (B, n_frames)
-        c = np.where(self.revolute, np.cos(theta), 1.0)[..., None, None]
-        s = np.where(self.revolute, np.sin(theta), 0.0)[..., None, None]
-        P0, P1, P2, P3 = self.P
-        L = c * P0 + s * P1 + (1.0 - c) * P2 + self._unit
-        if self.prismatic.any():
-            L += np.where(self.prismatic, theta, 0.0)[..., None, None] * P3
+        L = np.cos(theta)[..., None, None] * self.Q
+        L += np.sin(theta)[..., None, None] * self.P1
+        L += self.K
+        if self.any_prismatic:
+            L += theta[..., None, None] * self.P3
         return L
 
     def inverse_poses(self, q: np.ndarray, root: np.ndarray) -> np.ndarray:
-        """(B, D) q, (B, 4, 4) the root-to-wrist transform -> (B, n_links, 4, 4) root-to-link transforms
-        of the requested links."""
-        L = self.local_inverse(q)
-        W = np.empty_like(L)
+        """(B, D) q, (B, 4, 4) the root-to-wrist transform -> (B, n_frames, 4, 4) root-to-frame transforms
+        (the requested links are frames ``frame_of``)."""
+        W = self.local_inverse(q)
         (first, _), *deeper = self.levels
-        W[:, first] = L[:, first] @ root[:, None]
+        W[:, first] = W[:, first] @ root[:, None]
         for lvl, par in deeper:
-            W[:, lvl] = L[:, lvl] @ W[:, par]
-        return W[:, self.frame_of]
+            W[:, lvl] = W[:, lvl] @ W[:, par]
+        return W
 
 
 # -----------------------------------------------------------------------------------------------------
@@ -352,7 +371,6 @@ class _Query:
 
 def _deepest(
     M: np.ndarray,
-    t: np.ndarray,
     link: np.ndarray,
     group: np.ndarray,
     n_groups: int,
@@ -360,15 +378,15 @@ def _deepest(
     prims: _Prims,
     query: _Query,
 ) -> np.ndarray:
-    """Primitives in the object frame, (Mi, 3, 4) ``[R^T | -R^T t]`` and (Mi, 3) ``t``, (Mi,) their links
-    and (Mi,) groups (fingers, flat) -> (n_groups,) the deepest signed depth of a point in a group's
-    primitives (-inf where no point is near). Exact for every group whose result is above
-    ``query.floor`` and not above ``query.decided``; at least ``query.decided`` (a point's depth) for the
-    others."""
+    """(Mi, 3, 4) ``[R^T | -R^T t]``: object frame -> primitive frames, (Mi,) their links and (Mi,)
+    groups (fingers, flat) -> (n_groups,) the deepest signed depth of a point in a group's primitives
+    (-inf where no point is near). Exact for every group whose result is above ``query.floor`` and not
+    above ``query.decided``; at least ``query.decided`` (a point's depth) for the others."""
     out = np.full(n_groups, -np.inf, dtype=M.dtype)
-    m, node = _near_top(t, link, tree, prims)
-    for centres, radii in tree.levels:
-        m, node = _near_children(M, link, m, node, centres, radii, tree.slack, prims, query.floor)
+    half = (prims.half[link] - (query.floor - 2 * tree.slack))[:, :, None]  # (Mi, 3, 1) the shrunk boxes
+    m, node = _near_children(M, half, np.arange(len(link)), np.zeros(len(link), dtype=np.int64), tree.top)
+    for level in (tree.shortcut,) if len(m) <= SHORTCUT else tree.levels:
+        m, node = _near_children(M, half, m, node, level)
     if len(m) == 0:
         return out
     rep = prims.inside_depth(link[m], M[m] @ tree.reps[node])[:, 0]  # a lower bound per group
@@ -380,40 +398,20 @@ def _deepest(
     return out
 
 
-def _near_top(t: np.ndarray, link: np.ndarray, tree: _Tree, prims: _Prims) -> tuple[np.ndarray, np.ndarray]:
-    """(Mi, 3) primitive centres, (Mi,) their links -> (m, top node) pairs whose bounding spheres meet."""
-    centre, radius = tree.top
-    d = t[:, None] - centre  # (Mi, G, 3)
-    reach = prims.radius[link][:, None] + radius + tree.slack
-    m, node = np.nonzero(d[..., 0] ** 2 + d[..., 1] ** 2 + d[..., 2] ** 2 < reach**2)
-    return m, node
-
-
 def _near_children(
-    M: np.ndarray,
-    link: np.ndarray,
-    m: np.ndarray,
-    node: np.ndarray,
-    centres: np.ndarray,
-    radii: np.ndarray,
-    slack: float,
-    prims: _Prims,
-    floor: float,
+    M: np.ndarray, half: np.ndarray, m: np.ndarray, node: np.ndarray, level: _Level
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(m, node) pairs, the (n, 4, BRANCH) centres and (n, BRANCH) radii of the nodes' children -> (m,
-    child) pairs whose child sphere meets the primitive's box shrunk by ``floor`` (which holds every point
-    deeper than ``floor - slack``)."""
-    local = M[m] @ centres[node]  # (P, 3, BRANCH) child centres in the primitive frames
-    half = prims.half[link[m]] - (floor - 2 * slack)
-    np.abs(local, out=local)
-    local -= half[:, :, None]
-    np.maximum(local, 0.0, out=local)  # the gap to the box, per axis
-    local *= local
-    gap2 = local[:, 0] + local[:, 1]
-    gap2 += local[:, 2]
-    reach = radii[node] + slack
-    i, j = np.nonzero(gap2 <= reach * reach)
-    return m[i], node[i] * BRANCH + j
+    """(Mi, 3, 4) primitive transforms and (Mi, 3, 1) half extents of their (shrunk) boxes, (P,) pairs (m,
+    node) -> the pairs (m, child) whose child sphere meets the box."""
+    gap = M[m] @ level.centres[node]  # (P, 3, k) child centres in the primitive frames
+    np.abs(gap, out=gap)
+    gap -= half[m]
+    np.maximum(gap, 0.0, out=gap)  # the gap to the box, per axis
+    gap *= gap
+    gap2 = gap[:, 0] + gap[:, 1]
+    gap2 += gap[:, 2]
+    i, j = np.nonzero(gap2 <= level.reach2[node])
+    return m[i], node[i] * level.reach2.shape[1] + j
 
 
 # -----------------------------------------------------------------------------------------------------
@@ -432,8 +430,8 @@ class ContactRefiner:
         self.code = np.array([r[2].code for r in rows], dtype=np.int64)
         """(L,) primitive code of each tested link."""
         T = np.stack([r[2].T_link_prim for r in rows]) if rows else np.zeros((0, 4, 4))
-        self._prim_link = np.linalg.inv(T)
-        """(L, 4, 4) link-to-primitive transforms."""
+        self._prim_link = np.ascontiguousarray(np.linalg.inv(T)[:, :3])
+        """(L, 3, 4) link-to-primitive transforms (top rows)."""
         self._exact = _Prims.of([r[2] for r in rows])
         self._fast = self._exact.cast(np.float32)
         self._chain = _LinkChain(hand, [hand.links[r[0]].name for r in rows]) if rows else None
@@ -491,20 +489,14 @@ class ContactRefiner:
         rows = np.flatnonzero(fingers.any(axis=1))
         if self._chain is None or len(rows) == 0:
             return out
-        W = self._chain.inverse_poses(q[rows], root[rows])  # (B', L, 4, 4) object -> link frames
+        W = self._chain.inverse_poses(q[rows], root[rows])  # (B', n_frames, 4, 4) object -> frames
         b, lk = np.nonzero(fingers[rows][:, self.link_finger])
-        M = (self._prim_link[lk] @ W[b, lk])[:, :3]  # (Mi, 3, 4): p -> R^T (p - t), primitive frames
-        t = -(M[:, :, :3].transpose(0, 2, 1) @ M[:, :, 3:])[..., 0]  # (Mi, 3) primitive centres
+        M = self._prim_link[lk] @ W[b, self._chain.frame_of[lk]]  # (Mi, 3, 4): p -> R^T (p - t)
         group = b * n_f + self.link_finger[lk]
         if query is None:
-            per = _deepest(
-                np.ascontiguousarray(M), t, lk, group, len(rows) * n_f, cloud.exact, self._exact, _Query()
-            )
+            per = _deepest(M, lk, group, len(rows) * n_f, cloud.exact, self._exact, _Query())
         else:
-            f32 = np.float32
-            per = _deepest(
-                M.astype(f32), t.astype(f32), lk, group, len(rows) * n_f, cloud.fast, self._fast, query
-            )
+            per = _deepest(M.astype(np.float32), lk, group, len(rows) * n_f, cloud.fast, self._fast, query)
         out[rows] = per.reshape(len(rows), n_f)
         return out
 

@@ -273,10 +273,11 @@ def test_object_cloud_holds_every_point_and_is_cached():
     cloud = object_cloud(pts)
     stored = cloud.exact.points[:, :3].transpose(0, 2, 1).reshape(-1, 3)
     assert {tuple(p) for p in stored} == {tuple(p) for p in pts.astype(np.float64)}
-    centres = cloud.exact.levels[-1][0][:, :3].transpose(0, 2, 1).reshape(-1, 3)
-    radius = cloud.exact.levels[-1][1].reshape(-1)
-    leaves = cloud.exact.points[:, :3].transpose(0, 2, 1)  # (C, LEAF, 3)
-    assert np.all(np.linalg.norm(leaves - centres[:, None], axis=-1) <= radius[:, None] + 1e-12)
+    for level in (cloud.exact.levels[-1], cloud.exact.shortcut):  # each leaf's sphere holds its points
+        centres = level.centres[:, :3].transpose(0, 2, 1).reshape(-1, 3)
+        radius = np.sqrt(level.reach2.reshape(-1)) - cloud.exact.slack
+        leaves = cloud.exact.points[:, :3].transpose(0, 2, 1)  # (C, LEAF, 3)
+        assert np.all(np.linalg.norm(leaves - centres[:, None], axis=-1) <= radius[:, None] + 1e-12)
     assert object_cloud(pts.copy()) is cloud and object_cloud(cloud) is cloud
     assert object_cloud(pts[::-1].copy()) is not cloud
 
@@ -377,3 +378,27 @@ def test_refine_accepts_a_prebuilt_cloud(allegro_on_sphere):
         ref.refine(props.q_open, props.T_object_wrist, cloud),
         ref.refine(props.q_open, props.T_object_wrist, pts),
     )
+
+
+def test_predict_refines_with_the_cached_cloud(allegro_on_sphere):
+    """MachaGrasp.predict's refinement is ContactRefiner.refine on the object's dense cloud, indexed once
+    per object: a second call and contact_refine reuse it."""
+    from machagrasp.predict import REFINE_POINTS, DecodeMode, MachaGrasp
+
+    hand, obj, props = allegro_on_sphere
+    T = props.T_object_wrist
+    model = MachaGrasp.untrained()
+    mode = DecodeMode(refine=True, min_depth=0.001, tolerance=0.003)
+    model.use_decode(DecodeMode())
+    q_net = model.predict(hand, obj, T).q
+    model.use_decode(mode)
+    q = model.predict(hand, obj, T).q
+    cfg = RefineConfig(min_depth=mode.min_depth, tolerance=mode.tolerance, max_close=mode.max_close)
+    expected = ContactRefiner(hand, cfg).refine(q_net, T, obj.sample_surface(REFINE_POINTS, seed=1)[0])
+    np.testing.assert_array_equal(q, expected)
+    assert np.abs(q - q_net).max() > 0.01
+    (cloud,) = model._clouds.values()
+    np.testing.assert_array_equal(model.predict(hand, obj, T).q, q)
+    assert model._clouds[obj.object_id] is cloud
+    np.testing.assert_array_equal(model.contact_refine(hand, obj, T, q_net), expected)
+    assert len(model._clouds) == 1
