@@ -7,7 +7,7 @@ them. The overrides are the fields of :class:`~machagrasp.hand.HandConfig`, type
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import dataclasses
 from typing import Any
 
 import numpy as np
@@ -66,19 +66,23 @@ def roles_markdown(hand: HandModel) -> str:
 
 
 def unsure_markdown(hand: HandModel) -> str:
-    """What the analysis flags as uncertain: ``HandModel.unsure`` where this version of the library has it."""
-    flags = getattr(hand, "unsure", None)
+    """What the analysis is unsure of: ``HandModel.warnings`` (each with its subject, message and the
+    ``.hand.toml`` line that settles it) where this version of the library has them."""
+    flags = getattr(hand, "warnings", None)
     if flags is None:
         return (
-            "**Unsure:** nothing listed: this version of the hand analysis reports no uncertainty flags "
-            "(`HandModel.unsure` does not exist yet). The *sign stable* column above is the share of random "
+            "**Unsure:** nothing listed: this version of the hand analysis reports no uncertainty "
+            "(`HandModel.warnings` does not exist yet). The *sign stable* column above is the share of random "
             "poses at which each closing sign holds."
         )
-    items = list(flags.items()) if isinstance(flags, Mapping) else [(None, f) for f in flags]
-    if not items:
-        return "**Unsure:** the analysis flags nothing."
-    lines = [f"- `{k}`: {v}" if k is not None else f"- {v}" for k, v in items]
-    return "**Unsure** (the analysis' own flags):\n\n" + "\n".join(lines)
+    if not flags:
+        return "**Unsure:** nothing: the analysis' checks agree (or the overrides settle them)."
+    lines = []
+    for w in flags:
+        subject, message, fix = (getattr(w, k, None) for k in ("subject", "message", "fix"))
+        text = f"`{subject}`: {message}" if subject is not None and message is not None else str(w)
+        lines.append(f"- {text}" + (f" — set `{fix}`" if fix else ""))
+    return "**Unsure** (the analysis' own warnings; an override settles each):\n\n" + "\n".join(lines)
 
 
 # -----------------------------------------------------------------------------------------------------
@@ -130,9 +134,20 @@ def overrides_dict(panel: AnalysisPanel) -> dict[str, Any]:
     return out
 
 
-def overrides_config(panel: AnalysisPanel) -> HandConfig:
-    """The panel's overrides, checked. Raises :class:`HandConfigError`."""
-    return HandConfig.from_dict(overrides_dict(panel), source="the overrides panel")
+PANEL_FIELDS = ("palm_link", "fingertips", "lock", "closing", "source")
+"""The :class:`HandConfig` fields the panel edits; any other (a newer library's) is carried over unchanged."""
+
+
+def overrides_config(panel: AnalysisPanel, current: HandConfig | None = None) -> HandConfig:
+    """The panel's overrides, checked, keeping the fields of ``current`` that the panel does not edit.
+    Raises :class:`HandConfigError`."""
+    cfg = HandConfig.from_dict(overrides_dict(panel), source="the overrides panel")
+    if current is None:
+        return cfg
+    keep = {
+        f.name: getattr(current, f.name) for f in dataclasses.fields(current) if f.name not in PANEL_FIELDS
+    }
+    return dataclasses.replace(cfg, **keep)
 
 
 def fill_overrides(panel: AnalysisPanel, hand: HandModel) -> None:

@@ -57,13 +57,13 @@ def _wire_analysis(viewer: GraspViewer) -> None:
     @guarded
     def _(_: viser.GuiEvent) -> None:
         report("reloading the hand with the overrides …")
-        hand = viewer.apply_overrides(overrides_config(a))
+        hand = viewer.apply_overrides(overrides_config(a, viewer.hand.config))
         report(f"applied to **{hand.name}** (not saved)")
 
     @a.save.on_click
     @guarded
     def _(event: viser.GuiEvent) -> None:
-        viewer.apply_overrides(overrides_config(a))
+        viewer.apply_overrides(overrides_config(a, viewer.hand.config))
         name, where = viewer.save_overrides()
         if isinstance(where, Path):
             report(f"saved `{where}`")

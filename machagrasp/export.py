@@ -431,6 +431,38 @@ def _toml_number(value: float, where: str) -> str:
     return repr(float(value))
 
 
+_EDITED_FIELDS = ("palm_link", "fingertips", "lock", "closing", "source")
+
+
+def _other_fields(config: HandConfig) -> dict[str, Any]:
+    """Fields of a (newer) :class:`HandConfig` beyond the four written by name, that are set."""
+    import dataclasses
+
+    out = {}
+    for f in dataclasses.fields(config):
+        v = getattr(config, f.name)
+        if (
+            f.name not in _EDITED_FIELDS
+            and v is not None
+            and not (isinstance(v, tuple | list | dict) and not v)
+        ):
+            out[f.name] = v
+    return out
+
+
+def _toml_value(value: Any, where: str) -> str:
+    """A TOML value: a string, a bool, a number or an array of them."""
+    if isinstance(value, str):
+        return json.dumps(value)
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int | float | np.integer | np.floating):
+        return str(int(value)) if isinstance(value, int | np.integer) else _toml_number(float(value), where)
+    if isinstance(value, tuple | list | np.ndarray):
+        return "[" + ", ".join(_toml_value(v, where) for v in np.asarray(value).tolist()) + "]"
+    raise HandConfigError(f"cannot write {where} = {value!r} as TOML", element=where)
+
+
 def hand_config_toml(config: HandConfig) -> str:
     """The overrides of ``config`` as a ``<stem>.hand.toml`` text that :meth:`HandConfig.load` reads back to the
     same config (empty overrides give a file with comments only)."""
@@ -441,6 +473,7 @@ def hand_config_toml(config: HandConfig) -> str:
         out.append(f"palm_link = {json.dumps(config.palm_link)}")
     if config.fingertips:
         out.append("fingertips = [" + ", ".join(json.dumps(t) for t in config.fingertips) + "]")
+    out += [f"{_toml_key(k)} = {_toml_value(v, k)}" for k, v in _other_fields(config).items()]
     if config.lock:
         out += ["", "[lock]"]
         out += [f"{_toml_key(k)} = {_toml_number(v, f'lock.{k}')}" for k, v in config.lock.items()]

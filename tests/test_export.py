@@ -230,6 +230,15 @@ def test_hand_config_toml_round_trip(tmp_path: Path) -> None:
     assert tomllib.loads(export.hand_config_toml(HandConfig())) == {}
     with pytest.raises(HandConfigError, match="finite"):
         export.hand_config_toml(HandConfig(lock={"j11": float("nan")}))
+    # A field a newer HandConfig adds (e.g. an approach-axis override) is written too, before the tables.
+    from dataclasses import dataclass
+
+    @dataclass(frozen=True)
+    class Newer(HandConfig):
+        approach_axis: tuple[float, float, float] | None = None
+
+    newer = tomllib.loads(export.hand_config_toml(Newer(lock={"j11": 0.5}, approach_axis=(0.0, 0.0, 1.0))))
+    assert newer == {"approach_axis": [0.0, 0.0, 1.0], "lock": {"j11": 0.5}}
     # Saved next to a URDF, load_hand reads it.
     shutil.copytree(bundled_hands()["barrett"].parent, tmp_path / "barrett")  # the URDF and its visual meshes
     urdf = tmp_path / "barrett" / "barrett.urdf"

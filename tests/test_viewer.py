@@ -795,3 +795,21 @@ def tempfile_dir() -> str:
     import tempfile
 
     return tempfile.gettempdir()
+
+
+def test_unsure_lists_the_analysis_warnings() -> None:
+    from types import SimpleNamespace
+
+    from app._analysis import unsure_markdown
+
+    warned = SimpleNamespace(
+        warnings=(
+            SimpleNamespace(
+                subject="j12", message="the checks disagree on the sign", fix="[closing] j12 = 1"
+            ),
+        )
+    )
+    text = unsure_markdown(warned)  # type: ignore[arg-type]
+    assert "`j12`: the checks disagree on the sign — set `[closing] j12 = 1`" in text
+    assert "nothing" in unsure_markdown(SimpleNamespace(warnings=()))  # type: ignore[arg-type]
+    assert "does not exist yet" in unsure_markdown(SimpleNamespace())  # type: ignore[arg-type]
