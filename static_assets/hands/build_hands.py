@@ -208,7 +208,8 @@ def link_xml(link: Link) -> str:
             out.append(f'      <origin xyz="{fvec(p.xyz)}" rpy="{fvec(p.rpy)}"/>')
             if tag == "visual":
                 out.append(f'      <geometry><mesh filename="{visual_mesh_name(p)}"/></geometry>')
-                out.append(f'      <material name="{link.material}"/>')
+                rgba = fvec(MATERIALS[link.material])  # inline too: a parser need not resolve named materials
+                out.append(f'      <material name="{link.material}"><color rgba="{rgba}"/></material>')
             else:
                 out.append(f"      <geometry>{geometry_xml(p)}</geometry>")
             out.append(f"    </{tag}>")

@@ -13,12 +13,12 @@
     <visual>
       <origin xyz="-0.009 0 0.0722" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_414x1120x448.obj"/></geometry>
-      <material name="palm_grey"/>
+      <material name="palm_grey"><color rgba="0.3 0.3 0.32 1"/></material>
     </visual>
     <visual>
       <origin xyz="-0.009 -0.0253 0.0249" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_414x538x498.obj"/></geometry>
-      <material name="palm_grey"/>
+      <material name="palm_grey"><color rgba="0.3 0.3 0.32 1"/></material>
     </visual>
     <collision>
       <origin xyz="-0.009 0 0.0722" rpy="0 0 0"/>
@@ -46,7 +46,7 @@
     <visual>
       <origin xyz="0 0 0.0082" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x164.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0082" rpy="0 0 0"/>
@@ -70,7 +70,7 @@
     <visual>
       <origin xyz="0 0 0.027" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x540.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.027" rpy="0 0 0"/>
@@ -94,7 +94,7 @@
     <visual>
       <origin xyz="0 0 0.0192" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x384.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0192" rpy="0 0 0"/>
@@ -118,12 +118,12 @@
     <visual>
       <origin xyz="0 0 0.01335" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x269x267.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <visual>
       <origin xyz="0 0 0.0267" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/sphere_120.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.01335" rpy="0 0 0"/>
@@ -157,7 +157,7 @@
     <visual>
       <origin xyz="0 0 0.0082" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x164.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0082" rpy="0 0 0"/>
@@ -181,7 +181,7 @@
     <visual>
       <origin xyz="0 0 0.027" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x540.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.027" rpy="0 0 0"/>
@@ -205,7 +205,7 @@
     <visual>
       <origin xyz="0 0 0.0192" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x384.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0192" rpy="0 0 0"/>
@@ -229,12 +229,12 @@
     <visual>
       <origin xyz="0 0 0.01335" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x269x267.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <visual>
       <origin xyz="0 0 0.0267" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/sphere_120.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.01335" rpy="0 0 0"/>
@@ -268,7 +268,7 @@
     <visual>
       <origin xyz="0 0 0.0082" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x164.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0082" rpy="0 0 0"/>
@@ -292,7 +292,7 @@
     <visual>
       <origin xyz="0 0 0.027" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x540.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.027" rpy="0 0 0"/>
@@ -316,7 +316,7 @@
     <visual>
       <origin xyz="0 0 0.0192" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x384.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0192" rpy="0 0 0"/>
@@ -340,12 +340,12 @@
     <visual>
       <origin xyz="0 0 0.01335" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x269x267.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <visual>
       <origin xyz="0 0 0.0267" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/sphere_120.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.01335" rpy="0 0 0"/>
@@ -379,7 +379,7 @@
     <visual>
       <origin xyz="-0.0179 0.009 0.0145" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_358x340x455.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="-0.0179 0.009 0.0145" rpy="0 0 0"/>
@@ -403,7 +403,7 @@
     <visual>
       <origin xyz="0 0 0.00885" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x177.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.00885" rpy="0 0 0"/>
@@ -427,7 +427,7 @@
     <visual>
       <origin xyz="0 0 0.0257" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x275x514.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0257" rpy="0 0 0"/>
@@ -451,12 +451,12 @@
     <visual>
       <origin xyz="0 0 0.02115" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_196x269x423.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <visual>
       <origin xyz="0 0 0.0423" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/sphere_120.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.02115" rpy="0 0 0"/>

@@ -13,12 +13,12 @@
     <visual>
       <origin xyz="0 0 0.03" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_890x890x600.obj"/></geometry>
-      <material name="palm_grey"/>
+      <material name="palm_grey"><color rgba="0.3 0.3 0.32 1"/></material>
     </visual>
     <visual>
       <origin xyz="0 0.0482 0.0467" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_240x260x430.obj"/></geometry>
-      <material name="palm_grey"/>
+      <material name="palm_grey"><color rgba="0.3 0.3 0.32 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.03" rpy="0 0 0"/>
@@ -46,7 +46,7 @@
     <visual>
       <origin xyz="0 -0.025 0.0285" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_246x740x370.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 -0.025 0.0285" rpy="0 0 0"/>
@@ -70,7 +70,7 @@
     <visual>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_220x250x780.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
@@ -94,7 +94,7 @@
     <visual>
       <origin xyz="0 0 0.026" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_200x180x600.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.026" rpy="0 0 0"/>
@@ -124,7 +124,7 @@
     <visual>
       <origin xyz="0 -0.025 0.0285" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_246x740x370.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 -0.025 0.0285" rpy="0 0 0"/>
@@ -148,7 +148,7 @@
     <visual>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_220x250x780.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
@@ -172,7 +172,7 @@
     <visual>
       <origin xyz="0 0 0.026" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_200x180x600.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.026" rpy="0 0 0"/>
@@ -202,7 +202,7 @@
     <visual>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_220x250x780.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.035" rpy="0 0 0"/>
@@ -226,7 +226,7 @@
     <visual>
       <origin xyz="0 0 0.026" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_200x180x600.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.026" rpy="0 0 0"/>

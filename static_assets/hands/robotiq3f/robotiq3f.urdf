@@ -13,12 +13,12 @@
     <visual>
       <origin xyz="0.0042 0 0.035" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_1344x1302x700.obj"/></geometry>
-      <material name="palm_grey"/>
+      <material name="palm_grey"><color rgba="0.3 0.3 0.32 1"/></material>
     </visual>
     <visual>
       <origin xyz="0 0 0.08105" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_360x1302x221.obj"/></geometry>
-      <material name="palm_grey"/>
+      <material name="palm_grey"><color rgba="0.3 0.3 0.32 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.0042 0 0.035" rpy="0 0 0"/>
@@ -46,7 +46,7 @@
     <visual>
       <origin xyz="0.002 0 0.031" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_260x310x620.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.002 0 0.031" rpy="0 0 0"/>
@@ -70,7 +70,7 @@
     <visual>
       <origin xyz="0.002 0 0.0185" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_260x310x490.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.002 0 0.0185" rpy="0 0 0"/>
@@ -94,7 +94,7 @@
     <visual>
       <origin xyz="0.003 0 0.017" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_220x310x460.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.003 0 0.017" rpy="0 0 0"/>
@@ -124,7 +124,7 @@
     <visual>
       <origin xyz="0.008 0 0.008" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_360x310x260.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.008 0 0.008" rpy="0 0 0"/>
@@ -148,7 +148,7 @@
     <visual>
       <origin xyz="0.002 0 0.031" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_260x310x620.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.002 0 0.031" rpy="0 0 0"/>
@@ -172,7 +172,7 @@
     <visual>
       <origin xyz="0.002 0 0.0185" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_260x310x490.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.002 0 0.0185" rpy="0 0 0"/>
@@ -196,7 +196,7 @@
     <visual>
       <origin xyz="0.003 0 0.017" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_220x310x460.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.003 0 0.017" rpy="0 0 0"/>
@@ -226,7 +226,7 @@
     <visual>
       <origin xyz="0.008 0 0.008" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_360x310x260.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.008 0 0.008" rpy="0 0 0"/>
@@ -250,7 +250,7 @@
     <visual>
       <origin xyz="0.002 0 0.031" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_260x310x620.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.002 0 0.031" rpy="0 0 0"/>
@@ -274,7 +274,7 @@
     <visual>
       <origin xyz="0.002 0 0.0185" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_260x310x490.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.002 0 0.0185" rpy="0 0 0"/>
@@ -298,7 +298,7 @@
     <visual>
       <origin xyz="0.003 0 0.017" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_220x310x460.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0.003 0 0.017" rpy="0 0 0"/>

@@ -13,12 +13,12 @@
     <visual>
       <origin xyz="0 0.001 0.0425" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_240x460x850.obj"/></geometry>
-      <material name="palm_grey"/>
+      <material name="palm_grey"><color rgba="0.3 0.3 0.32 1"/></material>
     </visual>
     <visual>
       <origin xyz="0 0.033 0.0705" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_240x180x290.obj"/></geometry>
-      <material name="palm_grey"/>
+      <material name="palm_grey"><color rgba="0.3 0.3 0.32 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0.001 0.0425" rpy="0 0 0"/>
@@ -46,7 +46,7 @@
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/sphere_90.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -70,7 +70,7 @@
     <visual>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_95x450.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
@@ -94,7 +94,7 @@
     <visual>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_85x250.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
@@ -118,7 +118,7 @@
     <visual>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_80x260.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
@@ -148,7 +148,7 @@
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/sphere_90.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -172,7 +172,7 @@
     <visual>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_95x450.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
@@ -196,7 +196,7 @@
     <visual>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_85x250.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
@@ -220,7 +220,7 @@
     <visual>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_80x260.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
@@ -250,7 +250,7 @@
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/sphere_90.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -274,7 +274,7 @@
     <visual>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_95x450.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
@@ -298,7 +298,7 @@
     <visual>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_85x250.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
@@ -322,7 +322,7 @@
     <visual>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_80x260.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
@@ -352,7 +352,7 @@
     <visual>
       <origin xyz="0 0 0.0205" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/box_240x220x710.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0205" rpy="0 0 0"/>
@@ -376,7 +376,7 @@
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/sphere_90.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -400,7 +400,7 @@
     <visual>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_95x450.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0225" rpy="0 0 0"/>
@@ -424,7 +424,7 @@
     <visual>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_85x250.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.0125" rpy="0 0 0"/>
@@ -448,7 +448,7 @@
     <visual>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_80x260.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.013" rpy="0 0 0"/>
@@ -478,7 +478,7 @@
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/sphere_110.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -502,7 +502,7 @@
     <visual>
       <origin xyz="0 0 0.019" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_110x380.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.019" rpy="0 0 0"/>
@@ -526,7 +526,7 @@
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/sphere_100.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -550,7 +550,7 @@
     <visual>
       <origin xyz="0 0 0.016" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_95x320.obj"/></geometry>
-      <material name="link_dark"/>
+      <material name="link_dark"><color rgba="0.16 0.16 0.17 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.016" rpy="0 0 0"/>
@@ -574,7 +574,7 @@
     <visual>
       <origin xyz="0 0 0.01375" rpy="0 0 0"/>
       <geometry><mesh filename="meshes/cylinder_90x275.obj"/></geometry>
-      <material name="tip_light"/>
+      <material name="tip_light"><color rgba="0.85 0.85 0.82 1"/></material>
     </visual>
     <collision>
       <origin xyz="0 0 0.01375" rpy="0 0 0"/>
