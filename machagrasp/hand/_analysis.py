@@ -93,6 +93,21 @@ class HandFrame:
     """(n_movable,) every movable joint, the rows of ``A``."""
     A: np.ndarray
     """(n_movable, D) ``q_movable = A q + b``."""
+    sample_poses: np.ndarray
+    """(P, n_links, 4, 4) every link's pose (wrist frame, order ``links``) at :func:`sample_configurations`."""
+    tips: Sequence[str]
+    """(n_tips,) the fingertip links."""
+    tip_points: np.ndarray
+    """(n_tips, 3) each fingertip's point in its link frame."""
+
+
+def sample_configurations(lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """(1 + CHECK_POSES, D) the mid-range pose, then :data:`CHECK_POSES` random ones (seeded): the poses the
+    checks look at."""
+    rng = np.random.default_rng(2)
+    return np.concatenate(
+        [((lower + upper) / 2)[None], rng.uniform(lower, upper, size=(CHECK_POSES, len(lower)))]
+    )
 
 
 def analyse(hand: HandFrame, approach_axis: np.ndarray | None = None) -> Analysis:
@@ -101,7 +116,7 @@ def analyse(hand: HandFrame, approach_axis: np.ndarray | None = None) -> Analysi
     kin, lower, upper = hand.kin, hand.lower, hand.upper
     mid = (lower + upper) / 2
     names = [lk.name for lk in hand.links]
-    sample = _PoseSample.of(hand, mid, names)
+    sample = _PoseSample.of(hand, names)
     poses = sample.link_poses[0]
     approach = approach_geometry(hand.links, names, poses, sample.tips[0], hand.palm, approach_axis)
     rng = np.random.default_rng(0)
@@ -147,11 +162,10 @@ class _PoseSample:
     names: Sequence[str]
 
     @staticmethod
-    def of(hand: HandFrame, mid: np.ndarray, names: Sequence[str]) -> _PoseSample:
-        rng = np.random.default_rng(2)
-        qs = np.concatenate([mid[None], rng.uniform(hand.lower, hand.upper, size=(CHECK_POSES, len(mid)))])
-        poses = hand.kin.link_poses(torch.as_tensor(qs)).numpy()
-        tips = hand.kin.tip_positions(torch.as_tensor(qs)).numpy()
+    def of(hand: HandFrame, names: Sequence[str]) -> _PoseSample:
+        poses = hand.sample_poses
+        T_tips = poses[:, [names.index(t) for t in hand.tips]]  # (P, T, 4, 4)
+        tips = np.einsum("ptij,tj->pti", T_tips[..., :3, :3], hand.tip_points) + T_tips[..., :3, 3]
         return _PoseSample(poses, tips, np.linalg.inv(poses[:, names.index(hand.palm)]), names)
 
     def in_palm(self, approach: Approach) -> tuple[np.ndarray, np.ndarray]:

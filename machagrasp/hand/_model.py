@@ -20,7 +20,7 @@ import numpy as np
 import torch
 
 from ..errors import HandConfigError, HandError, NoMovableJointError, UnknownHandError
-from ._analysis import Analysis, HandFrame, Role, analyse
+from ._analysis import Analysis, HandFrame, Role, analyse, sample_configurations
 from ._checks import HandWarning
 from ._config import HandConfig, config_path_for
 from ._kinematics import HandKinematics
@@ -240,10 +240,9 @@ def load_hand_from_string(
     tips = _fingertips(cfg, tree, links, link_by, wrist, source)
     tip_points = np.array([_tip_point(link_by[t], _tip_marker(tree, link_by, t)) for t in tips])
     kin = _kinematics(joints, wrist, links, dofs, tips, tip_points)
-    palm = _palm(cfg, tree, tips, link_by, _mid_poses(kin, links, dofs))
-    finger_paths = [tree.path_to_body(t, palm.body) for t in tips]
+    sample_poses = kin.link_poses(torch.as_tensor(sample_configurations(dofs.lower, dofs.upper))).numpy()
+    palm, finger_paths = _palm_and_fingers(cfg, tree, tips, links, sample_poses[0])
     finger_dofs = _finger_dofs(finger_paths, dofs)
-    movable_paths = [[j for j in path if j.movable] for path in finger_paths]
     frame = HandFrame(
         kin,
         links,
@@ -253,14 +252,17 @@ def load_hand_from_string(
         dofs.lower,
         dofs.upper,
         finger_dofs,
-        movable_paths,
+        [[j for j in path if j.movable] for path in finger_paths],
         [j.name for j in dofs.movable],
         dofs.A,
+        sample_poses,
+        tips,
+        tip_points,
     )
     analysis = analyse(frame, None if cfg.approach_axis is None else np.array(cfg.approach_axis))
     closing, roles = _apply_closing_config(cfg, analysis, dofs)
     approach = analysis.approach
-    return HandModel(
+    return HandModel(  # the fields in their order
         name=Path(source).stem if source != "<string>" else parsed.name,
         robot_name=parsed.name,
         source=source,
@@ -521,10 +523,14 @@ def _tip_point(link: Link, has_empty_child: np.ndarray | None) -> np.ndarray:
     return c + d * half
 
 
-def _mid_poses(kin: HandKinematics, links: Sequence[Link], dofs: _Dofs) -> dict[str, np.ndarray]:
-    """Link name -> (4, 4) pose in the wrist frame at the mid-range pose."""
-    poses = kin.link_poses(torch.as_tensor((dofs.lower + dofs.upper) / 2))[0].numpy()
-    return {lk.name: poses[i] for i, lk in enumerate(links)}
+def _palm_and_fingers(
+    cfg: HandConfig, tree: LinkTree, tips: Sequence[str], links: Sequence[Link], mid_poses: np.ndarray
+) -> tuple[Palm, list[list[Joint]]]:
+    """The palm, and each finger's joints from the palm body down to its tip; ``mid_poses`` (n_links, 4, 4)
+    the links' poses at the mid-range pose."""
+    link_by = {lk.name: lk for lk in links}
+    palm = _palm(cfg, tree, tips, link_by, {lk.name: mid_poses[i] for i, lk in enumerate(links)})
+    return palm, [tree.path_to_body(t, palm.body) for t in tips]
 
 
 def _palm(

@@ -33,9 +33,13 @@ class Palm:
 
 
 def lowest_common_ancestor(tree: LinkTree, tips: Sequence[str]) -> str:
-    """The lowest link above (or at) every tip; for a single tip, its parent."""
+    """The lowest link above (or at) every tip; for a single tip, where its chain of movable joints starts
+    (the parent of the highest movable joint above it), so that a one-finger hand keeps all its joints."""
     chains = [[t, *tree.ancestors(t)] for t in tips]
-    common = set(chains[0]).intersection(*chains[1:]) if len(chains) > 1 else set(chains[0][1:])
+    if len(chains) == 1:
+        movable = [x for x in chains[0] if x in tree.parent_joint and tree.parent_joint[x].movable]
+        return tree.parent_joint[movable[-1]].parent if movable else chains[0][-1]
+    common = set(chains[0]).intersection(*chains[1:])
     return next((x for x in chains[0] if x in common), chains[0][-1])
 
 
