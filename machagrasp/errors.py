@@ -134,6 +134,12 @@ class UploadTooLargeError(MachaGraspError):
     """An upload is larger than the server accepts (refused before it is buffered)."""
 
 
+class NoProposalError(SimulationError):
+    """Too few collision-free wrist proposals for a hand and object; the message names the likely cause (the
+    palm's body in front of the palm surface, reversed closing directions, an object wider than the hand
+    opens) and the ``.hand.toml`` key or option that fixes it."""
+
+
 # --- warnings ---------------------------------------------------------------------------------------
 class VersionDriftWarning(UserWarning):
     """Stored data (a data set, a checkpoint) was made with other versions of a mesh- or verdict-making package."""

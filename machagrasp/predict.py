@@ -330,13 +330,13 @@ def predict_main(argv: list[str]) -> int:
         T[:3, :3] = quat_wxyz_to_matrix(np.array(args.wrist[3:]))
         Ts = T[None]
     else:
-        from .sim import HoldTester, propose_wrist_poses
+        from .sim import HoldTester
+        from .sim._proposals import propose_at_least
 
         scene = HoldTester(hand, obj).scene
         pts, nrm = obj.sample_surface(2048, 0)
-        Ts = propose_wrist_poses(
-            scene, pts, nrm, args.proposals or 1, np.random.default_rng(args.seed)
-        ).T_object_wrist
+        # at least one pose, or a NoProposalError naming the likely cause (never an empty batch)
+        Ts = propose_at_least(scene, pts, nrm, args.proposals or 1, np.random.default_rng(args.seed)).T_object_wrist
     t0 = time.perf_counter()
     pred = model.predict(hand, obj, Ts)
     dt = time.perf_counter() - t0

@@ -1,7 +1,9 @@
-"""Bad hand input gives typed MachaGraspError subclasses naming the file, the element and the fix."""
+"""Bad hand input gives typed MachaGraspError subclasses naming the file, the element and the fix; odd trees
+through predict and synthesis, and a hand without wrist proposals, raise nothing else."""
 
 from __future__ import annotations
 
+import contextlib
 import re
 
 import numpy as np
@@ -22,6 +24,7 @@ from machagrasp.errors import (
     URDFStructureError,
 )
 from machagrasp.hand import load_hand, load_hand_from_string
+from machagrasp.hand.procedural import ODD_KINDS, generate_hand, generate_odd_hand
 
 GOOD = """<robot name="tiny">
   <link name="palm"><collision><geometry><box size="0.08 0.08 0.02"/></geometry></collision></link>
@@ -210,3 +213,121 @@ def test_fuzz_only_typed_errors_escape(text):
     assert hand.dof >= 1
     assert np.all(np.isfinite(hand.tokens().tokens))
     hand.kal_weights(hand.mid_q)
+
+
+# --- odd kinematic trees through predict and synthesis: nothing but MachaGraspError escapes ---------
+@pytest.fixture(scope="module")
+def untrained():
+    from machagrasp.predict import MachaGrasp
+
+    return MachaGrasp.untrained()
+
+
+@pytest.fixture(scope="module")
+def cylinder():
+    from machagrasp.objects import object_from_id
+
+    return object_from_id("procedural:cylinder:12")
+
+
+def _predict_and_synthesise(text: str, model, obj) -> None:
+    """Load, propose, predict and run one closing-oracle grasp and one hold test of the prediction."""
+    from machagrasp.sim import HoldTester, oracle_grasp
+    from machagrasp.sim._proposals import propose_at_least
+
+    hand = load_hand_from_string(text, source="odd.urdf")
+    tester = HoldTester(hand, obj)
+    points, normals = obj.sample_surface(512, 0)
+    props = propose_at_least(tester.scene, points, normals, 2, np.random.default_rng(0))
+    pred = model.predict(hand, obj, props.T_object_wrist)
+    assert pred.q.shape == (len(props.T_object_wrist), hand.dof) and np.all(np.isfinite(pred.q))
+    oracle_grasp(tester, props.T_object_wrist[0], props.q_open[0])
+    tester.run(props.T_object_wrist[0], np.clip(pred.q[0], hand.lower, hand.upper))
+
+
+@settings(
+    max_examples=20,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+)
+@given(st.sampled_from([*ODD_KINDS, "procedural"]), st.integers(0, 100_000))
+def test_fuzz_odd_trees_through_predict_and_synthesis(untrained, cylinder, kind, seed):
+    """Fingers hanging off the thumb, a single finger, one jaw against a fixed one, a 1 m post, a world link,
+    and procedural hands (prismatic jaws, mounts, posts on wrist joints): predict and a synthesis step either
+    work or raise a MachaGraspError."""
+    ph = generate_hand(seed) if kind == "procedural" else generate_odd_hand(seed, kind)
+    with contextlib.suppress(MachaGraspError):  # anything else fails the test
+        _predict_and_synthesise(ph.urdf, untrained, cylinder)
+
+
+@pytest.mark.parametrize("kind", ODD_KINDS)
+def test_every_odd_tree_loads_and_predicts(untrained, cylinder, kind):
+    """Each odd tree (seed 0) is a usable hand: it loads, proposes, predicts and synthesises. One jaw against
+    a fixed one is the exception: the fixed jaw is part of the palm's rigid body and sticks out in front of
+    the palm surface, which the error says."""
+    from machagrasp.errors import NoProposalError
+
+    if kind != "one_jaw":
+        _predict_and_synthesise(generate_odd_hand(0, kind).urdf, untrained, cylinder)
+        return
+    with pytest.raises(NoProposalError, match="palm's own body reaches into the object"):
+        _predict_and_synthesise(generate_odd_hand(0, kind).urdf, untrained, cylinder)
+
+
+BLOCK = GOOD.replace('<sphere radius="0.009"/>', '<sphere radius="0.4"/>')
+"""A hand whose fingertip is a 0.8 m ball: every pose touches the object."""
+
+
+def test_no_proposal_is_a_typed_error_naming_the_cause(cylinder):
+    from machagrasp.errors import NoProposalError, SimulationError
+    from machagrasp.sim import HoldTester
+    from machagrasp.sim._proposals import propose_at_least
+
+    hand = load_hand_from_string(BLOCK, source="block.urdf")
+    tester = HoldTester(hand, cylinder)
+    points, normals = cylinder.sample_surface(512, 0)
+    with pytest.raises(NoProposalError) as info:
+        propose_at_least(tester.scene, points, normals, 3, np.random.default_rng(0))
+    msg = str(info.value)
+    assert isinstance(info.value, SimulationError)
+    assert "block.urdf" in msg and "0 collision-free wrist proposals" in msg and "150 candidates" in msg
+    assert "the fingers touch it" in msg and "->" in msg
+
+
+def test_predict_cli_without_proposals_is_one_line(tmp_path, capsys):
+    from machagrasp.cli import main as cli_main
+
+    (tmp_path / "block.urdf").write_text(BLOCK)
+    code = cli_main(
+        ["predict", "--hand", str(tmp_path / "block.urdf"), "--object", "mug", "--proposals", "2"]
+    )
+    err = capsys.readouterr().err
+    assert code == 2 and "Traceback" not in err and "collision-free wrist proposals" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize(
+    ("config", "cause"),
+    [
+        (
+            {"closing": {f"{f}_q1": -1 for f in ("index", "middle", "ring", "pinky")} | {"thumb_q2": -1}},
+            "reversed",
+        ),
+        ({"palm_link": "thumb_base"}, "palm's own body"),
+    ],
+)
+def test_no_proposal_names_the_likely_cause(cylinder, config, cause):
+    """A reversed closing config makes the 'open' pre-shape the narrow one; the mount as palm puts the palm
+    box in front of the palm surface: the diagnosis tells them apart."""
+    from pathlib import Path
+
+    from machagrasp.hand import HandConfig
+    from machagrasp.sim import HoldTester, ProposalConfig, Proposals
+    from machagrasp.sim._proposals import proposal_failure
+
+    urdf = Path(__file__).parent / "fixtures" / "thumb_mount_hand.urdf"
+    hand = load_hand(urdf, config=HandConfig(**config))
+    tester = HoldTester(hand, cylinder)
+    points, normals = cylinder.sample_surface(512, 0)
+    none = Proposals(np.zeros((0, 4, 4)), np.zeros((0, hand.dof)), np.zeros(0, dtype=np.int64), 400)
+    assert cause in str(proposal_failure(tester.scene, points, normals, none, ProposalConfig()))

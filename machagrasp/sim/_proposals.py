@@ -4,6 +4,9 @@ From an object's surface points and outward normals: pick a point ``p`` with nor
 that its approach axis points along ``-n``, put the palm surface ``k·D`` off the object along ``n`` (D: the
 hand's standoff scale, k drawn from a range), roll randomly about the approach axis, and draw the spread
 joints of the open pre-shape. Poses whose open pre-shape already touches the object are rejected.
+
+A caller that needs a pose uses :func:`propose_at_least`: too few poses raise a
+:class:`~machagrasp.errors.NoProposalError` naming the likely cause.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from ..errors import NoProposalError
 from ..hand import HandModel
 from ..hand._spatial import axis_angle_to_matrix
 from ._scene import Scene
@@ -150,3 +154,130 @@ def _touches_object(scene: Scene, clearance: float) -> bool:
     o = scene.object_geom[geoms]
     ho = (h[:, 0] & o[:, 1]) | (h[:, 1] & o[:, 0])
     return bool(np.any(dist[ho] < clearance))
+
+
+# -----------------------------------------------------------------------------------------------------
+# At least one proposal, or a typed error naming the likely cause
+# -----------------------------------------------------------------------------------------------------
+def propose_at_least(
+    scene: Scene,
+    points: np.ndarray,
+    normals: np.ndarray,
+    n: int,
+    rng: np.random.Generator,
+    config: ProposalConfig | None = None,
+    minimum: int = 1,
+) -> Proposals:
+    """:func:`propose_wrist_poses` for a caller that needs at least ``minimum`` poses: fewer raise a
+    :class:`~machagrasp.errors.NoProposalError` that names the likely cause (:func:`proposal_failure`)."""
+    props = propose_wrist_poses(scene, points, normals, n, rng, config)
+    if len(props.T_object_wrist) < minimum:
+        raise proposal_failure(scene, points, normals, props, config or ProposalConfig())
+    return props
+
+
+PROBES = 24
+"""Candidates the diagnosis draws."""
+
+
+def proposal_failure(
+    scene: Scene, points: np.ndarray, normals: np.ndarray, props: Proposals, config: ProposalConfig
+) -> NoProposalError:
+    """The error for too few collision-free proposals, naming the likely cause. Over :data:`PROBES`
+    candidates it sees which hand links touch the object: mostly the palm's rigid body (the palm surface the
+    proposals put k·D off the object is not the hand's front: a wrong palm link or approach axis); else the
+    fingers, and then the fingertips' opening across the approach axis says whether the closing directions
+    look reversed (the "open" pre-shape is narrower than the closed one) or the object is wider than the
+    hand opens."""
+    hand = scene.hand
+    palm_hits, finger_hits = _touching(scene, points, normals, config)
+    opening, closed = _opening(hand, open_end=True), _opening(hand, open_end=False)
+    width = float(np.min(scene.obj.mesh.extents))
+    if palm_hits > finger_hits:
+        cause = "palm"
+    elif opening < closed:
+        cause = "closing"
+    elif opening < width:
+        cause = "wide"
+    else:
+        cause = "none"
+    unsure = sorted({w.key for w in hand.warnings})
+    doubts = f"; the hand analysis is unsure of {', '.join(unsure)}" if unsure else ""
+    what, fix = _CAUSES[cause]
+    return NoProposalError(
+        f"{len(props.T_object_wrist)} collision-free wrist proposals of {hand.name!r} on {scene.obj.name!r} "
+        f"after {props.attempts} candidates: "
+        + what.format(opening=opening * 100, closed=closed * 100, width=width * 100)
+        + doubts,
+        source=hand.source,
+        element="proposals",
+        fix=fix,
+    )
+
+
+_CAUSES = {
+    "palm": (
+        "the palm's own body reaches into the object, so the palm surface the proposals stand off from is "
+        "not the hand's front (palm link or approach axis wrong)",
+        "check palm and approach axis in `machagrasp hand inspect`; set palm_link or approach_axis in the "
+        "hand's .hand.toml",
+    ),
+    "closing": (
+        "the fingers touch it, and the 'open' pre-shape spans {opening:.1f} cm across the approach axis, less "
+        "than the closed one ({closed:.1f} cm): the closing directions look reversed",
+        "check the closing column of `machagrasp hand inspect`; set the reversed DoF under [closing] in the "
+        "hand's .hand.toml",
+    ),
+    "wide": (
+        "the fingers touch it: the open hand spans {opening:.1f} cm across the approach axis, the object is "
+        "{width:.1f} cm at its narrowest",
+        "grasp a smaller object (or scale it with --scale), or check the closing directions in "
+        "`machagrasp hand inspect` ([closing] in the hand's .hand.toml fixes a wrong one)",
+    ),
+    "none": (
+        "the fingers touch it, although the open hand spans {opening:.1f} cm across the "
+        "approach axis and the object is {width:.1f} cm at its narrowest",
+        "check the hand's closing directions and approach axis with `machagrasp hand inspect` (the .hand.toml "
+        "keys [closing] and approach_axis fix them), or try another object",
+    ),
+}
+
+
+def _touching(scene: Scene, points: np.ndarray, normals: np.ndarray, cfg: ProposalConfig) -> tuple[int, int]:
+    """Over :data:`PROBES` candidates, (hand-object contacts of the palm's rigid body, of the other links)."""
+    hand, m, d = scene.hand, scene.model, scene.data
+    rng = np.random.default_rng(0)
+    palm_bodies = {m.body(f"h_{name}").id for name in hand.palm_links}
+    palm = other = 0
+    for _ in range(PROBES):
+        i = int(rng.integers(len(points)))
+        T = wrist_from_surface(
+            hand, points[i], normals[i], float(rng.uniform(*cfg.standoff)), rng.uniform(0, 6.3)
+        )
+        scene.reset()
+        scene.set_wrist(T)
+        scene.set_hand_q(open_preshape(hand, rng, cfg.spread_range))
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_collision(m, d)
+        geoms, dist = scene.contacts()
+        for g1, g2 in geoms[dist < cfg.clearance]:
+            g = g1 if scene.hand_geom[g1] and scene.object_geom[g2] else g2 if scene.hand_geom[g2] else -1
+            if g >= 0 and (scene.object_geom[g1] or scene.object_geom[g2]):
+                palm += int(m.geom_bodyid[g] in palm_bodies)
+                other += int(m.geom_bodyid[g] not in palm_bodies)
+    return palm, other
+
+
+def _opening(hand: HandModel, open_end: bool) -> float:
+    """m: how far apart the fingertips are across the approach axis with the flex joints at their opening
+    (``open_end``) or closing limits, the other joints at mid-range (one fingertip: twice its distance from
+    the axis)."""
+    import torch
+
+    q = hand.open_q(1.0) if open_end else hand.open_q(-1.0)
+    tips = hand.kinematics(torch.float64).tip_positions(q)[0].numpy()
+    rel = tips - hand.palm_centre
+    across = rel - np.outer(rel @ hand.approach_axis, hand.approach_axis)
+    if len(across) == 1:
+        return 2.0 * float(np.linalg.norm(across[0]))
+    return float(np.max(np.linalg.norm(across[:, None] - across[None], axis=-1)))
