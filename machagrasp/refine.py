@@ -16,10 +16,10 @@ How it is fast (the q is the plain algorithm's in float64, tested against it in 
   cloud's bytes), and the link primitives move into the object frame instead of every point into every
   link frame: FK composes inverse poses from ``T_object_wrist^-1`` down, giving each primitive the one
   ``[R^T | -R^T t]`` that maps object points into it.
-* Per iteration only the fingers whose joints moved are tested: node spheres against primitive spheres,
-  children against the primitive's box, then the points of the leaves left, in float32. Only what a
-  decision can read is computed: points shallower than the lower threshold are pruned, and a finger whose
-  leaf representatives already lie deeper than the upper threshold is settled without its other points.
+* Per iteration only the fingers whose joints moved are tested, in float32: the tree's node spheres
+  against each primitive's box, level by level, then the points of the leaves left. Only what a decision
+  can read is computed: points shallower than the lower threshold are pruned, and a finger whose leaf
+  representatives already lie deeper than the upper threshold is settled without its other points.
 * float32 decides only where it must agree with float64: a finger whose float32 depth lies within
   ``ObjectCloud.eps`` of a threshold is tested again in float64.
 """

@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 import torch
 
-from machagrasp.hand import HandConfig, HandModel, load_hand
+from machagrasp.hand import HandConfig, HandModel, load_hand, load_hand_from_string
 from machagrasp.hand._types import BOX, CYLINDER, SPHERE
+from machagrasp.hand.procedural import generate_hand
 from machagrasp.objects import procedural
 from machagrasp.refine import ContactRefiner, ObjectCloud, RefineConfig, object_cloud
 from machagrasp.sim import HoldTester, propose_wrist_poses
@@ -189,6 +190,31 @@ def test_fast_refinement_equals_the_reference(hand_name, obj, batch):
     slow = ReferenceRefiner(hand, cfg).refine(q, Tb, pts)
     np.testing.assert_allclose(fast, slow, rtol=0, atol=1e-9)
     assert np.abs(fast - q).max() > 0.01, "the set should move fingers"
+
+
+@pytest.mark.parametrize("seed,layout", [(1, "jaw"), (2, "jaw"), (3, None), (4, None), (5, "opposed")])
+def test_fast_refinement_equals_the_reference_on_procedural_hands(seed, layout):
+    """Kinematics the bundled hands lack: prismatic jaws, mimic couplings with offsets, wrist mounts.
+    The object: a 4 cm sphere's surface at the hand's grasp centre, seen from random wrist rotations."""
+    ph = generate_hand(seed, layout=layout)
+    hand = load_hand_from_string(ph.urdf, source=f"{ph.name}.urdf")
+    g = np.random.default_rng(seed)
+    pts = g.normal(size=(2048, 3))
+    pts *= 0.04 / np.linalg.norm(pts, axis=1, keepdims=True)
+    T = np.tile(np.eye(4), (16, 1, 1))
+    R = np.linalg.qr(g.normal(size=(16, 3, 3)))[0]
+    T[:, :3, :3] = R * np.sign(np.linalg.det(R))[:, None, None]  # proper rotations (det(-R) = -det(R))
+    T[:, :3, 3] = -np.einsum("bij,j->bi", T[:, :3, :3], hand.grasp_centre)  # grasp centre at the origin
+    q = np.clip(
+        hand.mid_q + g.normal(0.0, 0.2, (16, hand.dof)) * (hand.upper - hand.lower), hand.lower, hand.upper
+    )
+    cfg = RefineConfig(min_depth=0.001, tolerance=0.003)
+    fast = ContactRefiner(hand, cfg).refine(q, T, pts)
+    np.testing.assert_allclose(fast, ReferenceRefiner(hand, cfg).refine(q, T, pts), rtol=0, atol=1e-9)
+    assert np.abs(fast - q).max() > 0.001
+    np.testing.assert_allclose(
+        ContactRefiner(hand).depth(q, T, pts), brute_force_depth(hand, q, T, pts), rtol=0, atol=1e-12
+    )
 
 
 @pytest.mark.parametrize("hand_name", ["allegro", "shadowhand"])
