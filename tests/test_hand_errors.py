@@ -331,3 +331,15 @@ def test_no_proposal_names_the_likely_cause(cylinder, config, cause):
     points, normals = cylinder.sample_surface(512, 0)
     none = Proposals(np.zeros((0, 4, 4)), np.zeros((0, hand.dof)), np.zeros(0, dtype=np.int64), 400)
     assert cause in str(proposal_failure(tester.scene, points, normals, none, ProposalConfig()))
+
+
+def test_a_finger_without_a_closing_direction_is_a_warning():
+    """A finger that only twists about its own axis has no closing direction: it is held, and the warnings
+    say so and name the [closing] key."""
+    twist = GOOD.replace('<axis xyz="1 0 0"/>', '<axis xyz="0 0 1"/>')
+    hand = load_hand_from_string(twist, source="twist.urdf")
+    assert hand.roles == ("spread",) and hand.closing_direction.tolist() == [0.0]
+    messages = [w.message for w in hand.warnings]
+    assert any("no clear closing direction" in m for m in messages)
+    assert any("has no DoF that closes it" in m for m in messages)
+    assert {w.key for w in hand.warnings} == {"closing.j1"}

@@ -390,3 +390,20 @@ def test_inspect_names_the_key_that_settles_each_warning(capsys):
     assert out["palm_links"] == ["base", "thumb_base"] and len(out["closing_check"]) == 6
     assert cli_main(["hand", "inspect", "allegro"]) == 0
     assert "sure of every closing direction" in capsys.readouterr().out
+
+
+def test_approach_check_flags_an_axis_off_the_fingertip_cloud():
+    """The approach axis is checked against the fingertips over random poses: 45 deg off is a warning that
+    names approach_axis and suggests the cloud's direction."""
+    from machagrasp.hand._analysis import Approach, _approach_warning
+    from machagrasp.hand._checks import APPROACH_MAX_DEG, approach_check
+
+    cloud = np.random.default_rng(0).normal([0.0, 0.0, 0.1], 0.01, size=(200, 3))
+    good = approach_check(cloud, np.zeros(3), np.array([0.0, 0.0, 1.0]))
+    off = approach_check(cloud, np.zeros(3), np.array([1.0, 0.0, 0.0]))
+    assert good.angle_deg < 10 and off.angle_deg > APPROACH_MAX_DEG
+    assert np.allclose(off.cloud_axis, [0, 0, 1], atol=0.05)
+    approach = Approach(np.zeros(3), np.zeros(3), np.zeros(3), np.array([1.0, 0.0, 0.0]), 0.05)
+    w = _approach_warning(approach, off)
+    assert w.key == "approach_axis" and w.suggestion.startswith("approach_axis = [")
+    assert "set approach_axis = [" in str(w)
