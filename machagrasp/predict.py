@@ -336,7 +336,9 @@ def predict_main(argv: list[str]) -> int:
         scene = HoldTester(hand, obj).scene
         pts, nrm = obj.sample_surface(2048, 0)
         # at least one pose, or a NoProposalError naming the likely cause (never an empty batch)
-        Ts = propose_at_least(scene, pts, nrm, args.proposals or 1, np.random.default_rng(args.seed)).T_object_wrist
+        Ts = propose_at_least(
+            scene, pts, nrm, args.proposals or 1, np.random.default_rng(args.seed)
+        ).T_object_wrist
     t0 = time.perf_counter()
     pred = model.predict(hand, obj, Ts)
     dt = time.perf_counter() - t0
