@@ -36,6 +36,11 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
         "calibrate_main",
         "choose per-hand decode modes on val data",
     ),
+    ("adapt",): (
+        "machagrasp.adapt",
+        "adapt_main",
+        "synthesise, fine-tune, calibrate and evaluate a checkpoint for a new hand",
+    ),
     ("predict",): ("machagrasp.predict", "predict_main", "predict an articulation"),
     ("evaluate",): ("machagrasp.evaluation._cli", "evaluate_main", "success rates and timings"),
     ("bench", "hold"): ("machagrasp.bench", "bench_hold_main", "hold tests per second"),

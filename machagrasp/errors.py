@@ -140,6 +140,18 @@ class NoProposalError(SimulationError):
     opens) and the ``.hand.toml`` key or option that fixes it."""
 
 
+class AdaptError(MachaGraspError):
+    """``machagrasp adapt`` cannot go on with its run folder or its few-shot data."""
+
+
+class AdaptFolderError(AdaptError):
+    """The adapt run folder holds a run whose finished stages used other options (or an unreadable record)."""
+
+
+class TooFewGraspsError(AdaptError):
+    """The few-shot synthesis found too few stable grasps of the hand to fine-tune on."""
+
+
 # --- warnings ---------------------------------------------------------------------------------------
 class VersionDriftWarning(UserWarning):
     """Stored data (a data set, a checkpoint) was made with other versions of a mesh- or verdict-making package."""

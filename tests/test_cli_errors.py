@@ -33,6 +33,7 @@ def _bad_inputs(tmp: Path) -> dict[tuple[str, ...], list[str]]:
             str(tmp / "ft"),
         ],
         ("calibrate",): ["--checkpoint", f"{MISSING}.safetensors", "--data", MISSING],
+        ("adapt",): ["--hand", "no_such_hand", "--out", str(tmp / "adapt")],
         ("predict",): ["--hand", "allegro", "--object", f"{MISSING}.obj"],
         ("evaluate",): ["--checkpoint", f"{MISSING}.safetensors", "--data", MISSING],
         ("bench", "hold"): ["--hand", "no_such_hand"],
