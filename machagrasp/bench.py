@@ -280,7 +280,7 @@ class BenchSynthArgs:
     json: JsonFlag = False
 
 
-GENERATORS = {"oracle": {}, "best_of_n": {"replays": True}}
+GENERATORS: dict[str, dict[str, Any]] = {"oracle": {}, "best_of_n": {"replays": True}}
 """The generators ``bench synth`` measures: the single-pre-shape closing oracle, and best-of-N pre-shapes
 on tilted proposals with a recorded perturbed replay (what the v2 data sets use)."""
 
@@ -319,9 +319,10 @@ def _synth_rate(args: BenchSynthArgs, spec: str, out: Path, extra: dict[str, Any
 def bench_synth(args: BenchSynthArgs) -> dict[str, Any]:
     per_generator: dict[str, dict[str, dict[str, Any]]] = {}
     with tempfile.TemporaryDirectory(prefix="machagrasp-bench-synth-") as tmp:
-        for gen, extra in GENERATORS.items():
+        for gen, options in GENERATORS.items():
+            extra: dict[str, Any] = dict(options)
             if gen == "best_of_n":
-                extra = {**extra, "preshapes": args.preshapes, "tilt_deg": args.tilt_deg}
+                extra.update(preshapes=args.preshapes, tilt_deg=args.tilt_deg)
             for spec in args.hands:
                 r = _synth_rate(args, spec, Path(tmp) / gen / Path(spec).stem, extra)
                 per_generator.setdefault(gen, {})[r.pop("hand")] = r
