@@ -47,6 +47,11 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
     ("bench", "synth"): ("machagrasp.bench", "bench_synth_main", "stable grasps per CPU-hour"),
     ("bench", "proposals"): ("machagrasp.bench", "bench_proposals_main", "wrist proposals per second"),
     ("bench", "predict"): ("machagrasp.bench", "bench_predict_main", "prediction latency and throughput"),
+    ("bench", "hands"): (
+        "machagrasp.bench_hands",
+        "bench_hands_main",
+        "procedural hands: analysis and synthesis yield",
+    ),
 }
 
 

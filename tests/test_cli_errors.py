@@ -40,6 +40,7 @@ def _bad_inputs(tmp: Path) -> dict[tuple[str, ...], list[str]]:
         ("bench", "synth"): ["--hands", "no_such_hand"],
         ("bench", "proposals"): ["--hand", "no_such_hand"],
         ("bench", "predict"): ["--hand", "no_such_hand"],
+        ("bench", "hands"): ["--n", "0"],
     }
 
 
