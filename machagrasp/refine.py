@@ -573,13 +573,15 @@ def _inverse(T: np.ndarray) -> np.ndarray:
 
 
 def _tested_links(hand: HandModel) -> list[tuple[int, int, Primitive]]:
-    """(link index, finger, primitive) of every finger link (on a path palm -> fingertip) whose primitive
-    is a box, cylinder or sphere."""
+    """(link index, finger, primitive) of every finger link (on a path palm body -> fingertip) whose
+    primitive is a box, cylinder or sphere. The walk stops at any link of the palm's rigid body, so a mount
+    fixed to the palm is not finger geometry."""
     finger_of_link = {}
     parent = {j.child: j for j in hand.joints}
+    palm = set(hand.palm_links) | {hand.palm_link}
     for f, tip in enumerate(hand.fingertips):
         node = tip
-        while node != hand.palm_link and node in parent:
+        while node not in palm and node in parent:
             finger_of_link[node] = f
             node = parent[node].parent
     return [
