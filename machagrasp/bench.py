@@ -445,14 +445,16 @@ class BenchPredictArgs:
     json: JsonFlag = False
 
 
-def _median_seconds(fn: Callable[[], object], repeats: int) -> tuple[float, float]:
-    """Median and 90th percentile of ``repeats`` timed calls (seconds)."""
-    ts = []
+def _median_seconds(fn: Callable[[], object], repeats: int) -> tuple[float, float, float]:
+    """Median and 90th percentile wall seconds of ``repeats`` timed calls, and their median CPU seconds
+    (process time, which on a shared machine counts the work rather than the waiting)."""
+    ts, cs = [], []
     for _ in range(repeats):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         fn()
         ts.append(time.perf_counter() - t)
-    return float(np.median(ts)), float(np.percentile(ts, 90))
+        cs.append(time.process_time() - c)
+    return float(np.median(ts)), float(np.percentile(ts, 90)), float(np.median(cs))
 
 
 def _bench_model(args: BenchPredictArgs, hand: Any) -> tuple[Any, str]:
@@ -479,23 +481,30 @@ def _latencies(
     from .predict import DecodeMode, MachaGrasp
 
     model.predict(hand, obj, T1)
-    lat, lat90 = _median_seconds(lambda: model.predict(hand, obj, T1), args.repeats)
+    lat, lat90, lat_cpu = _median_seconds(lambda: model.predict(hand, obj, T1), args.repeats)
+    poses = iter(np.tile(Tb[: min(len(Tb), 16)], (args.repeats // 16 + 1, 1, 1)))
+    lat_all, _, lat_all_cpu = _median_seconds(lambda: model.predict(hand, obj, next(poses)), args.repeats)
     model.predict(hand, obj, Tb)
-    tb, _ = _median_seconds(lambda: model.predict(hand, obj, Tb), 3)
+    tb, _, tb_cpu = _median_seconds(lambda: model.predict(hand, obj, Tb), 3)
     net_only = MachaGrasp(model.net, model.meta, model.name)
     net_only.use_decode(DecodeMode())
     net_only.predict(hand, obj, Tb)
-    lat_net, _ = _median_seconds(lambda: net_only.predict(hand, obj, T1), args.repeats)
-    tb_net, _ = _median_seconds(lambda: net_only.predict(hand, obj, Tb), 3)
+    lat_net, _, lat_net_cpu = _median_seconds(lambda: net_only.predict(hand, obj, T1), args.repeats)
+    tb_net, _, _ = _median_seconds(lambda: net_only.predict(hand, obj, Tb), 3)
 
     def from_mesh() -> None:  # load + sample + encode + predict
         MachaGrasp(model.net, model.meta, model.name).predict(hand, load_object(mesh), T1)
 
     from_mesh()
-    tm, _ = _median_seconds(from_mesh, 5)
+    tm, _, _ = _median_seconds(from_mesh, 5)
     return {
         "latency_batch1_ms": round(lat * 1000, 3),
         "latency_batch1_p90_ms": round(lat90 * 1000, 3),
+        "latency_batch1_cpu_ms": round(lat_cpu * 1000, 3),
+        "latency_batch1_over_proposals_ms": round(lat_all * 1000, 3),
+        "latency_batch1_over_proposals_cpu_ms": round(lat_all_cpu * 1000, 3),
+        "throughput_cpu_grasps_per_second": round(args.batch / tb_cpu, 1) if tb_cpu > 0 else None,
+        "network_only_latency_batch1_cpu_ms": round(lat_net_cpu * 1000, 3),
         "target_latency_ms": 2.0,
         "decode_mode": model.decode_mode(hand).label,
         "network_only_latency_batch1_ms": round(lat_net * 1000, 3),
@@ -594,7 +603,12 @@ def bench_predict_main(argv: list[str]) -> int:
         f"  torch threads {r['torch_threads']} (inter-op {r['torch_interop_threads']})",
         f"  cached embeddings, batch 1: {r['latency_batch1_ms']:.3f} ms median, "
         f"{r['latency_batch1_p90_ms']:.3f} ms p90 (target <= 2 ms)",
+        f"  batch 1 over the {min(16, r['batch'])} proposals: {r['latency_batch1_over_proposals_ms']:.3f} ms median",
         f"  batch {r['batch']}: {r['throughput_grasps_per_second']:.0f} grasps/s (target >= 2000)",
+        f"  CPU time (scheduling on a shared machine excluded): batch 1 {r['latency_batch1_cpu_ms']:.3f} ms "
+        f"({r['latency_batch1_over_proposals_cpu_ms']:.3f} ms over the proposals), batched "
+        f"{r['throughput_cpu_grasps_per_second'] or 0:.0f} grasps/s, network alone "
+        f"{r['network_only_latency_batch1_cpu_ms']:.3f} ms",
         f"  (decode mode {r['decode_mode']}; the network alone: {r['network_only_latency_batch1_ms']:.3f} ms "
         f"batch 1, {r['network_only_throughput_grasps_per_second']:.0f} grasps/s batched)",
         f"  from a raw mesh (load + sample + encode + predict): {r['from_mesh_ms']:.1f} ms (target <= 50 ms)",
