@@ -46,7 +46,8 @@ def summary_markdown(hand: HandModel) -> str:
         f"**{hand.name}**: {hand.dof} DoF, wrist link `{hand.wrist_link}`, palm `{hand.palm_link}`"
         f"{star(cfg.palm_link is not None)}",
         f"fingertips{star(cfg.fingertips is not None)}: {tips}",
-        f"approach axis {_vec(hand.approach_axis)} (wrist frame), standoff D = {hand.standoff_scale * 100:.1f} cm",
+        f"approach axis{star(getattr(cfg, 'approach_axis', None) is not None)} {_vec(hand.approach_axis)} (wrist "
+        f"frame), standoff D = {hand.standoff_scale * 100:.1f} cm",
     ]
     if cfg.source:
         lines.append(f"overrides from `{cfg.source}` (* set by them; the automatic rule is in brackets)")
@@ -118,6 +119,17 @@ def overrides_dict(panel: AnalysisPanel) -> dict[str, Any]:
     tips = [t.strip() for t in panel.fingertips.value.split(",") if t.strip()]
     if tips:
         out["fingertips"] = tips
+    axis = [t.strip() for t in panel.approach.value.replace(";", ",").split(",") if t.strip()]
+    if axis:
+        try:
+            out["approach_axis"] = [float(x) for x in axis]
+        except ValueError:
+            raise HandConfigError(
+                f"cannot read {panel.approach.value!r}",
+                source="the overrides panel",
+                element="approach_axis",
+                fix="write three numbers: x, y, z",
+            ) from None
     lock = _assignments(panel.lock.value, "lock")
     if lock:
         out["lock"] = lock
@@ -134,7 +146,7 @@ def overrides_dict(panel: AnalysisPanel) -> dict[str, Any]:
     return out
 
 
-PANEL_FIELDS = ("palm_link", "fingertips", "lock", "closing", "source")
+PANEL_FIELDS = ("palm_link", "fingertips", "approach_axis", "lock", "closing", "source")
 """The :class:`HandConfig` fields the panel edits; any other (a newer library's) is carried over unchanged."""
 
 
@@ -158,6 +170,8 @@ def fill_overrides(panel: AnalysisPanel, hand: HandModel) -> None:
     panel.palm.options = (AUTO_PALM, *links)
     set_value(panel.palm, palm)
     set_value(panel.fingertips, ", ".join(cfg.fingertips or ()))
+    axis = getattr(cfg, "approach_axis", None)
+    set_value(panel.approach, "" if axis is None else ", ".join(f"{float(x):g}" for x in axis))
     set_value(panel.closing, ", ".join(f"{k}={v:+d}" if v else f"{k}=0" for k, v in cfg.closing.items()))
     set_value(panel.lock, ", ".join(f"{k}={v:g}" for k, v in cfg.lock.items()))
 

@@ -49,6 +49,7 @@ class AnalysisPanel:
     unsure: viser.GuiMarkdownHandle
     palm: viser.GuiDropdownHandle[str]
     fingertips: viser.GuiTextHandle
+    approach: viser.GuiTextHandle
     closing: viser.GuiTextHandle
     lock: viser.GuiTextHandle
     apply: viser.GuiButtonHandle
@@ -242,6 +243,9 @@ def _analysis_panel(gui: viser.GuiApi) -> AnalysisPanel:
                 palm=gui.add_dropdown("Palm link", ("(automatic)",), initial_value="(automatic)"),
                 fingertips=gui.add_text(
                     "Fingertips", "", hint="link names, comma-separated; empty: automatic"
+                ),
+                approach=gui.add_text(
+                    "Approach axis", "", hint="x, y, z in the wrist frame; empty: automatic"
                 ),
                 closing=gui.add_text(
                     "Closing signs", "", hint="joint=+1 (closes up), joint=-1, joint=0 (spread)"

@@ -133,12 +133,21 @@ class Page:
         # A small viewport: software WebGL renders every frame on the CPU (a 1100x800 frame took ~0.5 s on
         # this loaded 2-core machine and starved every page interaction; 720x540 takes ~30 ms).
         self.page = browser.new_page(viewport=SMALL)  # type: ignore[attr-defined]
+        self.page.set_default_timeout(60_000)  # software WebGL on a CPU shared with other jobs is slow
         self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
         self.page.on("pageerror", lambda e: self.errors.append(f"pageerror: {e}"))
-        self.page.goto(url, wait_until="domcontentloaded")
-        self.page.get_by_text("Run hold test").first.wait_for(timeout=60_000)
-        # The first frames compile shaders and build the scene (seconds each): wait until frames are quick.
-        wait_for(lambda: self.frame_ms() < 250.0, timeout=60.0, what="the page to render smoothly")
+        try:
+            self.page.goto(url, wait_until="domcontentloaded")
+            self.page.get_by_text("Run hold test").first.wait_for(timeout=90_000)
+        except Exception:
+            self.page.close()  # no half-open tab left connected to the server
+            raise
+        # The first frames compile shaders and build the scene (seconds each): wait until frames are quick. On a
+        # machine loaded by other jobs software WebGL may never get there; the page still works, only slowly.
+        try:
+            wait_for(lambda: self.frame_ms() < 250.0, timeout=40.0, what="the page to render smoothly")
+        except AssertionError as e:
+            warnings.warn(f"{e} (a loaded CPU); going on", stacklevel=1)
 
     def frame_ms(self) -> float:
         """Mean time of the next 5 animation frames, ms."""
@@ -446,46 +455,48 @@ def zip_folder(folder: Path, prefix: str) -> bytes:
 
 @needs_browser
 def test_upload_zipped_hand_shows_its_analysis(tab: Page, viewer: GraspViewer, shared_dir: Path) -> None:
-    data = zip_folder(shared_dir / "hands" / "barrett", "barrett")  # the real Barrett: meshes and <mimic>
-    tab.upload(1, "barrett.zip", data)
-    wait_for(
-        lambda: viewer.state.origin is not None and viewer.state.origin.kind == "upload",
-        timeout=60.0,
-        what="the uploaded hand",
-    )
-    origin = viewer.state.origin
-    assert origin is not None and origin.upload is not None and viewer.hand.name == "barrett"
-    folder = origin.upload.folder
-    assert folder.is_dir() and (folder.stat().st_mode & 0o777) == 0o700
-    assert all(
-        g.mesh_path is None or g.mesh_path.is_relative_to(folder.resolve())
-        for lk in viewer.hand.links
-        for g in lk.collisions
-    )
-    wait_for(lambda: "uploaded (barrett.zip)" in tab.text(), what="the status line")
-    text = tab.text()
-    assert f"palm {viewer.hand.palm_link}" in text.replace("`", "") and "approach axis" in text
-    for name, role in zip(viewer.hand.dof_names, viewer.hand.roles):
-        assert name in text and role in text
-    assert "Unsure" in text
-    # Draw the analysis: palm, approach axis, fingertips and one closing arrow per flex / spread DoF.
-    tab.click_id(viewer.panels.analysis.show._impl.uuid)
-    d = viewer.analysis_drawing
-    wait_for(lambda: d is not None and d.visible and d.arrows is not None, what="the analysis drawn")
-    assert d is not None and d.tips is not None and d.arrows is not None
-    assert len(d.tips.points) == len(viewer.hand.fingertips)
-    assert len(d.arrows.points) == sum(r in ("flex", "spread") for r in viewer.hand.roles)
-    large_screenshot(tab, ARTIFACTS / "viewer_uploaded_hand.png")
-    # Its overrides are offered as a download (an upload has no folder of its own on the server).
-    tab.open_folder("Overrides (.hand.toml)", "Save .hand.toml")  # collapsed at first
-    set_value(viewer.panels.analysis.closing, f"{viewer.hand.dof_names[1]}=-1")
-    toml = tomllib.loads(tab.download("Save .hand.toml").decode())
-    assert toml["closing"] == {viewer.hand.dof_names[1]: -1}
-    assert int(viewer.hand.closing_direction[1]) == -1  # and applied
-    tab.click_id(viewer.panels.analysis.show._impl.uuid)  # hide it again
-    # Back to a bundled hand: the upload's private folder is gone.
-    viewer.load_hand("robotiq3f")
-    assert not folder.exists()
+    folder: Path | None = None
+    try:
+        data = zip_folder(shared_dir / "hands" / "barrett", "barrett")  # the real Barrett: meshes and <mimic>
+        tab.upload(1, "barrett.zip", data)
+        wait_for(
+            lambda: viewer.state.origin is not None and viewer.state.origin.kind == "upload",
+            timeout=60.0,
+            what="the uploaded hand",
+        )
+        origin = viewer.state.origin
+        assert origin is not None and origin.upload is not None and viewer.hand.name == "barrett"
+        folder = origin.upload.folder
+        assert folder.is_dir() and (folder.stat().st_mode & 0o777) == 0o700
+        assert all(
+            g.mesh_path is None or g.mesh_path.is_relative_to(folder.resolve())
+            for lk in viewer.hand.links
+            for g in lk.collisions
+        )
+        wait_for(lambda: "uploaded (barrett.zip)" in tab.text(), what="the status line")
+        text = tab.text()
+        assert f"palm {viewer.hand.palm_link}" in text.replace("`", "") and "approach axis" in text
+        for name, role in zip(viewer.hand.dof_names, viewer.hand.roles):
+            assert name in text and role in text
+        assert "Unsure" in text
+        # Draw the analysis: palm, approach axis, fingertips and one closing arrow per flex / spread DoF.
+        tab.click_id(viewer.panels.analysis.show._impl.uuid)
+        d = viewer.analysis_drawing
+        wait_for(lambda: d is not None and d.visible and d.arrows is not None, what="the analysis drawn")
+        assert d is not None and d.tips is not None and d.arrows is not None
+        assert len(d.tips.points) == len(viewer.hand.fingertips)
+        assert len(d.arrows.points) == sum(r in ("flex", "spread") for r in viewer.hand.roles)
+        large_screenshot(tab, ARTIFACTS / "viewer_uploaded_hand.png")
+        # Its overrides are offered as a download (an upload has no folder of its own on the server).
+        tab.open_folder("Overrides (.hand.toml)", "Save .hand.toml")  # collapsed at first
+        set_value(viewer.panels.analysis.closing, f"{viewer.hand.dof_names[1]}=-1")
+        toml = tomllib.loads(tab.download("Save .hand.toml").decode())
+        assert toml["closing"] == {viewer.hand.dof_names[1]: -1}
+        assert int(viewer.hand.closing_direction[1]) == -1  # and applied
+    finally:  # back to a bundled hand (also after a failure: the real meshes are slow in software WebGL)
+        set_value(viewer.panels.analysis.show, False)
+        viewer.load_hand("robotiq3f")
+    assert folder is not None and not folder.exists()  # the upload's private folder is gone
 
 
 def evil_zip(members: dict[str, bytes]) -> bytes:
@@ -577,11 +588,14 @@ def test_overrides_are_saved_beside_a_urdf_loaded_from_a_path(
     )
     assert viewer.hand.source == str(urdf)
     set_value(viewer.panels.analysis.lock, "j11=0.5")
+    set_value(viewer.panels.analysis.approach, "0, 0.5, 1")
     tab.open_folder("Overrides (.hand.toml)", "Save .hand.toml")
     tab.button("Save .hand.toml").click()  # type: ignore[attr-defined]
     saved = folder / "barrett.hand.toml"
     wait_for(saved.is_file, what="barrett.hand.toml beside the URDF")
-    assert tomllib.loads(saved.read_text()) == {"lock": {"j11": 0.5}}
+    assert tomllib.loads(saved.read_text()) == {"approach_axis": [0.0, 0.5, 1.0], "lock": {"j11": 0.5}}
+    assert np.allclose(viewer.hand.approach_axis, np.array([0.0, 0.5, 1.0]) / np.sqrt(1.25))
+    assert "approach axis *" in str(viewer.panels.analysis.summary.content)
     assert "j11" not in viewer.hand.dof_names and load_hand(urdf).dof == viewer.hand.dof == 7
     wait_for(lambda: "saved" in tab.text(), what="the saved note")
     viewer.load_hand("robotiq3f")
