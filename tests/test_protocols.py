@@ -6,6 +6,7 @@ strict, every protocol is deterministic and every result carries its protocol an
 from __future__ import annotations
 
 import functools
+
 import numpy as np
 import pytest
 from _support import get_hand

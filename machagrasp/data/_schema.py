@@ -76,7 +76,6 @@ def shard_name(index: int) -> str:
     return f"shard-{index:05d}.npz"
 
 
-
 def write_shard(path: Path, arrays: dict[str, np.ndarray]) -> None:
     atomic_write(path, lambda f: np.savez_compressed(f, allow_pickle=False, **arrays))
 
