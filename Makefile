@@ -35,14 +35,17 @@ MG := $(VENV)/bin/machagrasp
 DATA := static_assets/data
 CKPT := static_assets/checkpoints
 
+# The v2 sets: strict 2 labels, best of 4 pre-shapes per proposal, proposals tilted up to 20 deg, a recorded
+# perturbed replay (MODEL_CARD.md, "Data"). Resumable: re-run after an interruption.
+V2 := --preshapes 4 --tilt-deg 20 --replays --workers 2
 data: $(VENV)/.installed
-	$(MG) synth --out $(DATA)/train --hands shadowhand allegro barrett --objects procedural:1000,0 \
-	  --families $(TRAIN_FAMILIES) --proposals-per-object 24 --max-stable-per-object 12 --workers 2 --objects-per-shard 4
-	$(MG) synth --out $(DATA)/fewshot_robotiq3f --hands robotiq3f --objects procedural:100,1 \
-	  --families $(TRAIN_FAMILIES) --proposals-per-object 30 --max-stable-per-object 10 --workers 2 --objects-per-shard 5
 	$(MG) synth --out $(DATA)/unseen_real --hands shadowhand allegro barrett robotiq3f \
-	  --objects ../shared/assets/objects/contactdb --proposals-per-object 12 --max-stable-per-object 8 --workers 2 --objects-per-shard 1
+	  --objects ../shared/assets/objects/contactdb --proposals-per-object 12 --max-stable-per-object 8 --objects-per-shard 1 $(V2)
 	$(MG) synth --out $(DATA)/unseen_proc --hands shadowhand allegro barrett robotiq3f --objects procedural:36,99 \
-	  --families capsule tshape bottle box mug torus --proposals-per-object 12 --max-stable-per-object 8 --workers 2 --objects-per-shard 2
+	  --families capsule tshape bottle box mug torus --proposals-per-object 12 --max-stable-per-object 8 --objects-per-shard 2 $(V2)
+	$(MG) synth --out $(DATA)/fewshot_robotiq3f --hands robotiq3f --objects procedural:100,1 \
+	  --families $(TRAIN_FAMILIES) --proposals-per-object 14 --max-stable-per-object 10 --objects-per-shard 5 $(V2)
+	$(MG) synth --out $(DATA)/train --hands shadowhand allegro barrett --objects procedural:1050,0 \
+	  --families $(TRAIN_FAMILIES) --proposals-per-object 24 --max-stable-per-object 20 --objects-per-shard 5 $(V2)
 
 .PHONY: data
