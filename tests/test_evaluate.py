@@ -120,6 +120,7 @@ def test_stored_grasps_reproduce_and_the_oracle_recloses_them(strict_run, setup)
     stored = rep["stored"]["strict"]
     assert stored["n"] == n_test and stored["rate"] == 1.0
     assert stored["mean_abs_error"] == 0.0 and stored["over_closing_rate"] == 0.0
+    assert stored["mean_tip_error_mm"] == 0.0  # the same q puts every fingertip in the same place
     # the oracle closes again from the open pre-shape at the stored (already closed-on) wrist pose: it lands
     # on nearly the same q, but the run does not replay the original proposal, so it is not 1.0 by construction
     oracle = rep["oracle"]["strict"]
@@ -132,6 +133,11 @@ def test_stored_grasps_reproduce_and_the_oracle_recloses_them(strict_run, setup)
         assert r["n"] == n_test
         assert r["mean_abs_error"] >= 0 and 0 <= r["over_closing_rate"] <= 1
         assert len(r["mean_abs_error_per_joint"]) == 8  # barrett's DoF
+        assert r["mean_tip_error_mm"] > 0.5  # every start differs from the stored q somewhere
+    # a constant start far from the stored grasps puts the fingertips centimetres off; the oracle's re-closing,
+    # near the stored q (MAE < 0.1 rad), much less
+    assert rep["open"]["strict"]["mean_tip_error_mm"] > 10.0
+    assert oracle["mean_tip_error_mm"] < rep["open"]["strict"]["mean_tip_error_mm"]
     assert (
         rep["mid"]["strict"]["mean_abs_error_per_joint"]
         != rep["mid+decode"]["strict"]["mean_abs_error_per_joint"]

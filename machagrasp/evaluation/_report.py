@@ -118,10 +118,11 @@ def _joint_errors(out: dict[str, Any], protocol: str) -> list[str]:
         "",
         "Mean absolute error (rad, m for prismatic joints); over-closing: share of grasps where a joint closes "
         "past the stored q by more than the hold test's squeeze (10 % of its range); closing error: mean "
-        "signed error along the closing direction (> 0: more closed).",
+        "signed error along the closing direction (> 0: more closed); fingertip error: mean distance (mm) "
+        "between each fingertip at the predicted and at the stored q, in the wrist frame.",
         "",
-        "| hand | method | MAE | over-closing | closing error |",
-        "|---|---|---|---|---|",
+        "| hand | method | MAE | over-closing | closing error | fingertip error |",
+        "|---|---|---|---|---|---|",
     ]
     for h in out["hands"]:
         for m in out["methods"]:
@@ -130,9 +131,14 @@ def _joint_errors(out: dict[str, Any], protocol: str) -> list[str]:
                 continue
             lines.append(
                 f"| {h} | {label(m)} | {r['mean_abs_error']:.4f} | {100 * r['over_closing_rate']:.1f} % | "
-                f"{r['mean_closing_error']:+.4f} |"
+                f"{r['mean_closing_error']:+.4f} | {_mm(r.get('mean_tip_error_mm'))} |"
             )
     return [*lines, ""]
+
+
+def _mm(x: float | None) -> str:
+    """A fingertip error in mm, or a dash where it was not measured (older results)."""
+    return "–" if x is None else f"{x:.1f} mm"
 
 
 def _margin_sweep(out: dict[str, Any]) -> list[str]:

@@ -82,6 +82,9 @@ def _row(key: GroupKey, recs: list[dict[str, Any]], proposal_seconds: float) -> 
         row["mean_abs_error_per_joint"] = [round(float(x), 5) for x in e.mean(axis=0)]
         row["mean_closing_error"] = round(float(c.mean()), 5)
         row["over_closing_rate"] = round(float(over.mean()), 4)
+        tips = [r["tip_error"] for r in recs if r.get("tip_error") is not None]
+        if tips:
+            row["mean_tip_error_mm"] = round(1000 * float(np.concatenate(tips).mean()), 3)
     return row
 
 

@@ -13,6 +13,7 @@ import zlib
 from typing import Any
 
 import numpy as np
+import torch
 
 from ..errors import ConfigError
 from ._baselines import object_descriptor
@@ -82,10 +83,11 @@ class UnitRun:
     ) -> None:
         """Hold-test a method's articulations and record them, with joint errors where q_gt is known."""
         hand = self.hand
-        err = clos = None
+        err = clos = tip = None
         if q_gt is not None and len(q):
             err = np.abs(q - q_gt)
             clos = ((q - q_gt) * hand.closing_direction)[:, hand.closing_direction != 0]
+            tip = self.tip_error(q, q_gt)
         for p, (ok, reasons, hold_s) in self.hold(T, q).items():
             self.out["records"].append(
                 {
@@ -99,8 +101,16 @@ class UnitRun:
                     "abs_error": err,
                     "closing_error": clos,
                     "over_closed": None if clos is None else np.any(clos > self.flex_squeeze + 1e-9, axis=1),
+                    "tip_error": tip,
                 }
             )
+
+    def tip_error(self, q: np.ndarray, q_gt: np.ndarray) -> np.ndarray:
+        """(N,) each grasp's fingertip position error (m): the mean over fingertips of the distance between
+        the tip points at ``q`` and at the stored ``q_gt`` (wrist frame, so the wrist pose cancels)."""
+        kin = self.hand.kinematics(torch.float64)
+        tips = kin.tip_positions(np.concatenate([q, q_gt])).detach().numpy()  # (2N, n_tips, 3)
+        return np.linalg.norm(tips[: len(q)] - tips[len(q) :], axis=-1).mean(axis=-1)
 
     def predict(self, name: str, T: np.ndarray, mode: Any = None) -> tuple[np.ndarray, float]:
         """Model ``name``'s articulations at T and the seconds it took, encodings not cached; ``mode`` (a
