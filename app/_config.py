@@ -35,6 +35,10 @@ class ViewerConfig:
     """Proposals in a gallery, by default (the panel's "Proposals" number changes it)."""
     proposal_seed: int = 0
     """Seed of the "next proposal" sampler."""
+    adapt_dir: Path | None = None
+    """Where "Adapt to this hand" keeps its run folders (default: ``viewer-adapt`` in the MachaGrasp cache,
+    ``~/.cache/machagrasp``); the same hand, overrides, base checkpoint and size reuse one folder, so a rerun
+    resumes."""
     torch_threads: int = 1
     """torch intra-op threads (0: leave torch's default). The per-move model work is a few small matrices:
     one thread avoids oversubscribing a shared CPU (2 threads under load ran 100x slower here)."""

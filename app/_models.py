@@ -64,6 +64,10 @@ class ModelSlots:
             self._cache[path] = load_predictor(path)
         return self._cache[path]
 
+    def forget(self, path: Path) -> None:
+        """Drop the cached model of ``path`` (the file was rewritten); the next :meth:`get` reads it again."""
+        self._cache.pop(path, None)
+
     def setup(self, predictor: Predictor | None, compare: Predictor | None, hand: HandModel) -> None:
         """Fill both slots: injected models (plus any checkpoint path in the config), or the config's
         checkpoint paths, falling back to ``hand``'s default (KAL, MSE) pair. Failures are recorded in

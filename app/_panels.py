@@ -73,6 +73,19 @@ class GalleryPanel:
 
 
 @dataclass
+class AdaptPanel:
+    """ "Adapt to this hand": ``machagrasp adapt`` on the current hand in a subprocess, its progress and its
+    before/after hold-test figures (wired in :mod:`app._wiring_lab`, run by :mod:`app._adapt_panel`)."""
+
+    size: viser.GuiDropdownHandle[str]
+    start: viser.GuiButtonHandle
+    cancel: viser.GuiButtonHandle
+    progress: GuiProgressBarHandle
+    status: viser.GuiMarkdownHandle
+    result: viser.GuiMarkdownHandle
+
+
+@dataclass
 class ExportPanel:
     json: viser.GuiButtonHandle
     mjcf: viser.GuiButtonHandle
@@ -143,6 +156,7 @@ class Panels:
     compare: ComparePanel
     hold: HoldPanel
     gallery: GalleryPanel
+    adapt: AdaptPanel
     export: ExportPanel
     kal: KalPanel
 
@@ -159,9 +173,11 @@ def build_panels(
     paths: str,
     paths_enabled: bool,
     gallery_size: int,
+    adapt_sizes: Sequence[str] = ("Quick", "Standard"),
 ) -> Panels:
     """Every panel, top to bottom. ``hands`` / ``objects``: the dropdown choices (bundled ones); ``paths``:
-    where typed paths may point (the path fields are disabled when ``paths_enabled`` is false)."""
+    where typed paths may point (the path fields are disabled when ``paths_enabled`` is false); ``adapt_sizes``:
+    the run sizes of "Adapt to this hand", the first one preselected."""
     return Panels(
         hand_object=_hand_object_panel(
             gui, hands, hand, objects, object_name, max_upload_mb, paths=paths, paths_enabled=paths_enabled
@@ -173,6 +189,7 @@ def build_panels(
         compare=_compare_panel(gui),
         hold=_hold_panel(gui),
         gallery=_gallery_panel(gui, gallery_size),
+        adapt=_adapt_panel(gui, adapt_sizes),
         export=_export_panel(gui),
         kal=_kal_panel(gui),
     )
@@ -271,6 +288,29 @@ def _gallery_panel(gui: viser.GuiApi, size: int) -> GalleryPanel:
         nxt = gui.add_button("Next grasp (J)", icon=viser.Icon.ARROW_DOWN)
         rows_folder = gui.add_folder("Ranked grasps")
     return GalleryPanel(n, fill, cancel, progress, status, only, previous, nxt, rows_folder, [])
+
+
+def _adapt_panel(gui: viser.GuiApi, sizes: Sequence[str]) -> AdaptPanel:
+    with gui.add_folder("Adapt to this hand", expand_by_default=False):
+        return AdaptPanel(
+            size=gui.add_dropdown(
+                "Run size",
+                tuple(sizes),
+                initial_value=sizes[0],
+                hint="Quick: 40 few-shot objects, 15 epochs, 6 held-out objects (about a minute on 2 cores); "
+                "Standard: machagrasp adapt's defaults (about 5 minutes)",
+            ),
+            start=gui.add_button(
+                "Adapt to this hand",
+                icon=viser.Icon.WAND,
+                hint="machagrasp adapt from the main checkpoint, in a background process (one at a time; a "
+                "rerun resumes)",
+            ),
+            cancel=gui.add_button("Cancel adaptation", disabled=True),
+            progress=gui.add_progress_bar(0.0, visible=False),
+            status=gui.add_markdown(""),
+            result=gui.add_markdown(""),
+        )
 
 
 def _export_panel(gui: viser.GuiApi) -> ExportPanel:

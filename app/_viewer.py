@@ -13,7 +13,9 @@ Everything the viewer *does* is a library call (``load_hand``, ``resolve_object`
 - :mod:`app._access`, :mod:`app._archive`, :mod:`app._upload_guard`: which server paths a visitor may name,
   zipped hands, uploads capped before they are buffered;
 - :mod:`app._analysis`: the hand analysis panel and its 3D drawing; :mod:`app._gallery`: the grasp gallery;
-  :mod:`app._exports`: the export panel's files (through :mod:`machagrasp.export`).
+  :mod:`app._exports`: the export panel's files (through :mod:`machagrasp.export`);
+- :mod:`app._adapt_panel` and :mod:`app._adapt_jobs`: "Adapt to this hand" (``machagrasp adapt`` in a child
+  process).
 
 Threads:
 - viser runs GUI and gizmo callbacks in its thread pool;
@@ -21,7 +23,9 @@ Threads:
   drag never queues up predictions; the time from a wrist update to the articulation being sent is
   recorded in :attr:`GraspViewer.latencies_ms`;
 - hold tests run in their own thread (:class:`app._hold_jobs.HoldJobs`), playback in another.
-- galleries fill in their own thread (:class:`app._gallery.GalleryJobs`), each with its own MuJoCo scenes.
+- galleries fill in their own thread (:class:`app._gallery.GalleryJobs`), each with its own MuJoCo scenes;
+- an adaptation runs in a child process in its own process group, watched by a thread
+  (:class:`app._adapt_jobs.AdaptJob`); one at a time.
 All state and scene writes happen under one re-entrant lock. Every browser tab shares one scene and one GUI
 (a demo shows one grasp to a room); several visitors dragging at once only race to set the newest pose.
 """
@@ -38,6 +42,7 @@ import numpy as np
 import torch
 import viser
 
+from machagrasp._paths import cache_dir
 from machagrasp.errors import MachaGraspError, UploadTooLargeError
 from machagrasp.export import Grasp, gallery_npz, grasp_json, hand_config_toml, mjcf_scene, save_hand_config
 from machagrasp.hand import HandConfig, HandModel
@@ -46,6 +51,8 @@ from machagrasp.sim import propose_wrist_poses, wrist_from_surface
 
 from . import _exports
 from ._access import PathPolicy
+from ._adapt_jobs import AdaptOutcome
+from ._adapt_panel import SIZES, HandAdaptation, use_adapted
 from ._analysis import AnalysisDrawing, fill_overrides
 from ._archive import ArchiveLimits
 from ._config import ViewerConfig
@@ -136,6 +143,9 @@ class GraspViewer:
         self.holds = HoldResults(self.panels.hold, self.state, self._scenes)
         self.playback = Playback(self.server, self.state, self.scene, self.panels.hold)
         self.gallery_view = GalleryView(self.server.gui, self.panels.gallery, self.state, self.show_grasp)
+        self.adaptation = HandAdaptation(
+            self.panels.adapt, self.state, self._adapt_dir, lambda outcome: use_adapted(self, outcome)
+        )
         wire_callbacks(self)
         wire_lab_callbacks(self)
         self._updates = UpdateWorker(self._apply_wrist, self._on_update_error)
@@ -159,6 +169,7 @@ class GraspViewer:
             paths=self.policy.describe(),
             paths_enabled=self.policy.enabled,
             gallery_size=cfg.gallery_size,
+            adapt_sizes=tuple(SIZES),
         )
         set_value(panels.model.checkpoint, str(st.primary.checkpoint or ""))
         set_value(panels.compare.checkpoint, str(st.compare.checkpoint or ""))
@@ -592,6 +603,31 @@ class GraspViewer:
         self.panels.export.snippet.content = _exports.snippet_html(code, note)
         return code
 
+    # ------------------------------------------------------------------------------------------------
+    # Adapt to this hand
+    # ------------------------------------------------------------------------------------------------
+    def adapt_hand(
+        self, size: str | None = None, *, wait: bool = False, timeout: float = 3600.0
+    ) -> AdaptOutcome | None:
+        """Run ``machagrasp adapt`` on the shown hand from the main checkpoint in a child process, with the
+        ``size`` options (``Quick`` or ``Standard``; default: the panel's choice); progress and figures show
+        in the panel, and on success the adapted checkpoint becomes the main model (the base the compare
+        one). With ``wait``, block and return how it ended (else ``None``). Raises :class:`MachaGraspError`
+        while another adaptation runs (one at a time), or when the main model is no checkpoint file."""
+        self.adaptation.start(size)
+        if not wait:
+            return None
+        if not self.adaptation.job.wait(timeout):
+            raise MachaGraspError(f"the adaptation took longer than {timeout:.0f} s (it is still running)")
+        return self.adaptation.job.last
+
+    def cancel_adaptation(self) -> bool:
+        """Kill the running adaptation's process group; ``False`` when none runs. A rerun resumes it."""
+        return self.adaptation.cancel()
+
+    def _adapt_dir(self) -> Path:
+        return self.config.adapt_dir or cache_dir() / "viewer-adapt"
+
     def apply_compare_visibility(self) -> None:
         """Draw the compare hand iff it is switched on and has a model; its controls need a model."""
         self.scene.apply_compare_visibility()
@@ -633,11 +669,13 @@ class GraspViewer:
         return out
 
     def stop(self) -> None:
-        """Stop the server (the port is free afterwards) and the viewer's threads; an uploaded hand's folder is
+        """Stop the server (the port is free afterwards) and the viewer's threads; a running adaptation is
+        cancelled (its process group killed; a later viewer resumes it) and an uploaded hand's folder is
         removed. Idempotent."""
         if not self._updates.request_stop():
             return
         self.gallery_jobs.cancel()
+        self.adaptation.cancel()
         with self.state.lock:
             self.playback.stop()
         self._updates.join(timeout=5.0)

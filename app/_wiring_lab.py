@@ -1,5 +1,5 @@
 """The callbacks of the panels a visiting lab uses: the zipped-hand upload, the hand analysis and its
-overrides, the grasp gallery (and its J / K keys) and the exports. Each widget event becomes a
+overrides, the grasp gallery (and its J / K keys), "Adapt to this hand" and the exports. Each widget event becomes a
 :class:`~app.GraspViewer` call; errors go through :func:`app._errors.guard` (status line + notification)."""
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ def wire_lab_callbacks(viewer: GraspViewer) -> None:
     _wire_hand_upload(viewer)
     _wire_analysis(viewer)
     _wire_gallery(viewer)
+    _wire_adapt(viewer)
     _wire_export(viewer)
 
 
@@ -120,6 +121,27 @@ def _wire_gallery(viewer: GraspViewer) -> None:
                 report(f"**Error:** {e}")
 
         command.on_trigger(step)
+
+
+def _wire_adapt(viewer: GraspViewer) -> None:
+    """Start (refused while one runs: the error and a notification) and cancel an adaptation."""
+    a = viewer.panels.adapt
+
+    def report(text: str) -> None:
+        a.status.content = text
+
+    guarded = guard(report)
+
+    @a.start.on_click
+    @guarded
+    def _(_: viser.GuiEvent) -> None:
+        viewer.adapt_hand()
+
+    @a.cancel.on_click
+    @guarded
+    def _(_: viser.GuiEvent) -> None:
+        if not viewer.cancel_adaptation():
+            report("no adaptation is running")
 
 
 def _wire_export(viewer: GraspViewer) -> None:

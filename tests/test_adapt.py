@@ -50,7 +50,7 @@ def _adapt(out: Path, *extra: str) -> tuple[int, str, str]:
 def tiny_run(tmp_path_factory) -> tuple[Path, str]:
     """(run folder, what the command printed) of one tiny adapt run (about a minute on 2 cores)."""
     out = tmp_path_factory.mktemp("adapt") / "run"
-    code, stdout, stderr = _adapt(out)
+    code, stdout, stderr = _adapt(out, "--progress-file", str(out.parent / "progress.json"))
     assert code == 0, stderr[-3000:]
     return out, stdout
 
@@ -83,6 +83,13 @@ def test_every_stage_leaves_its_output(tiny_run):
     for entry in record["stages"].values():
         assert entry["wall_s"] > 0 and entry["cpu_s"] >= 0
     assert record["stages"]["synthesis"]["generator"] == "single-pre-shape oracle"
+
+
+def test_the_progress_file_ends_done_with_the_checkpoint(tiny_run):
+    out, _ = tiny_run
+    d = json.loads((out.parent / "progress.json").read_text())
+    assert (d["state"], d["stage"], d["fraction"]) == ("done", "evaluation", 1.0)
+    assert d["checkpoint"] == str(out / "adapted.safetensors")
 
 
 def test_before_and_after_are_tested_at_the_same_poses(tiny_run):

@@ -214,7 +214,7 @@ def test_page_loads_without_console_errors(tab: Page, viewer: GraspViewer) -> No
 def test_panels_exist(tab: Page) -> None:
     text = tab.text()
     panels = ("Hand & object", "Hand analysis", "Wrist", "Model", "Eigengrasps", "Compare", "Hold test")
-    panels += ("Grasp gallery", "Export", "KAL weights")
+    panels += ("Grasp gallery", "Adapt to this hand", "Export", "KAL weights")
     buttons = ("Next proposal", "Reset wrist", "Predict now", "Run hold test", "Load hand from path")
     buttons += ("Fill gallery", "Grasp as JSON", "MuJoCo scene (MJCF)", "Gallery as .npz", "Copy as Python")
     widgets = ("Hand", "Object", "Upload object mesh", "Upload hand", "Mode", "Show compare hand", "Layout")

@@ -95,6 +95,9 @@ class AdaptArgs:
     """Print the run's summary as one JSON object instead of the tables."""
     progress: bool = True
     """Progress bars with an ETA (on stderr)."""
+    progress_file: Path | None = None
+    """Also keep the progress in this JSON file, rewritten as each stage advances (stage, steps done, the
+    run's fraction; ``state`` ``done`` at the end): for a program that watches the run, e.g. the viewer."""
 
 
 def base_checkpoint(args: AdaptArgs) -> Path:
@@ -104,7 +107,8 @@ def base_checkpoint(args: AdaptArgs) -> Path:
 
 def stage_options(args: AdaptArgs, hand_hash: str, base_sha: str) -> dict[str, dict[str, Any]]:
     """stage -> the options its output depends on. A resumed run must match every stage already done; the
-    options that only change speed or display (workers, threads, json, progress) are not among them."""
+    options that only change speed or display (workers, threads, json, progress, progress_file) are not
+    among them."""
     return {
         "synthesis": {
             "urdf_hash": hand_hash,

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import functools
 import zlib
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -80,8 +81,15 @@ def _holds(tester: Any, T: np.ndarray, q: np.ndarray) -> dict[str, list]:
     return {"success": [bool(r.success) for r in results], "reasons": [r.reason for r in results]}
 
 
-def run_heldout(tasks: list[ObjectTask], workers: int, desc: str, progress: bool) -> list[dict[str, Any]]:
-    """Every object's results, in the order of ``tasks``, with a progress bar over the objects."""
+def run_heldout(
+    tasks: list[ObjectTask],
+    workers: int,
+    desc: str,
+    progress: bool,
+    on_object: Callable[[int], None] | None = None,
+) -> list[dict[str, Any]]:
+    """Every object's results, in the order of ``tasks``, with a progress bar over the objects (and
+    ``on_object(objects done)`` at the start and after each one)."""
     from tqdm import tqdm
 
     from .._procs import map_unordered, single_thread_worker
@@ -89,6 +97,8 @@ def run_heldout(tasks: list[ObjectTask], workers: int, desc: str, progress: bool
     results: dict[str, dict[str, Any]] = {}
     tally = {"before": 0, "after": 0, "n": 0}
     bar = tqdm(total=len(tasks), desc=desc, unit="object", disable=not progress)
+    if on_object is not None:
+        on_object(0)
     try:
         init = single_thread_worker if workers > 1 else None
         for res in map_unordered(evaluate_object, tasks, workers, initializer=init):
@@ -101,6 +111,8 @@ def run_heldout(tasks: list[ObjectTask], workers: int, desc: str, progress: bool
                 poses=tally["n"], before=f"{tally['before'] / n:.0%}", after=f"{tally['after'] / n:.0%}"
             )
             bar.update(1)
+            if on_object is not None:
+                on_object(len(results))
     finally:
         bar.close()
     return [results[t.object_id] for t in tasks]

@@ -17,6 +17,7 @@ from .._io import atomic_write_json
 from ..errors import ConfigError
 from ._args import STAGES, AdaptArgs, base_checkpoint, stage_options
 from ._folder import AdaptFolder, cpu_seconds, timed
+from ._progress import report_done, report_progress
 
 
 @dataclass(frozen=True)
@@ -132,6 +133,11 @@ def _done(ran: bool) -> str:
     return "" if ran else " (done before)"
 
 
+def _skipped(args: AdaptArgs, stage: str) -> None:
+    """A stage found done: its share of ``--progress-file`` is complete."""
+    report_progress(args.progress_file, stage, 1, 1, "step")
+
+
 def _drop_later(folder: AdaptFolder, stage: str) -> None:
     """A stage that ran makes every later stage's output stale: remove it (and its record)."""
     later = STAGES[STAGES.index(stage) + 1 :]
@@ -165,6 +171,8 @@ def _synthesis(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) ->
             run_synthesis(args, folder, cfg, "synthesis")
         folder.finish("synthesis", {**t, **synthesis_counts(folder), "generator": oracle})
         _drop_later(folder, "synthesis")
+    else:
+        _skipped(args, "synthesis")
     counts = folder.record["stages"]["synthesis"]
     _say(
         args,
@@ -183,11 +191,16 @@ def _finetune(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) -> 
     if ran:
         with timed() as t:
             summary = run_finetune(
-                finetune_args(args, folder, plan.base, plan.hand_name), "fine-tuning", args.progress
+                finetune_args(args, folder, plan.base, plan.hand_name),
+                "fine-tuning",
+                args.progress,
+                on_epoch=lambda n: report_progress(args.progress_file, "finetune", n, args.epochs, "epoch"),
             )
         keep = ("epochs", "best_val_loss", "train_grasps", "val_grasps")
         folder.finish("finetune", {**t, **{k: summary[k] for k in keep}, "val_mae": summary["val"]["mae"]})
         _drop_later(folder, "finetune")
+    else:
+        _skipped(args, "finetune")
     s = folder.record["stages"]["finetune"]
     _say(
         args,
@@ -209,12 +222,14 @@ def _calibration(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) 
     )
     ran = fresh or not folder.checkpoint.is_file() or "calibration" not in folder.record["stages"]
     if ran:
+        report_progress(args.progress_file, "calibration", 0, 1, "sweep")
         with timed() as t:
             res = run_calibration(calibrate_args(args, folder, plan.hand_name), folder, args.progress)
         rates = res["per_hand"][plan.hand_name]
         n = min(args.calibration_grasps, folder.record["stages"]["finetune"]["val_grasps"])
         folder.finish("calibration", {**t, "best": res["best_label"], "rates": rates, "grasps": n})
         _drop_later(folder, "calibration")
+    _skipped(args, "calibration")
     s = folder.record["stages"]["calibration"]
     _say(
         args,
@@ -248,7 +263,15 @@ def _evaluation(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) -
             for o in plan.eval_objects
         ]
         with timed() as t:
-            per_object = run_heldout(tasks, args.workers, "evaluation", args.progress)
+            per_object = run_heldout(
+                tasks,
+                args.workers,
+                "evaluation",
+                args.progress,
+                on_object=lambda n: report_progress(
+                    args.progress_file, "evaluation", n, len(tasks), "object"
+                ),
+            )
         summary = summarise(per_object)
         atomic_write_json(folder.evaluation, {"summary": summary, "per_object": per_object})
         folder.finish("evaluation", {**t, "objects": summary["objects"], "poses": summary["poses"]})
@@ -273,6 +296,7 @@ def adapt(args: AdaptArgs) -> dict[str, Any]:
         if fresh:
             ran.append(stage)
     evaluation = json.loads(folder.evaluation.read_text())["summary"]
+    report_done(args.progress_file, folder.checkpoint)
     return {
         "checkpoint": str(folder.checkpoint),
         "hand": plan.hand_name,

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import csv
 import threading
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +16,7 @@ from .._io import atomic_write_json
 from ..errors import TooFewGraspsError
 from ._args import AdaptArgs
 from ._folder import AdaptFolder
+from ._progress import report_progress
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -48,8 +50,8 @@ def synthesis_pending(folder: AdaptFolder, cfg: Any) -> list[int]:
 
 
 def run_synthesis(args: AdaptArgs, folder: AdaptFolder, cfg: Any, desc: str) -> None:
-    """Synthesise the pending shards (``workers`` processes), one progress step per shard, then store the
-    counts in the manifest as ``machagrasp synth`` does."""
+    """Synthesise the pending shards (``workers`` processes), one progress step per shard (on the bar and in
+    ``--progress-file``), then store the counts in the manifest as ``machagrasp synth`` does."""
     from tqdm import tqdm
 
     from ..data._schema import read_manifest, write_manifest
@@ -60,11 +62,14 @@ def run_synthesis(args: AdaptArgs, folder: AdaptFolder, cfg: Any, desc: str) -> 
     total = manifest["n_shards"]
     stable = attempts = 0
     bar = tqdm(total=total, initial=total - len(todo), desc=desc, unit="shard", disable=not args.progress)
+    done = total - len(todo)  # counted here: a disabled bar counts nothing
+    report_progress(args.progress_file, "synthesis", done, total, "shard")
     try:
         for res in iter_synthesis(folder.data, manifest, todo, args.workers):
-            stable, attempts = stable + res["stable"], attempts + res["attempts"]
+            stable, attempts, done = stable + res["stable"], attempts + res["attempts"], done + 1
             bar.set_postfix(stable=stable, yield_=f"{stable / max(attempts, 1):.0%}")
             bar.update(1)
+            report_progress(args.progress_file, "synthesis", done, total, "shard")
     finally:
         bar.close()
         manifest = read_manifest(folder.data)
@@ -144,30 +149,46 @@ def finetune_done(folder: AdaptFolder, epochs: int) -> bool:
     ) is not None
 
 
-def run_finetune(ft_args: Any, desc: str, progress: bool) -> dict[str, Any]:
-    """Fine-tune (resuming a half-done run) with one progress step per epoch; the run's summary."""
+def run_finetune(
+    ft_args: Any, desc: str, progress: bool, on_epoch: Callable[[int], None] | None = None
+) -> dict[str, Any]:
+    """Fine-tune (resuming a half-done run) with one progress step per epoch (``on_epoch(epochs done)`` too);
+    the run's summary."""
     from ..training.finetune import finetune
 
-    with EpochBar(ft_args.out / "log.csv", ft_args.epochs, desc, progress):
+    with EpochBar(ft_args.out / "log.csv", ft_args.epochs, desc, progress, on_epoch=on_epoch):
         return finetune(ft_args, progress=False)
 
 
 class EpochBar:
     """A progress bar over a training run's epochs, fed from its ``log.csv`` (one row per finished epoch)
-    by a polling thread while the run trains in this one."""
+    by a polling thread while the run trains in this one; ``on_epoch(epochs done)`` is called at the start and
+    whenever that count grows."""
 
-    def __init__(self, log: Path, epochs: int, desc: str, enabled: bool, every_s: float = 0.5) -> None:
+    def __init__(
+        self,
+        log: Path,
+        epochs: int,
+        desc: str,
+        enabled: bool,
+        every_s: float = 0.5,
+        on_epoch: Callable[[int], None] | None = None,
+    ) -> None:
         self.log, self.epochs, self.desc, self.enabled, self.every_s = log, epochs, desc, enabled, every_s
+        self.on_epoch = on_epoch
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._poll, daemon=True)
 
     def __enter__(self) -> EpochBar:
         from tqdm import tqdm
 
-        done = min(len(self._rows()), self.epochs)
+        self.done = min(len(self._rows()), self.epochs)
+        """Epochs counted so far (a disabled bar counts nothing itself)."""
         self.bar = tqdm(
-            total=self.epochs, initial=done, desc=self.desc, unit="epoch", disable=not self.enabled
+            total=self.epochs, initial=self.done, desc=self.desc, unit="epoch", disable=not self.enabled
         )
+        if self.on_epoch is not None:
+            self.on_epoch(self.done)
         self._thread.start()
         return self
 
@@ -192,9 +213,13 @@ class EpochBar:
 
     def _update(self) -> None:
         rows = self._rows()
-        if len(rows) > self.bar.n:
+        done = min(len(rows), self.epochs)
+        if done > self.done:
             self.bar.set_postfix(val_mae=f"{rows[-1]['val_mae']} rad", refresh=False)
-            self.bar.update(min(len(rows), self.epochs) - self.bar.n)
+            self.bar.update(done - self.done)
+            self.done = done
+            if self.on_epoch is not None:
+                self.on_epoch(done)
 
 
 # ---------------------------------------------------------------------------------------------------
