@@ -52,6 +52,51 @@ minutes on 2 cores)."""
 
 CommandFn = Callable[[str, Path, Path, Path, Sequence[str]], list[str]]
 
+ETA_MIN_GAIN = 0.02
+"""The share of the run that must have been done since the first progress reading before an ETA is shown."""
+ETA_MIN_SECONDS = 3.0
+"""… and the seconds that must have passed since it (the first readings of a run come in a burst)."""
+
+
+def eta_seconds(
+    elapsed_s: float, fraction: float, start_fraction: float = 0.0, *, done: bool = False
+) -> float | None:
+    """The seconds left, extrapolated linearly from the share done in ``elapsed_s`` (``fraction`` now,
+    ``start_fraction`` when the clock started: a resumed run starts part done); ``0.0`` once ``done`` or at
+    ``fraction`` 1, ``None`` ("estimating") before ``ETA_MIN_GAIN`` of the run in ``ETA_MIN_SECONDS``.
+
+    Every stage counts alike in the fraction (:mod:`machagrasp.adapt._progress`) but they do not take alike,
+    so this is a rough figure that corrects itself as the run goes."""
+    if done or fraction >= 1.0:
+        return 0.0
+    gained = fraction - start_fraction
+    if gained < ETA_MIN_GAIN or elapsed_s < ETA_MIN_SECONDS:
+        return None
+    return elapsed_s * (1.0 - fraction) / gained
+
+
+def eta_text(seconds: float | None) -> str:
+    """``estimating…``, ``done``, ``~40 s left``, ``~3 min left`` or ``~1 h 05 min left``."""
+    if seconds is None:
+        return "estimating…"
+    if seconds <= 0.0:
+        return "done"
+    if seconds < 60.0:
+        return f"~{max(5, 5 * round(seconds / 5))} s left"
+    minutes = round(seconds / 60.0)
+    if minutes < 60:
+        return f"~{minutes} min left"
+    return f"~{minutes // 60} h {minutes % 60:02d} min left"
+
+
+def kept_share(previous: AdaptProgress | None, reading: AdaptProgress) -> float:
+    """The share of the run ``reading`` shows done that took no work since ``previous``: at a stage's first
+    reading, what it found done already (a resumed run's kept shards or epochs, or the whole stage when it was
+    done before). The ETA leaves it out of the run's rate."""
+    if previous is None or previous.stage == reading.stage:
+        return 0.0
+    return max(reading.fraction - previous.fraction, 0.0)
+
 
 def adapt_command(hand: str, base: Path, out: Path, progress_file: Path, options: Sequence[str]) -> list[str]:
     """The ``machagrasp adapt`` command line for ``hand`` from ``base`` into ``out`` (``--json`` summary on
@@ -182,6 +227,10 @@ class HandAdaptation:
         """Builds the command line (tests put a stand-in for ``machagrasp adapt`` here)."""
         self._start_lock = threading.Lock()
         self._t0 = time.monotonic()
+        self._eta_from: tuple[float, float] | None = None
+        """(time, fraction) the running run's ETA is measured from: its first progress reading (the child's
+        start-up left out), the fraction raised by each :func:`kept_share`."""
+        self._last: AdaptProgress | None = None
         self._bases: dict[Path, Path] = {}
         """adapted checkpoint -> its base: adapting with an adapted main model starts from its base again
         (and so finds its own run folder, finished), rather than fine-tuning twice."""
@@ -221,7 +270,7 @@ class HandAdaptation:
             if not started:
                 self._refuse_if_busy()
                 raise MachaGraspError("an adaptation is already running", fix="wait for it")
-            self._t0 = time.monotonic()
+            self._t0, self._eta_from, self._last = time.monotonic(), None, None
             self._show_running(f"**{hand.name}** ({chosen.lower()}): starting … (run folder `{out}`)")
         return request
 
@@ -252,8 +301,16 @@ class HandAdaptation:
         p = self._panel
         set_value(p.progress, 100.0 * progress.fraction)
         req = self.job.request
-        elapsed = time.monotonic() - self._t0
-        p.status.content = f"**{req.label if req else ''}**: {progress.text()} … ({elapsed:.0f} s)"
+        now = time.monotonic()
+        if self._eta_from is None:
+            self._eta_from = (now, progress.fraction)
+        else:
+            self._eta_from = (self._eta_from[0], self._eta_from[1] + kept_share(self._last, progress))
+        self._last = progress
+        t_from, f_from = self._eta_from
+        eta = eta_seconds(now - t_from, progress.fraction, f_from, done=progress.state == "done")
+        times = f"{now - self._t0:.0f} s elapsed, {eta_text(eta)}"
+        p.status.content = f"**{req.label if req else ''}**: {progress.text()} … ({times})"
 
     def _on_done(self, outcome: AdaptOutcome) -> None:
         p, req = self._panel, outcome.request

@@ -95,7 +95,7 @@ def checkpoints(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
 
 
 @pytest.fixture(scope="module")
-def viewer(checkpoints: tuple[Path, Path]) -> Iterator[GraspViewer]:
+def viewer(checkpoints: tuple[Path, Path], tmp_path_factory: pytest.TempPathFactory) -> Iterator[GraspViewer]:
     if not CHROMIUM.exists():
         pytest.skip("Debian's chromium (/usr/bin/chromium) is absent")
     kal, mse = checkpoints
@@ -108,6 +108,7 @@ def viewer(checkpoints: tuple[Path, Path]) -> Iterator[GraspViewer]:
             port=free_port(),
             max_upload_mb=MAX_UPLOAD_MB,
             gallery_size=3,
+            adapt_dir=tmp_path_factory.mktemp("adapt"),
         )
     )
     yield v
@@ -627,6 +628,44 @@ def test_bad_upload_shows_error_and_server_keeps_serving(tab: Page, viewer: Gras
     n0 = viewer.n_predictions
     tab.button("Next proposal").click()  # type: ignore[attr-defined]
     wait_for(lambda: viewer.n_predictions > n0, what="a prediction after the bad upload")
+    assert tab.errors == []
+
+
+@needs_browser
+def test_adapt_shows_its_progress_cancels_and_the_viewer_goes_on(
+    tab: Page, viewer: GraspViewer, tmp_path: Path
+) -> None:
+    """ "Adapt to this hand" then Cancel, clicked in the page; the child is test_viewer_adapt's stand-in for
+    ``machagrasp adapt`` (given the viewer's real command line), which reports progress and then waits."""
+    from test_viewer_adapt import FAKE_ADAPT, _fake_command
+
+    fake = tmp_path / "fake_adapt.py"
+    fake.write_text(FAKE_ADAPT)
+    viewer.adaptation.command = _fake_command(fake, "wait")
+    a = viewer.panels.adapt
+    tab.open_folder("Adapt to this hand", "Cancel adaptation")
+    try:
+        tab.button("Adapt to this hand").click()  # type: ignore[attr-defined]
+        wait_for(lambda: "fine-tuning: 3/10 epochs" in tab.text(), what="the run's progress in the page")
+        assert viewer.adaptation.job.busy and a.progress.visible and float(a.progress.value) > 0.0
+        assert re.search(r"estimating…|~\d+ (s|min) left", tab.text())  # the ETA beside the progress
+        cancel = tab.button("Cancel adaptation")
+        assert cancel.is_enabled()  # type: ignore[attr-defined]
+        large_screenshot(tab, ARTIFACTS / "viewer_adapt_running.png")
+        cancel.click()  # type: ignore[attr-defined]
+        wait_for(lambda: "cancelled after" in tab.text(), what="the cancelled state in the page")
+    finally:
+        viewer.cancel_adaptation()  # nothing left running whatever failed
+    assert viewer.adaptation.job.state == "cancelled" and not viewer.adaptation.job.busy
+    assert "resumes" in str(a.status.content) and not a.progress.visible
+    wait_for(lambda: tab.button("Adapt to this hand").is_enabled(), what="the start button back")  # type: ignore[attr-defined]
+    assert not cancel.is_enabled()  # type: ignore[attr-defined]
+    # The viewer still answers the page: a wrist move gives both hands a new prediction.
+    viewer.set_mode(MODE_LIVE)
+    assert viewer.wait_idle()
+    n0 = viewer.n_predictions
+    tab.button("Next proposal").click()  # type: ignore[attr-defined]
+    wait_for(lambda: viewer.n_predictions >= n0 + 2, what="a prediction after the cancel")
     assert tab.errors == []
 
 

@@ -22,7 +22,7 @@ import pytest
 
 from app import GraspViewer, ViewerConfig
 from app._adapt_jobs import AdaptJob, AdaptOutcome, AdaptProgress, AdaptRequest, last_line, read_progress
-from app._adapt_panel import QUICK, SIZES, adapt_command, hand_spec
+from app._adapt_panel import QUICK, SIZES, adapt_command, eta_seconds, eta_text, hand_spec, kept_share
 from app._archive import UnpackedHand
 from app._state import HandOrigin
 from app.bench import free_port
@@ -196,6 +196,34 @@ def test_the_viewer_command_is_one_machagrasp_adapt_accepts(size, tmp_path, base
         assert args.grasps_per_object * len(few_shot) >= args.min_grasps
 
 
+def test_the_eta_extrapolates_the_runs_rate_and_waits_for_enough_progress():
+    # A steady run, 1 % every 2 s (200 s in all): the estimate is the time left, and falls as it goes.
+    times = [10.0, 20.0, 60.0, 100.0, 190.0]
+    etas = [eta_seconds(t, t / 200.0) for t in times]
+    assert etas == pytest.approx([190.0, 180.0, 140.0, 100.0, 10.0])
+    assert etas == sorted(etas, key=float, reverse=True)
+    assert [eta_text(e) for e in etas] == ["~3 min left"] * 2 + ["~2 min left", "~2 min left", "~10 s left"]
+    # Nothing done yet (or too little, or too soon after the first reading): no estimate.
+    assert eta_seconds(30.0, 0.0) is None and eta_seconds(0.0, 0.0) is None
+    assert eta_seconds(30.0, 0.01) is None and eta_seconds(1.0, 0.3) is None
+    assert eta_seconds(30.0, 0.26, start_fraction=0.25) is None  # a resumed run's kept share is not its work
+    assert eta_seconds(30.0, 0.5, start_fraction=0.25) == pytest.approx(60.0)
+    assert eta_text(None) == "estimating…"
+    # Done.
+    assert eta_seconds(50.0, 1.0) == 0.0 and eta_seconds(0.0, 0.0, done=True) == 0.0
+    assert eta_text(0.0) == "done"
+    assert eta_text(2.0) == "~5 s left" and eta_text(3725.0) == "~1 h 02 min left"
+
+
+def test_a_stages_first_reading_counts_what_it_found_done_as_kept():
+    skipped = AdaptProgress("running", "synthesis", 0, 4, 1, 1, "step", 0.25)  # synthesis found done
+    resumed = AdaptProgress("running", "finetune", 1, 4, 5, 10, "epoch", 0.375)  # 5 epochs kept
+    later = AdaptProgress("running", "finetune", 1, 4, 6, 10, "epoch", 0.4)
+    assert kept_share(None, skipped) == 0.0  # the first reading is where the clock starts
+    assert kept_share(skipped, resumed) == pytest.approx(0.125)
+    assert kept_share(resumed, later) == 0.0  # an epoch trained
+
+
 # ---------------------------------------------------------------------------------------------------
 # The job
 # ---------------------------------------------------------------------------------------------------
@@ -342,6 +370,8 @@ def test_the_viewer_refuses_a_second_adaptation_and_cancels(viewer, checkpoints,
     viewer.adapt_hand("Standard")
     p = viewer.panels.adapt
     assert p.start.disabled and not p.cancel.disabled
+    _wait_for(lambda: "fine-tuning: 3/10 epochs" in p.status.content)
+    assert "estimating…" in p.status.content  # the stand-in's readings come at once: too soon for an ETA
     with pytest.raises(MachaGraspError, match=r"already running.*one runs at a time"):
         viewer.adapt_hand("Quick")
     assert viewer.cancel_adaptation()
