@@ -88,6 +88,9 @@ def test_outputs_are_written(strict_run, setup):
         out["methods"]
     )
     assert "Constant mid-range + decode" in md
+    # the report states every decode's closing budget, the baselines' from --decode-budget
+    assert "Closing budgets:" in md and "with a budget of 1," in md
+    assert "fingertip error" in md
     assert out["checkpoints"][0]["name"] == "U"
 
 

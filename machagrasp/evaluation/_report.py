@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from ..refine import RefineConfig
 from ._names import METRICS, STORED, label
 
 
@@ -55,6 +56,22 @@ def _header(out: dict[str, Any]) -> list[str]:
         "",
         "Rates: share passing the hold test (successes/n) [95 % Wilson interval, %]. Every row records its "
         "protocol. `Stored GT` replays the stored articulations (1.0 by construction).",
+        "",
+        *_budgets(out),
+    ]
+
+
+def _budgets(out: dict[str, Any]) -> list[str]:
+    """The closing budgets of every decode in the run (``max_close``: the share of each flex joint's range a
+    finger may close past its start)."""
+    if not out["checkpoints"]:
+        return []
+    first = out["checkpoints"][0]["name"]
+    return [
+        f"Closing budgets: each checkpoint's own rows decode with its calibrated depth band and the default "
+        f"budget ({RefineConfig.max_close:g} of each flex joint's range past the prediction); `<name> budget` "
+        f"rows and every `+ decode` baseline use {first}'s calibrated band per hand with a budget of "
+        f"{out['decode_budget']:g}, enough for a constant start to reach the object.",
         "",
     ]
 
