@@ -76,11 +76,12 @@ def eta_seconds(
 
 
 def eta_text(seconds: float | None) -> str:
-    """``estimating…``, ``done``, ``~40 s left``, ``~3 min left`` or ``~1 h 05 min left``."""
+    """``estimating…``, ``~40 s left``, ``~3 min left``, ``~1 h 05 min left``, or ``finishing…`` at 0 (every
+    step reported, the run writing its results)."""
     if seconds is None:
         return "estimating…"
     if seconds <= 0.0:
-        return "done"
+        return "finishing…"
     if seconds < 60.0:
         return f"~{max(5, 5 * round(seconds / 5))} s left"
     minutes = round(seconds / 60.0)
@@ -308,8 +309,9 @@ class HandAdaptation:
             self._eta_from = (self._eta_from[0], self._eta_from[1] + kept_share(self._last, progress))
         self._last = progress
         t_from, f_from = self._eta_from
-        eta = eta_seconds(now - t_from, progress.fraction, f_from, done=progress.state == "done")
-        times = f"{now - self._t0:.0f} s elapsed, {eta_text(eta)}"
+        times = f"{now - self._t0:.0f} s elapsed"
+        if progress.state != "done":  # done: the text says so
+            times += f", {eta_text(eta_seconds(now - t_from, progress.fraction, f_from))}"
         p.status.content = f"**{req.label if req else ''}**: {progress.text()} … ({times})"
 
     def _on_done(self, outcome: AdaptOutcome) -> None:

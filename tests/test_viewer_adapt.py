@@ -211,7 +211,7 @@ def test_the_eta_extrapolates_the_runs_rate_and_waits_for_enough_progress():
     assert eta_text(None) == "estimating…"
     # Done.
     assert eta_seconds(50.0, 1.0) == 0.0 and eta_seconds(0.0, 0.0, done=True) == 0.0
-    assert eta_text(0.0) == "done"
+    assert eta_text(0.0) == "finishing…"  # every step reported, the summary being written
     assert eta_text(2.0) == "~5 s left" and eta_text(3725.0) == "~1 h 02 min left"
 
 
