@@ -469,6 +469,35 @@ def test_a_model_that_sees_local_points_uses_them_and_asks_for_them() -> None:
         net.predict_amplitudes(morph, f_obj, t, R)
 
 
+def test_the_nearest_local_points_are_the_surface_the_wrist_faces() -> None:
+    from machagrasp.model._local import nearest_points
+
+    torch.manual_seed(0)
+    pts = torch.randn(2, 50, 3)
+    near = nearest_points(pts, 5)
+    d = pts.norm(dim=-1)
+    for b in range(2):  # exactly the 5 smallest distances, nearest first
+        assert torch.allclose(near[b].norm(dim=-1), d[b].sort().values[:5])
+    # a model that picks the nearest points ignores the far side of the object and sees the near side
+    cfg = _local_config(8)
+    net = mm.MachaGraspNet(
+        dataclasses.replace(cfg, amplitude=dataclasses.replace(cfg.amplitude, local_select="nearest"))
+    ).eval()
+    inputs = _net_inputs([random_hand(9, 6, seed=12)], 40)
+    t, R = torch.zeros(1, 3), torch.eye(3)[None]
+    cloud = torch.randn(1, 40, 3) * 0.05
+    order = cloud.norm(dim=-1)[0].argsort()
+    far, close = cloud.clone(), cloud.clone()
+    far[0, order[-10:]] *= 1.5  # the 10 farthest points move farther: the 8 nearest are unchanged
+    close[0, order[:4]] *= 0.5
+    with torch.no_grad():
+        morph, f_obj = net.encode_hand(*inputs[:6]), net.encode_object(inputs[6])
+        a, a_far, a_close = (net.predict_amplitudes(morph, f_obj, t, R, c) for c in (cloud, far, close))
+    assert torch.allclose(a, a_far) and not torch.allclose(a, a_close)
+    with pytest.raises(ConfigError, match="local_select"):
+        mm.AmplitudeConfig(local_select="random")  # type: ignore[arg-type]
+
+
 def test_configs_from_before_the_local_points_load_as_they_were() -> None:
     data = mm.config_to_dict(tiny_config())
     for key in mm.AmplitudeConfig.NEW_FIELDS:

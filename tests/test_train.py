@@ -17,11 +17,13 @@ import torch
 
 from machagrasp.checkpoint import load_checkpoint, save_checkpoint
 from machagrasp.cli import main as cli_main
+from machagrasp.data import load_grasps
 from machagrasp.errors import CheckpointError, ConfigError
 from machagrasp.hand import load_hand
 from machagrasp.objects import procedural
 from machagrasp.predict import MachaGrasp
 from machagrasp.training import TrainConfig, train
+from machagrasp.training.train import local_point_table
 
 
 @pytest.fixture(scope="module")
@@ -286,6 +288,18 @@ def test_a_model_seeing_the_object_in_the_wrist_frame_trains_saves_and_predicts(
     assert pred.q.shape == (3, hand.dof) and np.all(np.isfinite(pred.q))
     single = model.predict(hand, obj, T[1])
     assert np.allclose(single.q[0], pred.q[1], atol=1e-5)
+
+
+def test_a_model_seeing_the_nearest_points_trains_on_the_whole_cloud(tiny_data, tmp_path):
+    _train(tiny_data, tmp_path / "run", epochs=1, local_points=32, local_select="nearest")
+    model = MachaGrasp.from_checkpoint(tmp_path / "run" / "best.safetensors")
+    assert model.net.cfg.amplitude.local_select == "nearest"
+    table = local_point_table(model.net, load_grasps(tiny_data))
+    assert table is not None and table.shape[1] == load_grasps(tiny_data).points.shape[1]
+    hand, obj = load_hand("robotiq3f"), procedural.generate("mug", 3)
+    T = np.eye(4)
+    T[2, 3] = 0.12
+    assert np.all(np.isfinite(model.predict(hand, obj, T).q))
 
 
 def test_bad_checkpoints(tmp_path):

@@ -22,7 +22,7 @@ from torch import Tensor, nn
 from ..errors import ConfigError
 from ._checks import broadcast_batch, check_tensor
 from ._heads import PerTokenMLP
-from ._local import LocalPointEncoder, wrist_frame_points
+from ._local import LocalPointEncoder, nearest_points, wrist_frame_points
 from ._rotation import rot6d
 
 
@@ -52,8 +52,11 @@ class AmplitudeConfig:
     """Object points seen in the wrist frame (:mod:`machagrasp.model._local`); 0 = none (the paper's model)."""
     local_dim: int = 64
     """Width of the wrist-frame point feature appended to every token."""
+    local_select: Literal["first", "nearest"] = "first"
+    """Which ``local_points`` of the object's cloud: the ``first`` ones (a uniform sample of the whole surface)
+    or the ``nearest`` to the wrist (the patch of surface the hand faces, in detail)."""
 
-    NEW_FIELDS: ClassVar[tuple[str, ...]] = ("local_points", "local_dim")
+    NEW_FIELDS: ClassVar[tuple[str, ...]] = ("local_points", "local_dim", "local_select")
     """Fields added after the first checkpoints; a checkpoint without them loads with the defaults, which
     leave the model as it was."""
 
@@ -66,6 +69,10 @@ class AmplitudeConfig:
             raise ConfigError(f"d_model={self.d_model} is not divisible by n_heads={self.n_heads}")
         if not 0.0 <= self.dropout < 1.0:
             raise ConfigError(f"dropout must be in [0, 1), got {self.dropout}")
+        if self.local_select not in ("first", "nearest"):
+            raise ConfigError(
+                f"AmplitudeConfig.local_select must be first or nearest, got {self.local_select!r}"
+            )
 
     @classmethod
     def paper(cls) -> AmplitudeConfig:
@@ -184,7 +191,7 @@ class AmplitudePredictor(nn.Module):
             t: ``(B, 3)`` wrist position in the object frame (metres).
             R: ``(B, 3, 3)`` wrist rotation in the object frame.
             points: ``(B, P, 3)`` object surface points (object frame, P >= ``cfg.local_points``); needed
-                when ``cfg.local_points > 0``, which uses the first ``local_points`` of them.
+                when ``cfg.local_points > 0``, which uses ``local_points`` of them (``cfg.local_select``).
 
         Each input may instead have batch size 1 and is then shared by the whole batch (a cached hand or
         object with many wrist poses). Returns ``a (B, K)``, exactly zero for ``k >= dof``.
@@ -206,9 +213,11 @@ class AmplitudePredictor(nn.Module):
                     f"this model sees {self.cfg.local_points} object points in the wrist frame",
                     fix="pass the object's surface points (B, P, 3) to predict_amplitudes",
                 )
-            near = wrist_frame_points(
-                points[..., : self.cfg.local_points, :], t.expand(B, 3), R.expand(B, 3, 3)
-            )
+            n, tB, RB = self.cfg.local_points, t.expand(B, 3), R.expand(B, 3, 3)
+            if self.cfg.local_select == "nearest":
+                near = nearest_points(wrist_frame_points(points, tB, RB), n)
+            else:
+                near = wrist_frame_points(points[..., :n, :], tB, RB)
             shared.append(self.local(near))  # (B, local_dim)
         c = torch.cat([p.expand(B, p.shape[-1]) for p in shared], dim=-1)  # (B, dm + F + 9), same for all k
         x = self.input(E, c) + self.index_embedding  # (B, K, d) = Linear(LayerNorm(τ_k)) + index embedding

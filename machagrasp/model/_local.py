@@ -21,6 +21,13 @@ def wrist_frame_points(points: Tensor, t: Tensor, R: Tensor) -> Tensor:
     return (points - t[:, None, :]) @ R  # row vectors: (p - t)^T R = (R^T (p - t))^T
 
 
+def nearest_points(points: Tensor, n: int) -> Tensor:
+    """``(B, P, 3)`` wrist-frame points -> ``(B, n, 3)`` the ``n`` nearest to the wrist origin, nearest first."""
+    check_tensor("points", points, (None, None, 3), spec="(B, P, 3)", kind="float")
+    idx = points.square().sum(-1).topk(n, dim=-1, largest=False).indices  # (B, n)
+    return points.gather(1, idx[..., None].expand(-1, -1, 3))
+
+
 class LocalPointEncoder(nn.Module):
     """``(B, P, 3)`` wrist-frame points (metres) -> ``(B, d)``: a shared MLP 3 -> d -> d -> d, max-pooled.
 

@@ -61,12 +61,17 @@ class TrainConfig(RunOptions):
     """Start from this checkpoint's weights (fine-tuning)."""
     local_points: int = 0
     """Object points the amplitude predictor sees in the wrist frame (0: none, the paper's model)."""
+    local_select: Literal["first", "nearest"] = "first"
+    """Which of the cloud's points: a uniform sample (``first``) or the ``nearest`` to the wrist."""
 
 
-def preset_config(name: str, local_points: int = 0) -> ModelConfig:
+def preset_config(
+    name: str, local_points: int = 0, local_select: Literal["first", "nearest"] = "first"
+) -> ModelConfig:
     """The model configuration of a ``--preset``, optionally seeing ``local_points`` object points in the
-    wrist frame."""
+    wrist frame (chosen by ``local_select``)."""
     cfg = ModelConfig.cpu() if name == "cpu" else ModelConfig.paper()
     if local_points:
-        cfg = replace(cfg, amplitude=replace(cfg.amplitude, local_points=local_points))
+        amp = replace(cfg.amplitude, local_points=local_points, local_select=local_select)
+        cfg = replace(cfg, amplitude=amp)
     return cfg

@@ -19,7 +19,15 @@ from ..checkpoint import read_meta
 from .config import RunOptions, TrainConfig
 from .train import train
 
-SET_FROM_CHECKPOINT = ("hands", "init_checkpoint", "local_points", "n_points", "preset", "pretrained_objects")
+SET_FROM_CHECKPOINT = (
+    "hands",
+    "init_checkpoint",
+    "local_points",
+    "local_select",
+    "n_points",
+    "preset",
+    "pretrained_objects",
+)
 """The :class:`TrainConfig` options fine-tuning sets itself: the network (architecture, object encoder,
 point count) is the base checkpoint's, and the hands are the new ``--hand``."""
 

@@ -137,11 +137,12 @@ def _trainer(
 
 
 def local_point_table(net: MachaGraspNet, grasps: GraspSet) -> torch.Tensor | None:
-    """(n_obj, P, 3) the first ``local_points`` of each object's stored cloud, for a model that sees the
-    object in the wrist frame; else None."""
-    n = net.cfg.amplitude.local_points
-    if n <= 0:
+    """(n_obj, P, 3) each object's stored cloud for a model that sees the object in the wrist frame (only the
+    first ``local_points`` where it uses those, the whole cloud where it picks the nearest); else None."""
+    amp = net.cfg.amplitude
+    if amp.local_points <= 0:
         return None
+    n = amp.local_points if amp.local_select == "first" else grasps.points.shape[1]
     return torch.from_numpy(np.ascontiguousarray(grasps.points[:, :n])).float()
 
 
