@@ -15,7 +15,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
 import tyro
@@ -123,26 +123,32 @@ def _simplicity(mode: DecodeMode) -> tuple:
     return (-int(mode.refine), -mode.margin, -mode.tolerance, -mode.min_depth)
 
 
+def calibrated_meta(meta: dict[str, Any], res: dict[str, Any]) -> dict[str, Any]:
+    """A checkpoint's metadata with a calibration sweep's result (:func:`sweep`): the best decode overall and
+    per hand, and the whole sweep; the model configuration is dropped (the network records its own)."""
+    b = res["best"]
+    per_hand = {
+        k: {f: v[f] for f in ("margin", "refine", "min_depth", "tolerance")}
+        for k, v in res["best_per_hand"].items()
+    }
+    out = {
+        **meta,
+        "decode_margin": b["margin"],
+        "refine": b["refine"],
+        "refine_depth": [b["min_depth"], b["tolerance"]],
+        "decode_per_hand": per_hand,
+        "calibration": res,
+    }
+    out.pop("model_config", None)
+    return out
+
+
 def calibrate_main(argv: list[str]) -> int:
     args = tyro.cli(CalibrateArgs, args=argv, prog="machagrasp calibrate")
     res = sweep(args, progress=not args.json)
     if args.write:
         net, meta = load_checkpoint(args.checkpoint)
-        b = res["best"]
-        per_hand = {
-            k: {f: v[f] for f in ("margin", "refine", "min_depth", "tolerance")}
-            for k, v in res["best_per_hand"].items()
-        }
-        meta = {
-            **meta,
-            "decode_margin": b["margin"],
-            "refine": b["refine"],
-            "refine_depth": [b["min_depth"], b["tolerance"]],
-            "decode_per_hand": per_hand,
-            "calibration": res,
-        }
-        meta.pop("model_config", None)
-        save_checkpoint(args.checkpoint, net, meta)
+        save_checkpoint(args.checkpoint, net, calibrated_meta(meta, res))
     if args.json:
         print(json.dumps(res))
     else:

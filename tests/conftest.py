@@ -29,3 +29,23 @@ def shared_dir() -> Path:
     if root is None:
         pytest.skip("../shared/assets is absent")
     return root
+
+
+@pytest.fixture(scope="module")
+def checkpoints(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
+    """Two untrained cpu-preset grasp models saved as ``kal`` and ``mse`` checkpoints (the viewer's pair)."""
+    import torch
+
+    from machagrasp.checkpoint import save_checkpoint
+    from machagrasp.model import MachaGraspNet, ModelConfig
+
+    root = tmp_path_factory.mktemp("ckpt")
+    out = []
+    for seed, name in ((0, "KAL"), (1, "MSE")):
+        torch.manual_seed(seed)
+        path = root / f"{name.lower()}.safetensors"
+        save_checkpoint(
+            path, MachaGraspNet(ModelConfig.cpu()), {"name": name, "loss": name.lower(), "n_points": 1024}
+        )
+        out.append(path)
+    return out[0], out[1]

@@ -304,25 +304,6 @@ def test_an_upload_is_adapted_from_a_copy_with_the_shown_overrides(tmp_path):
 # The viewer
 # ---------------------------------------------------------------------------------------------------
 @pytest.fixture(scope="module")
-def checkpoints(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
-    import torch
-
-    from machagrasp.checkpoint import save_checkpoint
-    from machagrasp.model import MachaGraspNet, ModelConfig
-
-    root = tmp_path_factory.mktemp("ckpt")
-    out = []
-    for seed, name in ((0, "KAL"), (1, "MSE")):
-        torch.manual_seed(seed)
-        path = root / f"{name.lower()}.safetensors"
-        save_checkpoint(
-            path, MachaGraspNet(ModelConfig.cpu()), {"name": name, "loss": name.lower(), "n_points": 1024}
-        )
-        out.append(path)
-    return out[0], out[1]
-
-
-@pytest.fixture(scope="module")
 def viewer(checkpoints: tuple[Path, Path], tmp_path_factory: pytest.TempPathFactory) -> Iterator[GraspViewer]:
     kal, mse = checkpoints
     v = GraspViewer(

@@ -242,29 +242,10 @@ def calibrate_args(args: AdaptArgs, folder: AdaptFolder, hand_name: str):  # -> 
     )
 
 
-def calibrated_meta(meta: dict[str, Any], res: dict[str, Any]) -> dict[str, Any]:
-    """The checkpoint metadata with a calibration sweep's result, as ``machagrasp calibrate`` writes it."""
-    b = res["best"]
-    per_hand = {
-        k: {f: v[f] for f in ("margin", "refine", "min_depth", "tolerance")}
-        for k, v in res["best_per_hand"].items()
-    }
-    out = {
-        **meta,
-        "decode_margin": b["margin"],
-        "refine": b["refine"],
-        "refine_depth": [b["min_depth"], b["tolerance"]],
-        "decode_per_hand": per_hand,
-        "calibration": res,
-    }
-    out.pop("model_config", None)
-    return out
-
-
 def run_calibration(cal_args: Any, folder: AdaptFolder, progress: bool) -> dict[str, Any]:
     """Sweep the decode modes on the fine-tuned checkpoint, then write it, calibrated, as the run's result
     (``adapted.safetensors``, atomically, after ``calibration.json``); the sweep's result."""
-    from ..calibrate import sweep
+    from ..calibrate import calibrated_meta, sweep
     from ..checkpoint import load_checkpoint, save_checkpoint
 
     res = sweep(cal_args, progress=progress)
