@@ -330,8 +330,7 @@ def predict_main(argv: list[str]) -> int:
         T[:3, :3] = quat_wxyz_to_matrix(np.array(args.wrist[3:]))
         Ts = T[None]
     else:
-        from .sim import HoldTester
-        from .sim._proposals import propose_at_least
+        from .sim import HoldTester, propose_at_least
 
         scene = HoldTester(hand, obj).scene
         pts, nrm = obj.sample_surface(2048, 0)

@@ -110,8 +110,7 @@ def _diagnose_proposals(hand_spec: str, object_id: str) -> None:
 
     from ..data import cached_object
     from ..hand import load_hand
-    from ..sim import HoldTester
-    from ..sim._proposals import propose_at_least
+    from ..sim import HoldTester, propose_at_least
 
     obj = cached_object(object_id)
     pts, nrm = obj.sample_surface(2048, seed=0)

@@ -17,6 +17,7 @@ from ._oracle import oracle_grasp as oracle_grasp
 from ._proposals import ProposalConfig as ProposalConfig
 from ._proposals import Proposals as Proposals
 from ._proposals import open_preshape as open_preshape
+from ._proposals import propose_at_least as propose_at_least
 from ._proposals import propose_wrist_poses as propose_wrist_poses
 from ._proposals import wrist_from_surface as wrist_from_surface
 from ._result import DIRECTION_NAMES as DIRECTION_NAMES
