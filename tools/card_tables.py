@@ -80,32 +80,29 @@ def anchors(out: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def seeds(out: dict[str, Any]) -> str:
+def mean_std(xs: list[float], k: float = 100.0) -> str:
+    """``mean ± std`` (sample std) of ``xs`` scaled by ``k``."""
     import numpy as np
 
-    groups = {
-        "KAL": [m for m in out["methods"] if m.split("#")[0] == "KAL"],
-        "MSE": [m for m in out["methods"] if m.split("#")[0] == "MSE"],
-    }
+    return f"{k * np.mean(xs):.1f} ± {k * np.std(xs, ddof=1):.1f}" if len(xs) > 1 else "–"
+
+
+def seeds(out: dict[str, Any]) -> str:
+    names = [c["name"] for c in out["checkpoints"]]  # KAL, MSE, KAL#2, MSE#2, ... (one per seed)
+    groups = {loss: [n for n in names if n.split("#")[0] == loss] for loss in ("KAL", "MSE")}
     lines = [
-        "| hand | loss | seeds | reproduction | proposal success | fingertip error (mm) |",
-        "|---|---|---|---|---|---|",
+        "| hand | loss | seeds | reproduction | proposal success | network alone (reproduction) | fingertip error (mm) |",
+        "|---|---|---|---|---|---|---|",
     ]
-    for h in out["per_hand"]:
+    for h, by in out["per_hand"].items():
         for loss, ms in groups.items():
-            rep = [out["per_hand"][h]["reproduction"][m]["strict"] for m in ms]
-            prop = (
-                [out["per_hand"][h]["proposal"][m]["strict"] for m in ms]
-                if "proposal" in out["per_hand"][h]
-                else []
-            )
-
-            def ms_(xs: list[float], k: float = 100.0) -> str:
-                return f"{k * np.mean(xs):.1f} ± {k * np.std(xs, ddof=1):.1f}" if len(xs) > 1 else "–"
-
+            rep = [by["reproduction"][m]["strict"] for m in ms]
+            alone = [by["reproduction"][m + " alone"]["strict"] for m in ms]
+            prop = [by["proposal"][m]["strict"] for m in ms] if "proposal" in by else []
             lines.append(
-                f"| {h} | {loss} | {len(ms)} | {ms_([r['rate'] for r in rep])} % | "
-                f"{ms_([r['rate'] for r in prop])} % | {ms_([r['mean_tip_error_mm'] for r in rep], 1.0)} |"
+                f"| {h} | {loss} | {len(ms)} | {mean_std([r['rate'] for r in rep])} % | "
+                f"{mean_std([r['rate'] for r in prop])} % | {mean_std([r['rate'] for r in alone])} % | "
+                f"{mean_std([r['mean_tip_error_mm'] for r in rep], 1.0)} |"
             )
     return "\n".join(lines)
 
