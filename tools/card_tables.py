@@ -2,7 +2,7 @@
 
 python tools/card_tables.py headline static_assets/checkpoints/eval/base_reproduction.json [proposal]
 python tools/card_tables.py anchors static_assets/checkpoints/eval/base_reproduction.json
-python tools/card_tables.py seeds runs/v2/seeds.json
+python tools/card_tables.py seeds static_assets/checkpoints/eval/seeds.json
 """
 
 from __future__ import annotations

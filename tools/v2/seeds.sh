@@ -17,5 +17,5 @@ $MG evaluate --checkpoint static_assets/checkpoints/kal.safetensors --compare st
   runs/v2/kal_s1/best.safetensors runs/v2/mse_s1/best.safetensors runs/v2/kal_s2/best.safetensors runs/v2/mse_s2/best.safetensors \
   --hands shadowhand allegro barrett --data $D/unseen_real $D/unseen_proc --train-data $D/train \
   --max-grasps-per-hand 100 --proposals-per-object 10 --max-objects 10 --baselines --workers 2 --no-progress \
-  --out runs/v2/seeds.json --report runs/v2/seeds.md > logs/eval_seeds.log 2>&1
+  --out static_assets/checkpoints/eval/seeds.json --report static_assets/checkpoints/eval/seeds.md > logs/eval_seeds.log 2>&1
 echo done > runs/v2/SEEDS
