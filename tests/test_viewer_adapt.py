@@ -141,10 +141,10 @@ def test_the_progress_file_holds_the_stage_its_steps_and_the_runs_fraction(tmp_p
     path = tmp_path / "progress.json"
     report_progress(path, "finetune", 3, 10, "epoch")
     p = read_progress(path)
-    assert p == AdaptProgress("running", "finetune", 1, 4, 3, 10, "epoch", 0.325)
+    assert p == AdaptProgress("running", "finetune", 1, 4, 3, 10, "epoch", 0.525)  # 0.45 + 0.25 * 3 / 10
     assert p.text() == "[2/4] fine-tuning: 3/10 epochs"
     report_progress(path, "synthesis", 7, 5, "shard")  # clipped to the stage's steps
-    assert read_progress(path) == AdaptProgress("running", "synthesis", 0, 4, 5, 5, "shard", 0.25)
+    assert read_progress(path) == AdaptProgress("running", "synthesis", 0, 4, 5, 5, "shard", 0.45)
     report_done(path, tmp_path / "adapted.safetensors")
     d = json.loads(path.read_text())
     assert (d["state"], d["fraction"]) == ("done", 1.0)

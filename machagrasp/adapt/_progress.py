@@ -3,12 +3,13 @@ rewrites (atomically) as it advances, for a program that watches the run (the vi
 
 The object::
 
-    {"version": 1, "state": "running" | "done", "stage": "finetune", "index": 1, "stages": 4,
-     "done": 12, "total": 40, "unit": "epoch", "fraction": 0.325, "checkpoint": null, "time": 1718000000.0}
+    {"version": 2, "state": "running" | "done", "stage": "finetune", "index": 1, "stages": 4,
+     "done": 12, "total": 40, "unit": "epoch", "fraction": 0.525, "checkpoint": null, "time": 1718000000.0}
 
 ``index`` is the stage's place in :data:`~machagrasp.adapt.STAGES` (0-based), ``done`` / ``total`` its own
 steps (shards, epochs, a calibration counted as one step, held-out objects) and ``fraction`` the run's
-share done, every stage counted alike: ``(index + done / total) / stages``. ``state`` becomes ``done`` (with
+share done, each stage weighed by its typical share of a run's time (:data:`STAGE_WEIGHTS`): the finished
+stages' weights plus ``done / total`` of the current one's. ``state`` becomes ``done`` (with
 ``checkpoint``, the adapted checkpoint's path) when every stage has finished; a process that exits while it
 still says ``running`` failed or was stopped (its exit code and stderr tell which).
 """
@@ -22,7 +23,18 @@ from typing import Any
 from .._io import atomic_write_json
 from ._args import STAGES
 
-PROGRESS_VERSION = 1
+PROGRESS_VERSION = 2
+"""2: ``fraction`` weighs the stages by :data:`STAGE_WEIGHTS` (1 counted them alike)."""
+
+STAGE_WEIGHTS: dict[str, float] = {
+    "synthesis": 0.45,
+    "finetune": 0.25,
+    "calibration": 0.07,
+    "evaluation": 0.23,
+}
+"""Each stage's share of a run's wall time, so that a fraction read as "share of the time" gives a fair ETA:
+measured on 2 cores for the Quick and default sizes (e.g. robotiq_3finger 106 / 63 / 15 / 37 s, a Quick
+robotiq3f run 23 / 13 / 4 / 16 s)."""
 
 
 def progress_record(stage: str, done: int, total: int, unit: str) -> dict[str, Any]:
@@ -39,7 +51,9 @@ def progress_record(stage: str, done: int, total: int, unit: str) -> dict[str, A
         "done": done,
         "total": total,
         "unit": unit,
-        "fraction": round((index + done / total) / len(STAGES), 4),
+        "fraction": round(
+            sum(STAGE_WEIGHTS[st] for st in STAGES[:index]) + STAGE_WEIGHTS[stage] * done / total, 4
+        ),
         "checkpoint": None,
         "time": round(time.time(), 3),
     }
