@@ -19,6 +19,7 @@ depend on the app.
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import tempfile
@@ -482,7 +483,7 @@ def _latencies(
 
     model.predict(hand, obj, T1)
     lat, lat90, lat_cpu = _median_seconds(lambda: model.predict(hand, obj, T1), args.repeats)
-    poses = iter(np.tile(Tb[: min(len(Tb), 16)], (args.repeats // 16 + 1, 1, 1)))
+    poses = itertools.cycle(Tb[:16])  # the first (up to) 16 proposals in turn, for any --batch
     lat_all, _, lat_all_cpu = _median_seconds(lambda: model.predict(hand, obj, next(poses)), args.repeats)
     model.predict(hand, obj, Tb)
     tb, _, tb_cpu = _median_seconds(lambda: model.predict(hand, obj, Tb), 3)

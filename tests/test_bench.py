@@ -90,3 +90,9 @@ def test_bench_predict(capsys):
     assert r["torch_threads"] == 1 and r["torch_interop_threads"] >= 1
     assert "untrained" in r["model_source"] or "checkpoint" in r["model_source"]
     assert r["oracle"]["proposals"] == 2
+
+
+def test_bench_predict_with_fewer_poses_than_the_sixteen_it_cycles(capsys):
+    """--batch under 16 used to run out of poses in the batch-1 latency over the proposals."""
+    r = _run_json(capsys, "predict", "--repeats", "20", "--batch", "4", "--oracle-proposals", "2")
+    assert r["latency_batch1_ms"] > 0 and r["throughput_grasps_per_second"] > 0
