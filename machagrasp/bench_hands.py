@@ -14,7 +14,6 @@ grasp survives the strict pulls of 1 N; the Panda gripper gets 0 of 24 as well.
 from __future__ import annotations
 
 import json
-import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -133,34 +132,26 @@ def bench_procedural_hands(
     return sorted(out, key=lambda r: r.seed)
 
 
-def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
-    """95 % Wilson interval of ``k`` successes in ``n``."""
-    if n == 0:
-        return (0.0, 1.0)
-    p = k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return (max(0.0, centre - half), min(1.0, centre + half))
-
-
 def summarise(results: Sequence[HandBench]) -> dict[str, Any]:
     """Analysis accuracy (all hands) and synthesis yield per layout, with Wilson intervals; the hands the
     analysis got wrong and the hands that yielded nothing, by name."""
+    from .evaluation import wilson_interval
+
     layouts: dict[str, dict[str, Any]] = {}
     for lay in sorted({r.layout for r in results}):
         rs = [r for r in results if r.layout == lay]
         k = sum(r.yields for r in rs)
-        layouts[lay] = {"hands": len(rs), "yield": k / len(rs), "yield_ci": wilson(k, len(rs))}
+        layouts[lay] = {"hands": len(rs), "yield": k / len(rs), "yield_ci": wilson_interval(k, len(rs))}
     grasping = [r for r in results if r.layout != "jaw"]
     k_right = sum(not r.mismatches for r in results)
     k_yield = sum(r.yields for r in grasping)
     return {
         "hands": len(results),
         "analysis_correct": k_right / len(results) if results else 0.0,
-        "analysis_ci": wilson(k_right, len(results)),
+        "analysis_ci": wilson_interval(k_right, len(results)),
         "fingered_hands": len(grasping),
         "fingered_yield": k_yield / len(grasping) if grasping else 0.0,
-        "fingered_yield_ci": wilson(k_yield, len(grasping)),
+        "fingered_yield_ci": wilson_interval(k_yield, len(grasping)),
         "per_layout": layouts,
         "wrong_analysis": {r.name: list(r.mismatches) for r in results if r.mismatches},
         "no_stable_grasp": [r.name for r in results if not r.yields],

@@ -11,6 +11,7 @@ from typing import Annotated
 import numpy as np
 import tyro
 
+from .._io import jsonable
 from ._bundled import bundled_hands
 from ._model import HandModel, load_hand
 
@@ -56,10 +57,7 @@ def hand_summary(hand: HandModel, load_seconds: float | None = None) -> dict:
         "approach_axis": hand.approach_axis.round(6).tolist(),
         "standoff_scale": round(hand.standoff_scale, 6),
         "config": hand.config.source,
-        "warnings": [
-            {"subject": w.subject, "message": w.message, "key": w.key, "suggestion": w.suggestion}
-            for w in hand.warnings
-        ],
+        "warnings": jsonable(list(hand.warnings)),
     }
     if load_seconds is not None:
         out["load_seconds"] = round(load_seconds, 4)

@@ -50,14 +50,6 @@ class LinkTree:
         chain = [link, *self.ancestors(link)[:-1]]
         return any(self.parent_joint[x].movable for x in chain if x in self.parent_joint)
 
-    def path_joints(self, tip: str, palm: str) -> list[Joint]:
-        """The joints on the chain ``palm`` -> ``tip``, palm first."""
-        out, node = [], tip
-        while node != palm and node in self.parent_joint:
-            out.append(self.parent_joint[node])
-            node = self.parent_joint[node].parent
-        return out[::-1]
-
     def rigid_body(self, link: str) -> set[str]:
         """``link`` and every link joined to it by fixed joints only (above and below): one rigid body."""
         body, stack = {link}, [link]

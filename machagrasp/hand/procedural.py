@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 
 from ._analysis import Role
-from ._spatial import axis_angle_to_matrix, make_transform, matrix_to_rpy
+from ._spatial import axis_angle_to_matrix, make_transform, matrix_to_rpy, quat_wxyz_to_matrix
 
 if TYPE_CHECKING:
     from ._model import HandModel
@@ -204,16 +204,8 @@ def _frame(origin: np.ndarray, z: np.ndarray, inward: np.ndarray) -> np.ndarray:
 
 
 def _random_rotation(rng: np.random.Generator) -> np.ndarray:
-    """(3, 3) a uniformly random rotation."""
-    q = rng.normal(size=4)
-    w, x, y, z = q / np.linalg.norm(q)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+    """(3, 3) a uniformly random rotation (from a normally drawn quaternion)."""
+    return quat_wxyz_to_matrix(rng.normal(size=4))
 
 
 def _link_frame(rng: np.random.Generator, T: np.ndarray, p: float = 0.4) -> np.ndarray:
