@@ -20,6 +20,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from machagrasp.adapt import AdaptFolder
 from machagrasp.errors import MachaGraspError
 from machagrasp.export import hand_config_path, hand_config_toml, save_hand_config
 from machagrasp.hand import HandConfig, HandModel
@@ -65,8 +66,8 @@ def eta_seconds(
     ``start_fraction`` when the clock started: a resumed run starts part done); ``0.0`` once ``done`` or at
     ``fraction`` 1, ``None`` ("estimating") before ``ETA_MIN_GAIN`` of the run in ``ETA_MIN_SECONDS``.
 
-    Every stage counts alike in the fraction (:mod:`machagrasp.adapt._progress`) but they do not take alike,
-    so this is a rough figure that corrects itself as the run goes."""
+    The fraction weighs each stage by its typical share of a run (:data:`machagrasp.adapt._progress.STAGE_WEIGHTS`),
+    which varies with the hand and the machine, so this is a rough figure that corrects itself as the run goes."""
     if done or fraction >= 1.0:
         return 0.0
     gained = fraction - start_fraction
@@ -260,7 +261,7 @@ class HandAdaptation:
                 command=self.command(spec, base, out, progress, SIZES[chosen]),
                 out=out,
                 progress_file=progress,
-                checkpoint=out / "adapted.safetensors",
+                checkpoint=AdaptFolder(out).checkpoint,
                 label=hand.name,
                 context={"hand_key": hand_key(hand), "base": str(base), "size": chosen},
             )

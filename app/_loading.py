@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from machagrasp.hand import HandConfig, HandModel, bundled_hands, load_hand, resolve_hand_path
+from machagrasp.hand import HandConfig, HandModel, bundled_hands, load_hand
 from machagrasp.objects import (
     ObjectModel,
     list_demo_objects,
@@ -16,7 +16,7 @@ from machagrasp.objects import (
     resolve_object,
 )
 
-from ._access import PathPolicy, confine_hand_meshes, confine_urdf_meshes
+from ._access import PathPolicy, confine_hand_meshes, confine_urdf_meshes, inside
 from ._archive import ArchiveLimits, unpack_hand_archive
 from ._state import HandOrigin
 
@@ -76,12 +76,8 @@ def load_hand_spec(spec: str | Path, *, policy: PathPolicy | None = None) -> tup
     """A bundled hand or a URDF path; with a ``policy`` (a visitor's choice or typed path) the path and every
     mesh its URDF names are checked before they are read.
     Raises :class:`~machagrasp.errors.HandError`, :class:`~machagrasp.errors.PathNotAllowedError`."""
-    if policy is None:
-        path = resolve_hand_path(spec)
-        hand = load_hand(path)
-    else:
-        path = policy.hand_urdf(str(spec))
-        hand = load_hand(path)
+    hand = load_hand(spec if policy is None else policy.hand_urdf(str(spec)))
+    if policy is not None:
         policy.check_hand(hand)
     return hand, origin_of(hand, spec)
 
@@ -113,7 +109,7 @@ def overrides_file(origin: HandOrigin, policy: PathPolicy) -> Path | None:
     allows); ``None`` for a bundled hand (part of the project) or an upload (offered as a download)."""
     if origin.kind != "path" or not policy.enabled:
         return None
-    if policy.root is not None and not origin.urdf.resolve().is_relative_to(policy.root):
+    if policy.root is not None and not inside(origin.urdf, policy.root):
         return None
     return origin.urdf
 

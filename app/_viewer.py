@@ -32,6 +32,7 @@ All state and scene writes happen under one re-entrant lock. Every browser tab s
 
 from __future__ import annotations
 
+import itertools
 import threading
 import time
 import traceback
@@ -721,8 +722,8 @@ class GraspViewer:
         d = self.analysis_drawing
         if d is not None and d.visible and len(st.primary.q) == st.hand.dof:
             d.set_pose(st.T, st.primary.q)
-        recent = list(self.latencies_ms)[-200:]
-        self.readouts.timing(np.array(recent))
+        recent = np.fromiter(itertools.islice(reversed(self.latencies_ms), 200), dtype=np.float64)[::-1]
+        self.readouts.timing(recent)  # the last 200 updates, without copying the whole history per update
 
     def _on_update_error(self, e: BaseException) -> None:
         traceback.print_exc()

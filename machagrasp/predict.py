@@ -135,9 +135,7 @@ class MachaGrasp:
                 )
             b = hand_batch([hand], d_max)
             morph = self.net.encode_hand(b.tokens, b.pad_mask, b.spd, b.anc, b.dof_index, b.dof)
-            self._hands[key] = (morph, b.lower, b.upper)
-            if len(self._hands) > 16:
-                self._hands.popitem(last=False)
+            _remember(self._hands, key, (morph, b.lower, b.upper), 16)
         return self._hands[key]
 
     def object_points(self, obj: ObjectModel | np.ndarray) -> tuple[str, np.ndarray]:
@@ -179,11 +177,8 @@ class MachaGrasp:
         """f_obj (1, F); cached per object id (or point-cloud hash)."""
         key, pts = self.object_points(obj)
         if key not in self._objects:
-            self._objects[key] = self.net.encode_object(
-                torch.from_numpy(np.ascontiguousarray(pts))[None].float()
-            )
-            if len(self._objects) > 64:
-                self._objects.popitem(last=False)
+            f_obj = self.net.encode_object(torch.from_numpy(np.ascontiguousarray(pts))[None].float())
+            _remember(self._objects, key, f_obj, 64)
         return self._objects[key]
 
     def eigengrasps(self, hand: HandModel) -> np.ndarray:
@@ -261,14 +256,11 @@ class MachaGrasp:
         if isinstance(obj, ObjectModel):
             key = obj.object_id
             if key not in self._clouds:
-                self._clouds[key] = object_cloud(obj.sample_surface(REFINE_POINTS, seed=1)[0])
+                _remember(self._clouds, key, object_cloud(obj.sample_surface(REFINE_POINTS, seed=1)[0]), 64)
         else:
             key, pts = self.object_points(obj)
             if key not in self._clouds:
-                self._clouds[key] = object_cloud(pts)
-        self._clouds.move_to_end(key)
-        if len(self._clouds) > 64:
-            self._clouds.popitem(last=False)
+                _remember(self._clouds, key, object_cloud(pts), 64)
         return self._clouds[key]
 
     def contact_refine(
@@ -285,6 +277,13 @@ class MachaGrasp:
         T = np.asarray(T_object_wrist, dtype=np.float64).reshape(-1, 4, 4)
         q = np.asarray(q, dtype=np.float64).reshape(len(T), -1)
         return self._refiner(hand, mode).refine(q, T, self._refine_cloud(obj))
+
+
+def _remember(cache: OrderedDict, key: str, value: Any, limit: int) -> None:
+    """Store ``value`` under ``key`` in one of the model's caches, dropping the oldest entry past ``limit``."""
+    cache[key] = value
+    if len(cache) > limit:
+        cache.popitem(last=False)
 
 
 # -----------------------------------------------------------------------------------------------------
