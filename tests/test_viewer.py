@@ -516,7 +516,8 @@ def test_malicious_uploads_are_refused(tab: Page, viewer: GraspViewer, tmp_path:
     wait_for(
         lambda: "must be a file inside the hand's folder" in tab.text(), what="the escaping mesh refused"
     )
-    assert viewer.hand is hand and not any(Path("/tmp").glob("machagrasp-hand-*/hand"))  # folders removed
+    unpacked = Path(tempfile_dir()).glob("machagrasp-hand-*/hand")  # where the archive unpacks
+    assert viewer.hand is hand and not any(unpacked)  # folders removed
     # Larger than the cap: refused from its announcement, before a byte is buffered.
     before = len(viewer.upload_guard.refused)
     tab.upload(1, "big.zip", bytes(int(MAX_UPLOAD_MB * 1e6) + 600_000))
