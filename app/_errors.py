@@ -16,9 +16,11 @@ def error_text(e: BaseException) -> str:
     return str(e) if isinstance(e, MachaGraspError) else f"{type(e).__name__}: {e}"
 
 
-def guard(
-    report: Callable[[str], None],
-) -> Callable[[Callable[[viser.GuiEvent], None]], Callable[[viser.GuiEvent], None]]:
+Guard = Callable[[Callable[[viser.GuiEvent], None]], Callable[[viser.GuiEvent], None]]
+"""A decorator for GUI callbacks (what :func:`guard` returns)."""
+
+
+def guard(report: Callable[[str], None]) -> Guard:
     """Decorator for GUI callbacks: an error becomes ``report("**Error:** ...")`` and a red notification in
     the tab that caused it (unexpected ones also print their traceback on the server)."""
 
@@ -38,3 +40,13 @@ def guard(
         return wrapped
 
     return decorate
+
+
+def status_reporter(status: viser.GuiMarkdownHandle) -> tuple[Callable[[str], None], Guard]:
+    """(report, guarded) for a panel whose status line is the markdown ``status``: ``report(text)`` shows text
+    there, and ``guarded`` is :func:`guard` reporting into it."""
+
+    def report(text: str) -> None:
+        status.content = text
+
+    return report, guard(report)

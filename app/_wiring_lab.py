@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Literal
 import viser
 
 from ._analysis import overrides_config
-from ._errors import guard
+from ._errors import guard, status_reporter
 
 if TYPE_CHECKING:
     from ._viewer import GraspViewer
@@ -45,10 +45,7 @@ def _wire_hand_upload(viewer: GraspViewer) -> None:
 def _wire_analysis(viewer: GraspViewer) -> None:
     a = viewer.panels.analysis
 
-    def report(text: str) -> None:
-        a.status.content = text
-
-    guarded = guard(report)
+    report, guarded = status_reporter(a.status)
 
     @a.show.on_update
     def _(_: viser.GuiEvent) -> None:
@@ -76,10 +73,7 @@ def _wire_analysis(viewer: GraspViewer) -> None:
 def _wire_gallery(viewer: GraspViewer) -> None:
     g = viewer.panels.gallery
 
-    def report(text: str) -> None:
-        g.status.content = text
-
-    guarded = guard(report)
+    report, guarded = status_reporter(g.status)
 
     @g.fill.on_click
     @guarded
@@ -127,10 +121,7 @@ def _wire_adapt(viewer: GraspViewer) -> None:
     """Start (refused while one runs: the error and a notification) and cancel an adaptation."""
     a = viewer.panels.adapt
 
-    def report(text: str) -> None:
-        a.status.content = text
-
-    guarded = guard(report)
+    report, guarded = status_reporter(a.status)
 
     @a.start.on_click
     @guarded
@@ -147,10 +138,7 @@ def _wire_adapt(viewer: GraspViewer) -> None:
 def _wire_export(viewer: GraspViewer) -> None:
     x = viewer.panels.export
 
-    def report(text: str) -> None:
-        x.status.content = text
-
-    guarded = guard(report)
+    report, guarded = status_reporter(x.status)
 
     for button, make in (
         (x.json, viewer.export_json),
