@@ -292,7 +292,7 @@ def adapt(args: AdaptArgs) -> dict[str, Any]:
     ran: list[str] = []
     fresh = False
     for stage, step in zip(STAGES, (_synthesis, _finetune, _calibration, _evaluation)):
-        fresh = step(args, folder, plan, fresh) or fresh
+        fresh = step(args, folder, plan, fresh)  # a stage that ran makes every later one run too
         if fresh:
             ran.append(stage)
     evaluation = json.loads(folder.evaluation.read_text())["summary"]
