@@ -1,0 +1,57 @@
+"""Issue 10 probe: what DRO's closing (25 % open -> 15 % closed, free object, no gravity) does to stored strict
+grasps: how far the object travels while the hand closes, split by the verdict. One-off; results in the note."""
+
+import sys
+
+import mujoco
+import numpy as np
+
+from machagrasp.data import load_grasps
+from machagrasp.hand import load_hand
+from machagrasp.objects import object_from_id
+from machagrasp.sim import HoldTester
+from machagrasp.sim._anchors import dro_targets
+
+g = load_grasps(sys.argv[1])
+per_hand = int(sys.argv[2])
+for hname in ["shadowhand", "allegro", "barrett"]:
+    hand = load_hand(hname)
+    sel = np.flatnonzero(g.hand_index == g.hand_id(hname))
+    sel = sel[np.linspace(0, len(sel) - 1, min(per_hand, len(sel))).round().astype(int)]
+    moved, ok, reason = [], [], []
+    for oi in np.unique(g.object_index[sel]):
+        obj = object_from_id(str(g.object_ids[oi]))
+        idx = sel[g.object_index[sel] == oi]
+        t = HoldTester(hand, obj)
+        sc, cfg = t.scene_for("dro"), t.config_for("dro")
+        for j in idx:
+            T, q = g.T_object_wrist[j], g.q[j, : hand.dof]
+            r = t.run(T, q, protocol="dro")
+            ok.append(r.success)
+            reason.append(r.reason)
+            qs, qt = dro_targets(hand, q, cfg)
+            sc.reset()
+            sc.set_wrist(T)
+            sc.set_hand_q(qs)
+            sc.set_targets(qt)
+            mujoco.mj_forward(sc.model, sc.data)
+            p0 = sc.data.qpos[sc.object_qpos : sc.object_qpos + 3].copy()
+            mujoco.mj_step(sc.model, sc.data, nstep=round(cfg.dro_close_steps * cfg.dro_step / cfg.timestep))
+            moved.append(float(np.linalg.norm(sc.data.qpos[sc.object_qpos : sc.object_qpos + 3] - p0)))
+    moved = np.array(moved) * 100
+    ok = np.array(ok)
+    nc = np.array([x == "no_contact" for x in reason])
+    print(
+        hname,
+        "n",
+        len(ok),
+        "pass",
+        ok.mean().round(3),
+        "no_contact",
+        int(nc.sum()),
+        "| object travel while closing, median cm: pass",
+        np.median(moved[ok]).round(1),
+        "no_contact",
+        (np.median(moved[nc]).round(1) if nc.any() else "-"),
+        flush=True,
+    )
