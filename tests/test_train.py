@@ -448,3 +448,21 @@ def test_wrist_joints_stay_at_mid_range(shared_dir):
     q = model.predict(hand, procedural.generate("box", 0), np.stack([T, T])).q
     np.testing.assert_allclose(q[:, wrist], np.broadcast_to(((hand.lower + hand.upper) / 2)[wrist], (2, 2)))
     assert np.ptp(q[:, ~wrist]) > 0  # the other joints are the network's
+
+
+def test_paper_heads_preset_keeps_the_cpu_object_encoder() -> None:
+    """``paper-heads``: the authors' morphology encoder and amplitude predictor on the cpu PointNet++, so the
+    bundled autoencoder loads into it; an unknown preset is a ConfigError."""
+    from machagrasp.model import MachaGraspNet, ModelConfig
+    from machagrasp.training import preset_config
+    from machagrasp.training.pretrain import load_autoencoder
+
+    cfg = preset_config("paper-heads", local_points=16)
+    cpu, paper = ModelConfig.cpu(), ModelConfig.paper()
+    assert cfg.pointnet == cpu.pointnet and cfg.morphology == paper.morphology
+    assert cfg.amplitude == dataclasses.replace(paper.amplitude, local_points=16)
+    ae = Path(__file__).parents[1] / "static_assets" / "checkpoints" / "pointnet_ae.safetensors"
+    net = MachaGraspNet(cfg)
+    net.object_encoder.load_state_dict(load_autoencoder(ae, cfg).state_dict())
+    with pytest.raises(ConfigError, match="unknown model preset"):
+        preset_config("tiny")

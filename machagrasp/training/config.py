@@ -7,6 +7,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Literal
 
+from ..errors import ConfigError
 from ..model import ModelConfig
 
 DEFAULT_AE = "pointnet_ae.safetensors"
@@ -49,7 +50,10 @@ class TrainConfig(RunOptions):
     # the options shared with fine-tuning are RunOptions'; these choose the model and the loss
 
     loss: Literal["kal", "mse"] = "kal"
-    preset: Literal["cpu", "paper"] = "cpu"
+    preset: Literal["cpu", "paper", "paper-heads"] = "cpu"
+    """``cpu``: scaled for 2 cores; ``paper``: the authors' sizes (needs a paper-sized autoencoder);
+    ``paper-heads``: the authors' morphology encoder and amplitude predictor on the ``cpu`` object encoder, so
+    the bundled autoencoder and a ``cpu`` run's feature cache serve it."""
     n_points: int = 1024
     pretrained_objects: Path | None = None
     """Autoencoder checkpoint for the object encoder (default: the bundled one, else train from scratch)."""
@@ -70,7 +74,14 @@ def preset_config(
 ) -> ModelConfig:
     """The model configuration of a ``--preset``, optionally seeing ``local_points`` object points in the
     wrist frame (chosen by ``local_select``)."""
-    cfg = ModelConfig.cpu() if name == "cpu" else ModelConfig.paper()
+    if name == "cpu":
+        cfg = ModelConfig.cpu()
+    elif name == "paper":
+        cfg = ModelConfig.paper()
+    elif name == "paper-heads":
+        cfg = replace(ModelConfig.paper(), pointnet=ModelConfig.cpu().pointnet)
+    else:
+        raise ConfigError(f"unknown model preset {name!r}", fix="choose cpu, paper or paper-heads")
     if local_points:
         amp = replace(cfg.amplitude, local_points=local_points, local_select=local_select)
         cfg = replace(cfg, amplitude=amp)
