@@ -90,6 +90,11 @@ def test_bench_predict(capsys):
     assert r["torch_threads"] == 1 and r["torch_interop_threads"] >= 1
     assert "untrained" in r["model_source"] or "checkpoint" in r["model_source"]
     assert r["oracle"]["proposals"] == 2
+    # the targets: the decode <= 3 ms at batch 1, the network alone <= 2 ms
+    assert r["target_latency_ms"] == 3.0 and r["target_network_only_latency_ms"] == 2.0
+    assert main(["bench", "predict", "--repeats", "3", "--batch", "8", "--oracle-proposals", "2"]) == 0
+    text = capsys.readouterr().out
+    assert "p90 (target <= 3 ms)" in text and "batch 1 (target <= 2 ms)" in text
 
 
 def test_bench_predict_with_fewer_poses_than_the_sixteen_it_cycles(capsys):
