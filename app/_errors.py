@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import traceback
 from collections.abc import Callable
+from typing import Protocol, TypeVar
 
 import viser
 
@@ -16,16 +17,28 @@ def error_text(e: BaseException) -> str:
     return str(e) if isinstance(e, MachaGraspError) else f"{type(e).__name__}: {e}"
 
 
-Guard = Callable[[Callable[[viser.GuiEvent], None]], Callable[[viser.GuiEvent], None]]
-"""A decorator for GUI callbacks (what :func:`guard` returns)."""
+class _Event(Protocol):
+    """What :func:`guard` needs of an event: viser's ``GuiEvent`` and ``CommandEvent`` (hotkeys) both have it."""
+
+    @property
+    def client(self) -> viser.ClientHandle | None: ...
+
+
+E = TypeVar("E", bound=_Event)
+
+
+class Guard(Protocol):
+    """A decorator for GUI and command callbacks (what :func:`guard` returns)."""
+
+    def __call__(self, fn: Callable[[E], None], /) -> Callable[[E], None]: ...
 
 
 def guard(report: Callable[[str], None]) -> Guard:
     """Decorator for GUI callbacks: an error becomes ``report("**Error:** ...")`` and a red notification in
     the tab that caused it (unexpected ones also print their traceback on the server)."""
 
-    def decorate(fn: Callable[[viser.GuiEvent], None]) -> Callable[[viser.GuiEvent], None]:
-        def wrapped(event: viser.GuiEvent) -> None:
+    def decorate(fn: Callable[[E], None]) -> Callable[[E], None]:
+        def wrapped(event: E) -> None:
             try:
                 fn(event)
             except Exception as e:

@@ -73,7 +73,7 @@ def _wire_analysis(viewer: GraspViewer) -> None:
 def _wire_gallery(viewer: GraspViewer) -> None:
     g = viewer.panels.gallery
 
-    report, guarded = status_reporter(g.status)
+    guarded = status_reporter(g.status)[1]
 
     @g.fill.on_click
     @guarded
@@ -108,11 +108,9 @@ def _wire_gallery(viewer: GraspViewer) -> None:
             label, description="step through the grasp gallery", hotkey=key
         )
 
-        def step(_: object, delta: int = delta) -> None:
-            try:
-                viewer.step_gallery(delta)
-            except Exception as e:
-                report(f"**Error:** {e}")
+        @guarded
+        def step(_: viser.CommandEvent, delta: int = delta) -> None:
+            viewer.step_gallery(delta)
 
         command.on_trigger(step)
 

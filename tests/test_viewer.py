@@ -34,6 +34,7 @@ from app._panels import set_value
 from app.bench import WsClient, figure_lines, free_port, measure_drag_load
 from app.main import main as viewer_main
 from machagrasp.errors import (
+    ConfigError,
     HandArchiveError,
     MachaGraspError,
     PathNotAllowedError,
@@ -848,3 +849,24 @@ def test_unsure_lists_the_analysis_warnings() -> None:
     assert "`j12`: the checks disagree on the sign — set `[closing] j12 = 1`" in text
     assert "nothing" in unsure_markdown(SimpleNamespace(warnings=()))  # type: ignore[arg-type]
     assert "does not exist yet" in unsure_markdown(SimpleNamespace())  # type: ignore[arg-type]
+
+
+def test_guard_reports_errors_of_gui_and_command_callbacks() -> None:
+    """The gallery hotkeys (viser command events) go through the same guard as the buttons: the status line
+    gets the error's own text and the triggering client a red notification."""
+    from types import SimpleNamespace
+
+    from app._errors import guard
+
+    lines: list[str] = []
+    notes: list[tuple[str, str]] = []
+    client = SimpleNamespace(add_notification=lambda title, body, **kw: notes.append((title, body)))
+
+    @guard(lines.append)
+    def step(_: object) -> None:
+        raise ConfigError("no gallery yet", fix="fill it first")
+
+    step(SimpleNamespace(client=client))
+    step(SimpleNamespace(client=None))  # no client: the status line only
+    assert lines == [f"**Error:** {ConfigError('no gallery yet', fix='fill it first')}"] * 2
+    assert notes == [("MachaGrasp", str(ConfigError("no gallery yet", fix="fill it first")))]
