@@ -5,10 +5,10 @@ import sys
 
 import mujoco
 import numpy as np
+from _sample import per_object
 
 from machagrasp.data import load_grasps
 from machagrasp.hand import load_hand
-from machagrasp.objects import object_from_id
 from machagrasp.sim import HoldTester
 from machagrasp.sim._anchors import dro_targets
 
@@ -16,12 +16,8 @@ g = load_grasps(sys.argv[1])
 per_hand = int(sys.argv[2])
 for hname in ["shadowhand", "allegro", "barrett"]:
     hand = load_hand(hname)
-    sel = np.flatnonzero(g.hand_index == g.hand_id(hname))
-    sel = sel[np.linspace(0, len(sel) - 1, min(per_hand, len(sel))).round().astype(int)]
     moved, ok, reason = [], [], []
-    for oi in np.unique(g.object_index[sel]):
-        obj = object_from_id(str(g.object_ids[oi]))
-        idx = sel[g.object_index[sel] == oi]
+    for obj, idx in per_object(g, hname, per_hand):
         t = HoldTester(hand, obj)
         sc, cfg = t.scene_for("dro"), t.config_for("dro")
         for j in idx:

@@ -4,23 +4,19 @@ gravity points relative to the palm in the failures. One-off; results in the not
 import sys
 
 import numpy as np
+from _sample import per_object
 
 from machagrasp.data import load_grasps
 from machagrasp.hand import load_hand
-from machagrasp.objects import object_from_id
 from machagrasp.sim import HoldTester, SimConfig
 
 g = load_grasps(sys.argv[1])
 per_hand = int(sys.argv[2])
 for hname in ["shadowhand", "allegro", "barrett"]:
     hand = load_hand(hname)
-    sel = np.flatnonzero(g.hand_index == g.hand_id(hname))
-    sel = sel[np.linspace(0, len(sel) - 1, min(per_hand, len(sel))).round().astype(int)]
     res = {s: [] for s in (24, 200)}
     cos = []
-    for oi in np.unique(g.object_index[sel]):
-        obj = object_from_id(str(g.object_ids[oi]))
-        idx = sel[g.object_index[sel] == oi]
+    for obj, idx in per_object(g, hname, per_hand):
         testers = {s: HoldTester(hand, obj, SimConfig(paper_steps=s)) for s in res}
         for j in idx:
             T, q = g.T_object_wrist[j], g.q[j, : hand.dof]
