@@ -12,7 +12,5 @@ HANDS="shadowhand allegro barrett $($MG stats $R/data | awk '/stable \// && $2 >
 $MG train --data $D/train $R/data --hands $HANDS --loss kal --preset cpu --epochs 20 --local-points 128 --seed 0 --threads 2 \
   --out $R/kal --name "KAL multi-hand" > logs/train_mh.log 2>&1
 $MG calibrate --checkpoint $R/kal/best.safetensors --data $D/train --max-grasps-per-hand 150 --margins 0 --threads 2 > logs/cal_mh.log 2>&1
-$MG evaluate --checkpoint $R/kal/best.safetensors --compare static_assets/checkpoints/kal.safetensors --hands shared \
-  --data $D/unseen_real --train-data $D/train --proposals-per-object 20 --max-objects 4 --max-grasps-per-hand 0 \
-  --baselines oracle mid --workers 2 --no-progress --out $R/zeroshot.json --report $R/zeroshot.md > logs/eval_mh.log 2>&1
+tools/v2/multi_eval.sh $R/kal/best.safetensors $R/zeroshot > logs/eval_mh.log 2>&1
 echo done > $R/DONE
