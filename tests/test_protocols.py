@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import functools
 
+import mujoco
 import numpy as np
 import pytest
 from _support import get_hand
@@ -23,7 +24,7 @@ from machagrasp.sim import (
     propose_wrist_poses,
     protocol_config,
 )
-from machagrasp.sim._anchors import dro_targets
+from machagrasp.sim._anchors import dro_closing, dro_targets
 from machagrasp.sim._hold import object_volume
 
 
@@ -94,6 +95,41 @@ def test_dro_start_and_target_straddle_q() -> None:
     assert np.allclose(start[~flex], q[~flex]) and np.allclose(target[~flex], q[~flex])
 
 
+@pytest.mark.parametrize("spec", ["bundled:allegro", "bundled:shadowhand"])
+def test_dro_closing_turns_each_link_toward_the_object(spec: str) -> None:
+    """DRO's controller: a small step of each flex joint along its returned direction brings the joint's
+    distal point (the next joint on the finger, or the fingertip) nearer the object's origin."""
+    g = _stable(spec)
+    hand = get_hand(spec)
+    scene = _tester(spec).scene_for("dro")
+    T, q = g.T_object_wrist, g.q
+    closing = dro_closing(scene, T, q)
+    m, d = scene.model, scene.data
+    checked = 0
+    for tip, point, chain in zip(hand.fingertips, hand.tip_points, hand.finger_dofs, strict=True):
+        for k, i in enumerate(chain):
+            if hand.roles[i] != "flex":
+                continue
+
+            def distal_distance(qq: np.ndarray, k: int = k) -> float:
+                scene.set_wrist(T)
+                scene.set_hand_q(qq)
+                mujoco.mj_kinematics(m, d)
+                if k + 1 < len(chain):
+                    j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, hand.dof_names[chain[k + 1]])
+                    return float(np.linalg.norm(d.xanchor[j]))
+                b = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"h_{tip}")
+                return float(np.linalg.norm(d.xpos[b] + d.xmat[b].reshape(3, 3) @ point))
+
+            step = np.zeros(hand.dof)
+            step[i] = 1e-3 * closing[i]
+            assert closing[i] in (-1.0, 1.0)
+            assert distal_distance(q + step) <= distal_distance(q) + 1e-9, hand.dof_names[i]
+            checked += 1
+    assert checked >= 6
+    assert np.all(closing[hand.closing_direction == 0] == 0)
+
+
 @pytest.mark.parametrize("protocol", PROTOCOLS)
 def test_open_hand_far_from_the_object_fails_every_protocol(protocol: str) -> None:
     g = _stable("bundled:barrett")
@@ -161,10 +197,10 @@ def test_bad_joint_vector_is_a_typed_error() -> None:
 
 def test_stored_strict_successes_mostly_pass_the_anchors_checks() -> None:
     """A regression floor on a fixed sample of the shipped held-out procedural set (strict 2 labels, best of
-    four pre-shapes). The authors' check has no squeeze, so grasps closed exactly onto the surface (the
-    oracle's) keep too little grip for gravity, and under DRO's the first finger may push the free object
-    away: on 150 stored grasps per hand paper passes 77-82 % and dro 58-88 % (MODEL_CARD.md, "Beside the
-    anchors"); on this sample allegro passes 11 / 16 under each, barrett 14 / 16."""
+    four pre-shapes). With noslip (paper 3) friction holds as PhysX's does: on all 992 stored unseen_real
+    grasps paper passes 94.7 %. Under DRO's check (dro 2) the first finger to arrive may push the free
+    object away, so it passes 79.8 % there (MODEL_CARD.md, "Beside the anchors"); on this sample allegro
+    passes 14 / 16 under paper and 13 / 16 under dro, barrett 16 / 16 and 15 / 16."""
     grasps = load_grasps("static_assets/data/unseen_proc")
     for name in ("allegro", "barrett"):
         hand = get_hand(f"bundled:{name}")
@@ -177,4 +213,4 @@ def test_stored_strict_successes_mostly_pass_the_anchors_checks() -> None:
                 passed[protocol] += tester.run(
                     grasps.T_object_wrist[i], grasps.q[i, : hand.dof], protocol=protocol
                 ).success  # type: ignore[arg-type]
-        assert passed["paper"] >= 0.6 * len(sel) and passed["dro"] >= 0.6 * len(sel), (name, passed)
+        assert passed["paper"] >= 0.8 * len(sel) and passed["dro"] >= 0.75 * len(sel), (name, passed)

@@ -15,12 +15,16 @@ from ..errors import ConfigError
 
 Protocol = Literal["strict", "paper", "dro"]
 PROTOCOLS: tuple[Protocol, ...] = ("strict", "paper", "dro")
-PROTOCOL_VERSIONS: dict[str, int] = {"strict": 2, "paper": 2, "dro": 1}
+PROTOCOL_VERSIONS: dict[str, int] = {"strict": 2, "paper": 3, "dro": 2}
 """Bumped whenever a protocol's procedure changes; every result and manifest records it.
 
 strict 1: the object free while the hand closes from the 20 % pre-shape. strict 2: a table holds the object
 while the hand closes, then releases it (:attr:`SimConfig.hold_while_closing`). paper 1: our first, rough
-version (friction 1, 0.1 kg, kp 8); paper 2: the authors' settings. dro 1: first version."""
+version (friction 1, 0.1 kg, kp 8); paper 2: the authors' settings; paper 3: and MuJoCo's noslip solver, so that
+friction sticks as PhysX's does instead of letting the object creep out under gravity. dro 1: first version
+(fixed closing directions, each push from the closed state, the largest motion); dro 2: DRO's controller
+(each joint closes toward the object's origin at the grasp), its six pushes in its order without a reset,
+its verdict (the object's distance at the end), and noslip."""
 Closing = Literal["held", "free"]
 
 
@@ -41,6 +45,10 @@ class SimConfig:
     timestep: float = 0.004
     """Seconds per step; 0.004 agreed with 0.002 on 94-99 % of verdicts in probes at half the cost."""
     impratio: float = 10.0
+    noslip_iterations: int = 0
+    """MuJoCo's noslip post-solver iterations (0: off). MuJoCo's friction is soft: under a steady load a
+    held object creeps at a speed set by solref / impratio; noslip projects that slip out, as PhysX's
+    rigid Coulomb friction would not let it start (the anchors' protocols)."""
     condim: int = 4
     friction: tuple[float, float, float] = (1.0, 0.02, 0.0001)
     """Sliding, torsional, rolling (MuJoCo takes the larger of two touching geoms')."""
@@ -131,6 +139,9 @@ class SimConfig:
     dro_close_steps: int = 100
     """DRO steps of 0.01 s to close."""
     dro_step: float = 0.01
+    dro_pose_closing: bool = True
+    """Close each joint the way that turns its link toward the object's origin at this grasp (DRO's
+    controller); False: the hand's fixed ``closing_direction``."""
 
     @property
     def solimp5(self) -> list[float]:
@@ -151,7 +162,9 @@ def protocol_config(base: SimConfig, protocol: str, hand_name: str = "") -> SimC
       actuator stiffness ``dt sqrt(kp / I) < 2``. So the authors' 1/60 s with 2 substeps runs at 1/120 s,
       and DRO's 0.01 s at 0.002 s (5 substeps), with the anchors' step counts in their own time.
     * PhysX has no torsional or rolling friction: condim 3, friction (mu, 0, 0); MuJoCo takes the larger of
-      two geoms' coefficients, so one number for hand and object is theirs.
+      two geoms' coefficients, so one number for hand and object is theirs. PhysX's friction sticks below
+      its cone; MuJoCo's soft friction lets a loaded object creep, so both run the noslip solver (10
+      iterations; 5 and 20 gave the same verdicts on a probe).
     * Density times the object's volume gives its mass; the hand's base is fixed (mocap weld), and for
       ``paper`` gravity leaves the hand (gravcomp), as in their validator.
     """
@@ -166,6 +179,7 @@ def protocol_config(base: SimConfig, protocol: str, hand_name: str = "") -> SimC
             solref=(max(base.solref[0], 2 * dt), 1.0),
             condim=3,
             friction=(7.0, 0.0, 0.0),
+            noslip_iterations=10,
             object_density=15.0,
             kp=10.0 if "shadow" in hand_name.lower() else 20.0,
             kv=0.1,
@@ -182,6 +196,7 @@ def protocol_config(base: SimConfig, protocol: str, hand_name: str = "") -> SimC
             solref=(max(base.solref[0], 2 * dt), 1.0),
             condim=3,
             friction=(3.0, 0.0, 0.0),
+            noslip_iterations=10,
             object_density=500.0,
             kp=1000.0,
             kv=200.0,

@@ -237,6 +237,7 @@ def _new_spec(hand: HandModel, obj: ObjectModel, cfg: SimConfig) -> mujoco.MjSpe
     opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
     opt.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     opt.impratio = cfg.impratio
+    opt.noslip_iterations = cfg.noslip_iterations
     opt.gravity = [0.0, 0.0, 0.0]
     return spec
 
