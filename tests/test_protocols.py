@@ -95,36 +95,40 @@ def test_dro_start_and_target_straddle_q() -> None:
     assert np.allclose(start[~flex], q[~flex]) and np.allclose(target[~flex], q[~flex])
 
 
+def _distal_distance(scene, T: np.ndarray, q: np.ndarray, finger: int, k: int) -> float:
+    """Distance from the object's origin to the distal end of joint ``k`` of finger ``finger``'s chain: the
+    next joint's anchor, or the fingertip point for the last joint."""
+    hand, m, d = scene.hand, scene.model, scene.data
+    chain = hand.finger_dofs[finger]
+    scene.set_wrist(T)
+    scene.set_hand_q(q)
+    mujoco.mj_kinematics(m, d)
+    if k + 1 < len(chain):
+        j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, hand.dof_names[chain[k + 1]])
+        return float(np.linalg.norm(d.xanchor[j]))
+    b = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"h_{hand.fingertips[finger]}")
+    return float(np.linalg.norm(d.xpos[b] + d.xmat[b].reshape(3, 3) @ hand.tip_points[finger]))
+
+
 @pytest.mark.parametrize("spec", ["bundled:allegro", "bundled:shadowhand"])
 def test_dro_closing_turns_each_link_toward_the_object(spec: str) -> None:
     """DRO's controller: a small step of each flex joint along its returned direction brings the joint's
-    distal point (the next joint on the finger, or the fingertip) nearer the object's origin."""
+    distal end (the next joint on the finger, or the fingertip) nearer the object's origin."""
     g = _stable(spec)
     hand = get_hand(spec)
     scene = _tester(spec).scene_for("dro")
     T, q = g.T_object_wrist, g.q
     closing = dro_closing(scene, T, q)
-    m, d = scene.model, scene.data
     checked = 0
-    for tip, point, chain in zip(hand.fingertips, hand.tip_points, hand.finger_dofs, strict=True):
+    for finger, chain in enumerate(hand.finger_dofs):
         for k, i in enumerate(chain):
             if hand.roles[i] != "flex":
                 continue
-
-            def distal_distance(qq: np.ndarray, k: int = k) -> float:
-                scene.set_wrist(T)
-                scene.set_hand_q(qq)
-                mujoco.mj_kinematics(m, d)
-                if k + 1 < len(chain):
-                    j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, hand.dof_names[chain[k + 1]])
-                    return float(np.linalg.norm(d.xanchor[j]))
-                b = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"h_{tip}")
-                return float(np.linalg.norm(d.xpos[b] + d.xmat[b].reshape(3, 3) @ point))
-
             step = np.zeros(hand.dof)
             step[i] = 1e-3 * closing[i]
             assert closing[i] in (-1.0, 1.0)
-            assert distal_distance(q + step) <= distal_distance(q) + 1e-9, hand.dof_names[i]
+            before = _distal_distance(scene, T, q, finger, k)
+            assert _distal_distance(scene, T, q + step, finger, k) <= before + 1e-9, hand.dof_names[i]
             checked += 1
     assert checked >= 6
     assert np.all(closing[hand.closing_direction == 0] == 0)

@@ -139,7 +139,9 @@ def run_dro(
         reason = "no_contact"
     else:
         reason = "slip" if scene.penetrations()[2] > 0 else "dropped"
-    first_far = int(np.argmax(~(moved <= cfg.max_translation)))  # the first push that left the object > 2 cm out
+    first_far = int(
+        np.argmax(~(moved <= cfg.max_translation))
+    )  # the first push that left the object > 2 cm out
     return HoldResult(
         ok,
         reason,
