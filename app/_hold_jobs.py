@@ -19,6 +19,7 @@ from machagrasp.hand import HandModel
 from machagrasp.objects import ObjectModel
 from machagrasp.sim import (
     DIRECTION_NAMES,
+    DRO_PUSH_ORDER,
     HoldResult,
     HoldTester,
     Protocol,
@@ -131,6 +132,12 @@ def format_outcome(outcome: HoldOutcome) -> str:
     ]
     if r.protocol == "paper":
         lines.append(f"object moved {float(r.translation[0]) * 1000:.1f} mm under gravity")
+        return "\n".join(lines)
+    if r.protocol == "dro":  # one sequence of pushes; the verdict is the distance after the last
+        lines += ["| push | distance from the start (mm) |", "|---|---|"]
+        for i in DRO_PUSH_ORDER:
+            d = r.translation[i]
+            lines.append(f"| {DIRECTION_NAMES[i]} | {'—' if not np.isfinite(d) else f'{d * 1000:.1f}'} |")
         return "\n".join(lines)
     lines += ["| dir | move (mm) | turn (°) |", "|---|---|---|"]
     for name, d, a in zip(DIRECTION_NAMES, r.translation, r.rotation_deg, strict=True):

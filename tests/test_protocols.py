@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from _support import get_hand
 
+from machagrasp._io import even_subsample
 from machagrasp.data import load_grasps
 from machagrasp.errors import ArrayShapeError, ConfigError
 from machagrasp.objects import object_from_id, procedural
@@ -199,22 +200,25 @@ def test_bad_joint_vector_is_a_typed_error() -> None:
         _tester("bundled:allegro").run(np.eye(4), np.zeros(3))
 
 
-def test_stored_strict_successes_mostly_pass_the_anchors_checks() -> None:
-    """A regression floor on a fixed sample of the shipped held-out procedural set (strict 2 labels, best of
-    four pre-shapes). With noslip (paper 3) friction holds as PhysX's does: on all 992 stored unseen_real
-    grasps paper passes 94.7 %. Under DRO's check (dro 2) the first finger to arrive may push the free
-    object away, so it passes 79.8 % there (MODEL_CARD.md, "Beside the anchors"); on this sample allegro
-    passes 14 / 16 under paper and 13 / 16 under dro, barrett 16 / 16 and 15 / 16."""
-    grasps = load_grasps("static_assets/data/unseen_proc")
-    for name in ("allegro", "barrett"):
+def test_stored_strict_successes_pass_the_anchors_checks() -> None:
+    """On a fixed sample of the shipped unseen_real set (16 stored strict-2 grasps per hand, spread evenly as
+    ``evaluate`` picks them), the authors' check (paper 3) passes at least 90 %. DRO's check (dro 2) passes
+    fewer: its free object is pushed away by the first finger to arrive (``no_contact``), which is why
+    strict 2 holds the object while the hand closes (MODEL_CARD.md, "Beside the anchors"). On all 992 stored
+    grasps: paper 94.7 %, dro 79.8 %; on this sample paper 63 / 64 and dro 48 / 64 when this was written."""
+    grasps = load_grasps("static_assets/data/unseen_real")
+    passed = {"paper": 0, "dro": 0}
+    n = 0
+    for name in ("shadowhand", "allegro", "barrett", "robotiq3f"):
         hand = get_hand(f"bundled:{name}")
-        sel = np.flatnonzero(grasps.hand_index == grasps.hand_id(name))
-        sel = sel[np.linspace(0, len(sel) - 1, 16).round().astype(int)]
-        passed = {"paper": 0, "dro": 0}
-        for i in sel:
-            tester = HoldTester(hand, object_from_id(str(grasps.object_ids[grasps.object_index[i]])))
+        testers: dict[str, HoldTester] = {}
+        for i in even_subsample(np.flatnonzero(grasps.hand_index == grasps.hand_id(name)), 16):
+            oid = str(grasps.object_ids[grasps.object_index[i]])
+            tester = testers.setdefault(oid, HoldTester(hand, object_from_id(oid)))
             for protocol in passed:
                 passed[protocol] += tester.run(
                     grasps.T_object_wrist[i], grasps.q[i, : hand.dof], protocol=protocol
                 ).success  # type: ignore[arg-type]
-        assert passed["paper"] >= 0.8 * len(sel) and passed["dro"] >= 0.75 * len(sel), (name, passed)
+            n += 1
+    assert n == 64
+    assert passed["paper"] >= 0.9 * n and passed["dro"] >= 0.65 * n, passed

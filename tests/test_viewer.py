@@ -41,7 +41,7 @@ from machagrasp.errors import (
     UnsafeArchiveError,
 )
 from machagrasp.hand import bundled_hands, load_hand
-from machagrasp.sim import build_scene
+from machagrasp.sim import PROTOCOL_VERSIONS, build_scene
 
 MAX_UPLOAD_MB = 2.0
 """The test server's upload cap (small, so that an oversize upload is cheap to send)."""
@@ -276,7 +276,8 @@ def test_hold_test_protocol_selector_runs_the_anchors_checks(tab: Page, viewer: 
         outcomes = viewer.run_hold_test(wait=True, timeout=120.0, protocol=protocol)
         assert outcomes and all(o.result is not None and o.result.protocol == protocol for o in outcomes)
         assert all(o.result is not None and o.result.protocol_version >= 1 for o in outcomes)
-    wait_for(lambda: "dro/" in tab.text(), what="the protocol and its version in the panel")
+    wait_for(lambda: f"dro/{PROTOCOL_VERSIONS['dro']}" in tab.text(), what="the protocol and its version")
+    wait_for(lambda: "distance from the start (mm)" in tab.text(), what="DRO's push sequence in the panel")
     with pytest.raises(MachaGraspError, match="unknown hold-test protocol"):
         viewer.run_hold_test(wait=True, protocol="lenient")
 

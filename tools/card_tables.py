@@ -2,6 +2,9 @@
 
 python tools/card_tables.py headline static_assets/checkpoints/eval/base_reproduction.json [proposal]
 python tools/card_tables.py anchors static_assets/checkpoints/eval/base_reproduction.json
+python tools/card_tables.py fewshot static_assets/checkpoints/eval/fewshot.json
+python tools/card_tables.py readme static_assets/checkpoints/eval/base_reproduction.json \
+    static_assets/checkpoints/eval/fewshot.json
 python tools/card_tables.py seeds static_assets/checkpoints/eval/seeds.json
 """
 
@@ -20,6 +23,21 @@ PUBLISHED = {  # MachaGrasp paper, Table I (their Isaac Gym check, 28 unseen obj
     "GraspIt!, in the paper's Table I": {"allegro": 92.0, "barrett": 87.7},
     "DexGraspNet, in the paper's Table I": {"shadowhand": 86.1, "allegro": 45.4, "barrett": 60.9},
 }
+PUBLISHED_AVERAGE = {  # the table's own "Avg." column (GraspIt!'s has no Shadow figure)
+    "MachaGrasp (KAL), paper": 91.9,
+    "MachaGrasp (MSE), paper": 90.2,
+    "DRO-Grasp, in the paper's Table I": 89.1,
+    "GraspIt!, in the paper's Table I": 89.9,
+    "DexGraspNet, in the paper's Table I": 64.1,
+}
+PUBLISHED_SECONDS = {  # the table's average time per successful grasp (RTX 2080 Ti; DexGraspNet's optimiser)
+    "MachaGrasp (KAL), paper": "0.353 s",
+    "MachaGrasp (MSE), paper": "0.357 s",
+    "DRO-Grasp, in the paper's Table I": "0.564 s",
+    "GraspIt!, in the paper's Table I": "–",
+    "DexGraspNet, in the paper's Table I": "> 480 s",
+}
+PUBLISHED_FEWSHOT = 85.6  # the paper's few-shot Robotiq 3F success on unseen objects
 
 
 def cell(r: dict[str, Any] | None) -> str:
@@ -64,18 +82,115 @@ def headline(out: dict[str, Any], metric: str = "reproduction") -> str:
     return "\n".join(lines)
 
 
+def _seconds(rs: list[dict[str, Any] | None]) -> str:
+    """Mean time per successful grasp (the method's compute over its successes, as the paper's Table I)."""
+    xs = [r["seconds_per_success"] for r in rs if r and r.get("seconds_per_success")]
+    return f"{1000 * sum(xs) / len(xs):.1f} ms" if xs else "–"
+
+
 def anchors(out: dict[str, Any]) -> str:
+    """Method x protocol x hand for our checkpoint, its network alone, the constant-pose baseline, the closing
+    oracle and the stored grasps, with the average over hands and the time per successful grasp; then the
+    published rows, marked as theirs."""
     first = out["methods"][0]
     methods = [first, f"{first} alone", "mid+decode", "oracle", "stored"]
     hands = list(out["per_hand"])
-    lines = ["| method | protocol | " + " | ".join(hands) + " |", "|---|---|" + "---|" * len(hands)]
+    lines = [
+        "| method | protocol | " + " | ".join(hands) + " | average | time per successful grasp |",
+        "|---|---|" + "---|" * len(hands) + "---|---|",
+    ]
     for m in methods:
         for p in out["protocols"]:
-            cells = [cell(rows(out, "reproduction", p)[h].get(m)) for h in hands]
-            lines.append(f"| {m} (ours) | {p} | " + " | ".join(cells) + " |")
+            rs = [rows(out, "reproduction", p)[h].get(m) for h in hands]
+            avg = [r["rate"] for r in rs if r]
+            mean = f"{100 * sum(avg) / len(avg):.1f} %" if len(avg) == len(hands) else "–"
+            time = _seconds(rs) if m not in ("stored",) else "–"
+            lines.append(f"| {m} (ours) | {p} | " + " | ".join(cell(r) for r in rs) + f" | {mean} | {time} |")
     for name, by in PUBLISHED.items():
         lines.append(
-            f"| {name} | theirs | " + " | ".join(f"{by[h]:.1f} %" if h in by else "–" for h in hands) + " |"
+            f"| {name} | theirs | "
+            + " | ".join(f"{by[h]:.1f} %" if h in by else "–" for h in hands)
+            + f" | {PUBLISHED_AVERAGE[name]:.1f} % | {PUBLISHED_SECONDS[name]} |"
+        )
+    return "\n".join(lines)
+
+
+def fewshot(out: dict[str, Any]) -> str:
+    """The few-shot hand's table: every protocol for the fine-tuned pair, the base model zero-shot, the best
+    cheap start + decode, the oracle and the stored grasps; then the published figure."""
+    (hand,) = out["per_hand"]
+    by_p = {p: rows(out, "reproduction", p)[hand] for p in out["protocols"]}
+    strict = by_p["strict"]
+    best = max((m for m in DECODED_BASELINES if m in strict), key=lambda m: strict[m]["rate"])
+    names = [c["name"] for c in out["checkpoints"]]  # fine-tuned KAL, fine-tuned MSE, base KAL
+    label = {names[0]: names[0], f"{names[0]} alone": f"{names[0]} alone", names[1]: names[1]}
+    if len(names) > 2:
+        label[names[2]] = f"base {names[2]}, zero-shot"
+    label[best] = f"best baseline + decode ({best.removesuffix('+decode')}, by strict)"
+    label["oracle"] = "closing oracle"
+    label["stored"] = "stored"
+    lines = [
+        "| method | " + " | ".join(out["protocols"]) + " | time per successful grasp (strict) |",
+        "|---|" + "---|" * len(out["protocols"]) + "---|",
+    ]
+    for m, text in label.items():
+        cells = [cell(by_p[p].get(m)) for p in out["protocols"]]
+        time = _seconds([strict.get(m)]) if m != "stored" else "–"
+        lines.append(f"| {text} | " + " | ".join(cells) + f" | {time} |")
+    theirs = [f"{PUBLISHED_FEWSHOT:.1f} % (their check)" if p == "paper" else "–" for p in out["protocols"]]
+    lines.append("| MachaGrasp few-shot Robotiq 3F (theirs) | " + " | ".join(theirs) + " | – |")
+    return "\n".join(lines)
+
+
+def readme(out: dict[str, Any], few: dict[str, Any]) -> str:
+    """The README's compact anchors table: strict / paper / dro in one cell per hand, the few-shot hand in its
+    own column, the average over the three base hands under ``paper`` (the protocol of the published rows),
+    then the published rows."""
+    first = out["methods"][0]
+    hands = list(out["per_hand"])
+    (fhand,) = few["per_hand"]
+    ffirst = few["methods"][0]
+    protocols = out["protocols"]
+    label = "paper"
+
+    def trio(rs: list[dict[str, Any] | None]) -> str:
+        return " / ".join("–" if r is None else f"{100 * r['rate']:.1f}" for r in rs) + " %"
+
+    lines = [
+        f"| method | protocol | {' | '.join(hands)} | average ({label}) | {fhand} (few-shot) |",
+        "|---|---|" + "---|" * len(hands) + "---|---|",
+    ]
+    ours = {
+        first: (f"{first} + decode (ours)", ffirst),
+        f"{first} alone": (f"{first} alone (ours)", f"{ffirst} alone"),
+        "mid+decode": ("constant mid + decode (ours)", "mid+decode"),
+        "stored": ("stored strict grasps (ours)", "stored"),
+    }
+    for m, (text, fm) in ours.items():
+        per = [[rows(out, "reproduction", p)[h].get(m) for p in protocols] for h in hands]
+        avg = [r["rate"] for h in hands if (r := rows(out, "reproduction", label)[h].get(m))]
+        mean = f"{100 * sum(avg) / len(avg):.1f} %" if len(avg) == len(hands) else "–"
+        fcell = trio([rows(few, "reproduction", p)[fhand].get(fm) for p in protocols])
+        lines.append(
+            f"| {text} | {' / '.join(protocols)} | "
+            + " | ".join(trio(rs) for rs in per)
+            + f" | {mean} | {fcell} |"
+        )
+    kal, mse = "MachaGrasp (KAL), paper", "MachaGrasp (MSE), paper"
+    for name in (
+        kal,
+        mse,
+        "DRO-Grasp, in the paper's Table I",
+        "GraspIt!, in the paper's Table I",
+        "DexGraspNet, in the paper's Table I",
+    ):
+        by = PUBLISHED[name]
+        short = name.replace(", paper", ", theirs").replace(", in the paper's Table I", " (paper's Table I)")
+        extra = f"{PUBLISHED_FEWSHOT:.1f} %" if name == kal else "–"
+        lines.append(
+            f"| {short} | their check | "
+            + " | ".join(f"{by[h]:.1f} %" if h in by else "–" for h in hands)
+            + f" | {PUBLISHED_AVERAGE[name]:.1f} % | {extra} |"
         )
     return "\n".join(lines)
 
@@ -114,5 +229,9 @@ if __name__ == "__main__":
         print(headline(data, sys.argv[3] if len(sys.argv) > 3 else "reproduction"))
     elif kind == "anchors":
         print(anchors(data))
+    elif kind == "fewshot":
+        print(fewshot(data))
+    elif kind == "readme":
+        print(readme(data, json.loads(Path(sys.argv[3]).read_text())))
     else:
         print(seeds(data))

@@ -21,6 +21,7 @@ from ._proposals import propose_at_least as propose_at_least
 from ._proposals import propose_wrist_poses as propose_wrist_poses
 from ._proposals import wrist_from_surface as wrist_from_surface
 from ._result import DIRECTION_NAMES as DIRECTION_NAMES
+from ._result import DRO_PUSH_ORDER as DRO_PUSH_ORDER
 from ._result import Frame as Frame
 from ._result import HoldResult as HoldResult
 from ._scene import Scene as Scene

@@ -20,7 +20,7 @@ import numpy as np
 
 from ..hand import HandModel
 from ._config import SimConfig
-from ._result import DIRECTION_NAMES, DIRECTIONS, HoldResult, Placement
+from ._result import DIRECTION_NAMES, DIRECTIONS, DRO_PUSH_ORDER, HoldResult, Placement
 from ._scene import Scene
 from ._strict import Recorder
 
@@ -157,8 +157,7 @@ def run_dro(
     )
 
 
-_DRO_ORDER = np.array([0, 2, 4, 1, 3, 5])
-"""DRO's push order +x, +y, +z, -x, -y, -z, as indices into :data:`DIRECTIONS`."""
+_DRO_ORDER = np.array(DRO_PUSH_ORDER)
 
 
 def _dro_pushes(scene: Scene, cfg: SimConfig, record: Recorder | None) -> tuple[np.ndarray, int]:

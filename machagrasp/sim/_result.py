@@ -11,6 +11,8 @@ from ._config import PROTOCOL_VERSIONS, Protocol
 DIRECTIONS = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=np.float64)
 """(6, 3) the pull directions, in the object frame."""
 DIRECTION_NAMES = ("+x", "-x", "+y", "-y", "+z", "-z")
+DRO_PUSH_ORDER = (0, 2, 4, 1, 3, 5)
+"""DRO's push sequence +x, +y, +z, -x, -y, -z, as indices into :data:`DIRECTIONS`."""
 
 
 @dataclass(frozen=True)
@@ -38,8 +40,10 @@ class HoldResult:
     (moved and lost contact), ``unstable`` (the simulation diverged)."""
     protocol: Protocol
     translation: np.ndarray
-    """(6,) max object translation (m) relative to the palm per direction (+x -x +y -y +z -z); NaN where the
-    pull did not run; paper protocol: one entry, the object's displacement."""
+    """(6,) per direction (+x -x +y -y +z -z): strict, the max object translation (m) relative to the palm
+    during that pull, NaN where it did not run; dro, the object's distance (m) from where the pushes began
+    at the end of that push (they run in :data:`DRO_PUSH_ORDER`; the last one is the verdict); paper, one
+    entry, the object's displacement."""
     rotation_deg: np.ndarray
     """(6,) max object rotation (degrees) per direction (NaN where not run or not measured)."""
     penetration: float

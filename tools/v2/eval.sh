@@ -20,14 +20,7 @@ for l in kal mse; do
 done
 wait
 echo calibrated > runs/v2/CALIBRATED
-$MG evaluate --checkpoint $C/kal.safetensors --compare $C/mse.safetensors --hands shadowhand allegro barrett \
-  --data $D/unseen_real $D/unseen_proc --train-data $D/train --proposals-per-object 0 --max-grasps-per-hand 150 \
-  --margin-sweep 0 --protocol all --workers 2 --no-progress \
-  --out $E/base_reproduction.json --report $E/base_reproduction.md --plot $E/base_reproduction.png > logs/eval_repro.log 2>&1
-$MG evaluate --checkpoint $C/robotiq3f_kal.safetensors --compare $C/robotiq3f_mse.safetensors $C/kal.safetensors --hands robotiq3f \
-  --data $D/unseen_real $D/unseen_proc --train-data $D/fewshot_robotiq3f --train-split all --proposals-per-object 0 \
-  --max-grasps-per-hand 300 --margin-sweep 0 --protocol all --workers 2 --no-progress \
-  --out $E/fewshot.json --report $E/fewshot.md --plot $E/fewshot.png > logs/eval_fewshot.log 2>&1
+tools/v2/eval_anchors.sh
 $MG evaluate --checkpoint $C/kal.safetensors --compare $C/mse.safetensors --hands shadowhand allegro barrett \
   --data $D/unseen_real $D/unseen_proc --train-data $D/train --proposals-per-object 20 --max-objects 20 --max-grasps-per-hand 0 \
   --workers 2 --no-progress --out $E/base_proposals.json --report $E/base_proposals.md --plot $E/base_proposals.png > logs/eval_prop.log 2>&1
