@@ -60,6 +60,9 @@ def test_protocol_settings_follow_the_anchors() -> None:
     assert (dro.kp, dro.kv, dro.friction[0], dro.object_density) == (1000.0, 200.0, 3.0, 500.0)
     assert dro.pull_accel == 0.5 and dro.max_translation == 0.02 and dro.max_rotation_deg is None
     assert dro.urdf_effort and dro.joint_damping == 0.0
+    # PhysX's friction sticks; MuJoCo's creeps unless the noslip solver runs (paper 3, dro 2), strict keeps none
+    assert allegro.noslip_iterations == dro.noslip_iterations == 10 and base.noslip_iterations == 0
+    assert protocol_config(SimConfig(anchor_noslip_iterations=5), "paper", "allegro").noslip_iterations == 5
     with pytest.raises(ConfigError, match="unknown hold-test protocol"):
         protocol_config(base, "lenient")
     assert set(PROTOCOL_VERSIONS) == set(PROTOCOLS) and PROTOCOL_VERSIONS["strict"] == 2
@@ -74,6 +77,8 @@ def test_anchor_scenes_carry_their_physics() -> None:
         assert scene.model.geom_friction[scene.object_geom][0, 0] == pytest.approx(
             tester.config_for(protocol).friction[0]
         )
+        assert scene.model.opt.noslip_iterations == 10
+    assert tester.scene.model.opt.noslip_iterations == 0
     paper = tester.scene_for("paper")
     assert np.allclose(paper.model.opt.gravity, [0, -9.8, 0])
     assert (

@@ -46,9 +46,11 @@ class SimConfig:
     """Seconds per step; 0.004 agreed with 0.002 on 94-99 % of verdicts in probes at half the cost."""
     impratio: float = 10.0
     noslip_iterations: int = 0
-    """MuJoCo's noslip post-solver iterations (0: off). MuJoCo's friction is soft: under a steady load a
-    held object creeps at a speed set by solref / impratio; noslip projects that slip out, as PhysX's
-    rigid Coulomb friction would not let it start (the anchors' protocols)."""
+    """MuJoCo's noslip post-solver iterations (0: off; strict). MuJoCo's friction is soft: under a steady
+    load a held object creeps at a speed set by solref / impratio; noslip projects that slip out, as PhysX's
+    rigid Coulomb friction would not let it start."""
+    anchor_noslip_iterations: int = 10
+    """``noslip_iterations`` of the anchors' protocols (paper 3, dro 2); 5 and 20 gave the same verdicts."""
     condim: int = 4
     friction: tuple[float, float, float] = (1.0, 0.02, 0.0001)
     """Sliding, torsional, rolling (MuJoCo takes the larger of two touching geoms')."""
@@ -179,7 +181,7 @@ def protocol_config(base: SimConfig, protocol: str, hand_name: str = "") -> SimC
             solref=(max(base.solref[0], 2 * dt), 1.0),
             condim=3,
             friction=(7.0, 0.0, 0.0),
-            noslip_iterations=10,
+            noslip_iterations=base.anchor_noslip_iterations,
             object_density=15.0,
             kp=10.0 if "shadow" in hand_name.lower() else 20.0,
             kv=0.1,
@@ -196,7 +198,7 @@ def protocol_config(base: SimConfig, protocol: str, hand_name: str = "") -> SimC
             solref=(max(base.solref[0], 2 * dt), 1.0),
             condim=3,
             friction=(3.0, 0.0, 0.0),
-            noslip_iterations=10,
+            noslip_iterations=base.anchor_noslip_iterations,
             object_density=500.0,
             kp=1000.0,
             kv=200.0,

@@ -1,4 +1,4 @@
-"""Issue 10 probe: what DRO's closing (25 % open -> 15 % closed, free object, no gravity) does to stored strict
+"""Issue 10 probe: what DRO's closing (dro 2: 25 % open -> 15 % closed, free object, no gravity) does to stored strict
 grasps: how far the object travels while the hand closes, split by the verdict. One-off; results in the note."""
 
 import sys
@@ -10,7 +10,7 @@ from _sample import per_object
 from machagrasp.data import load_grasps
 from machagrasp.hand import load_hand
 from machagrasp.sim import HoldTester
-from machagrasp.sim._anchors import dro_targets
+from machagrasp.sim._anchors import dro_closing, dro_targets
 
 g = load_grasps(sys.argv[1])
 per_hand = int(sys.argv[2])
@@ -25,7 +25,8 @@ for hname in ["shadowhand", "allegro", "barrett"]:
             r = t.run(T, q, protocol="dro")
             ok.append(r.success)
             reason.append(r.reason)
-            qs, qt = dro_targets(hand, q, cfg)
+            sc.reset()
+            qs, qt = dro_targets(hand, q, cfg, dro_closing(sc, T, q))
             sc.reset()
             sc.set_wrist(T)
             sc.set_hand_q(qs)

@@ -1,0 +1,51 @@
+"""Issue 10 probe: is the free closing all that fails stored strict grasps under DRO's check (dro 2)? Runs each
+grasp as dro 2 and again with the object held still while the hand closes (as strict 2 does), released at once
+for DRO's pushes and verdict. One-off; results in the note.
+
+python tools/probes/dro_held_probe.py PER_HAND HAND[,HAND...]   (on static_assets/data/unseen_real)
+"""
+
+import sys
+
+import mujoco
+import numpy as np
+from _sample import per_object
+
+from machagrasp.data import load_grasps
+from machagrasp.hand import load_hand
+from machagrasp.sim import HoldTester
+from machagrasp.sim._anchors import _dro_pushes, dro_closing, dro_targets
+
+g = load_grasps("static_assets/data/unseen_real")
+for hname in sys.argv[2].split(","):
+    hand = load_hand(hname)
+    free, held = [], []
+    for obj, idx in per_object(g, hname, int(sys.argv[1])):
+        t = HoldTester(hand, obj)
+        sc, cfg = t.scene_for("dro"), t.config_for("dro")
+        for j in idx:
+            T, q = g.T_object_wrist[j], g.q[j, : hand.dof]
+            free.append(t.run(T, q, protocol="dro").success)
+            sc.reset()
+            qs, qt = dro_targets(hand, q, cfg, dro_closing(sc, T, q))
+            sc.reset()
+            sc.set_wrist(T)
+            sc.set_hand_q(qs)
+            sc.set_targets(qt)
+            mujoco.mj_forward(sc.model, sc.data)
+            sc.hold_object(True)
+            mujoco.mj_step(sc.model, sc.data, nstep=round(cfg.dro_close_steps * cfg.dro_step / cfg.timestep))
+            sc.hold_object(False)
+            moved, _ = _dro_pushes(sc, cfg, None)
+            held.append(bool(np.isfinite(moved).all() and moved[-1] <= cfg.max_translation))
+    free_a, held_a = np.array(free), np.array(held)
+    print(
+        hname,
+        "n",
+        len(free_a),
+        "dro 2 (free closing)",
+        free_a.mean().round(3),
+        "| object held while closing, released for the pushes",
+        held_a.mean().round(3),
+        flush=True,
+    )
