@@ -210,7 +210,7 @@ def test_stored_strict_successes_pass_the_anchors_checks() -> None:
     ``evaluate`` picks them), the authors' check (paper 3) passes at least 90 %. DRO's check (dro 2) passes
     fewer: its free object is pushed away by the first finger to arrive (``no_contact``), which is why
     strict 2 holds the object while the hand closes (MODEL_CARD.md, "Beside the anchors"). On all 992 stored
-    grasps: paper 94.7 %, dro 79.8 %; on this sample paper 63 / 64 and dro 48 / 64 when this was written."""
+    grasps: paper 94.7 %, dro 79.8 %; on this sample paper 60 / 64 and dro 56 / 64 when this was written."""
     grasps = load_grasps("static_assets/data/unseen_real")
     passed = {"paper": 0, "dro": 0}
     n = 0
