@@ -139,9 +139,8 @@ def run_dro(
         reason = "no_contact"
     else:
         reason = "slip" if scene.penetrations()[2] > 0 else "dropped"
-    first_far = int(
-        np.argmax(~(moved <= cfg.max_translation))
-    )  # the first push that left the object > 2 cm out
+    too_far = ~(moved <= cfg.max_translation)  # NaN / inf count as too far
+    first_far = int(np.argmax(too_far))  # the first push that ended with the object > 2 cm out
     return HoldResult(
         ok,
         reason,
