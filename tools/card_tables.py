@@ -104,7 +104,7 @@ def anchors(out: dict[str, Any]) -> str:
             rs = [rows(out, "reproduction", p)[h].get(m) for h in hands]
             avg = [r["rate"] for r in rs if r]
             mean = f"{100 * sum(avg) / len(avg):.1f} %" if len(avg) == len(hands) else "–"
-            time = _seconds(rs) if m not in ("stored",) else "–"
+            time = _seconds(rs) if m != "stored" else "–"
             lines.append(f"| {m} (ours) | {p} | " + " | ".join(cell(r) for r in rs) + f" | {mean} | {time} |")
     for name, by in PUBLISHED.items():
         lines.append(
@@ -151,13 +151,13 @@ def readme(out: dict[str, Any], few: dict[str, Any]) -> str:
     (fhand,) = few["per_hand"]
     ffirst = few["methods"][0]
     protocols = out["protocols"]
-    label = "paper"
+    theirs = "paper"  # the protocol that stands for the published rows' check
 
     def trio(rs: list[dict[str, Any] | None]) -> str:
         return " / ".join("–" if r is None else f"{100 * r['rate']:.1f}" for r in rs) + " %"
 
     lines = [
-        f"| method | protocol | {' | '.join(hands)} | average ({label}) | {fhand} (few-shot) |",
+        f"| method | protocol | {' | '.join(hands)} | average ({theirs}) | {fhand} (few-shot) |",
         "|---|---|" + "---|" * len(hands) + "---|---|",
     ]
     ours = {
@@ -168,7 +168,7 @@ def readme(out: dict[str, Any], few: dict[str, Any]) -> str:
     }
     for m, (text, fm) in ours.items():
         per = [[rows(out, "reproduction", p)[h].get(m) for p in protocols] for h in hands]
-        avg = [r["rate"] for h in hands if (r := rows(out, "reproduction", label)[h].get(m))]
+        avg = [r["rate"] for h in hands if (r := rows(out, "reproduction", theirs)[h].get(m))]
         mean = f"{100 * sum(avg) / len(avg):.1f} %" if len(avg) == len(hands) else "–"
         fcell = trio([rows(few, "reproduction", p)[fhand].get(fm) for p in protocols])
         lines.append(
@@ -176,17 +176,9 @@ def readme(out: dict[str, Any], few: dict[str, Any]) -> str:
             + " | ".join(trio(rs) for rs in per)
             + f" | {mean} | {fcell} |"
         )
-    kal, mse = "MachaGrasp (KAL), paper", "MachaGrasp (MSE), paper"
-    for name in (
-        kal,
-        mse,
-        "DRO-Grasp, in the paper's Table I",
-        "GraspIt!, in the paper's Table I",
-        "DexGraspNet, in the paper's Table I",
-    ):
-        by = PUBLISHED[name]
+    for name, by in PUBLISHED.items():
         short = name.replace(", paper", ", theirs").replace(", in the paper's Table I", " (paper's Table I)")
-        extra = f"{PUBLISHED_FEWSHOT:.1f} %" if name == kal else "–"
+        extra = f"{PUBLISHED_FEWSHOT:.1f} %" if name == "MachaGrasp (KAL), paper" else "–"
         lines.append(
             f"| {short} | their check | "
             + " | ".join(f"{by[h]:.1f} %" if h in by else "–" for h in hands)
