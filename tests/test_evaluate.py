@@ -22,6 +22,7 @@ from machagrasp.evaluation import (
     wilson_interval,
 )
 from machagrasp.predict import MachaGrasp
+from machagrasp.sim import PROTOCOL_VERSIONS
 
 
 def _synth(out: Path, objects: str) -> None:
@@ -78,7 +79,10 @@ def test_outputs_are_written(strict_run, setup):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     md = (root / "out.md").read_text()
     assert "# MachaGrasp evaluation" in md
-    assert "## Reproduction success (strict)" in md and "## Proposal success (strict)" in md
+    v = PROTOCOL_VERSIONS["strict"]
+    assert f"## Reproduction success (strict/{v})" in md and f"## Proposal success (strict/{v})" in md
+    assert f"- hold-test protocols: strict/{v}" in md
+    assert all(r["protocol"] == "strict" and r["protocol_version"] == v for r in out["results"])
     assert "Time per successful grasp" in md and "Joint errors" in md
     assert "Oracle (closing)" in md and "PCA mean" in md and "NN retrieval" in md
     assert out["protocols"] == ["strict"]
@@ -190,7 +194,11 @@ def test_both_protocols_and_margin_sweep(setup):
     }
     assert all(r["n"] == n and 0 <= r["rate"] <= 1 for r in sweep["rows"])
     md = (root / "out.md").read_text()
-    assert "(paper)" in md and "Decode-margin sweep" in md
+    assert (
+        f"(paper/{PROTOCOL_VERSIONS['paper']})" in md
+        and f"(dro/{PROTOCOL_VERSIONS['dro']})" in md
+        and "Decode-margin sweep" in md
+    )
 
 
 def test_json_flag_prints_the_results_alone_on_stdout(setup, strict_run, capsys):

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from machagrasp.evaluation import render_report
 from machagrasp.sim import PROTOCOL_VERSIONS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -51,3 +52,11 @@ def test_every_report_ran_the_current_protocol_versions(path: Path) -> None:
     out = json.loads(path.read_text())
     for protocol in out["protocols"]:
         assert out["protocol_versions"][protocol] == PROTOCOL_VERSIONS[protocol], (path.name, protocol)
+
+
+@pytest.mark.parametrize(
+    "path", sorted(p for p in EVAL.rglob("*.json") if p.with_suffix(".md").exists()), ids=lambda p: p.stem
+)
+def test_every_shipped_report_is_its_json_rendered(path: Path) -> None:
+    """The markdown beside each result is ``render_report`` of that JSON: re-rendering changes nothing."""
+    assert path.with_suffix(".md").read_text() == render_report(json.loads(path.read_text()))

@@ -8,6 +8,8 @@ refines, with the baselines' closing budget (``<name> budget``).
 
 from __future__ import annotations
 
+from typing import Any
+
 ORACLE, PCA_MEAN, NN, STORED, MID, OPEN = "oracle", "pca_mean", "nn", "stored", "mid", "open"
 STARTS = (MID, OPEN, PCA_MEAN, NN)
 """Physics-free starts that also get the decode."""
@@ -46,3 +48,9 @@ def method_order(checkpoints: list[str], baselines: tuple[str, ...] = BASELINES)
             names += [b, b + DECODED]
     names += [b for b in (ORACLE, STORED) if b in baselines]
     return names
+
+
+def protocol_tag(out: dict[str, Any], protocol: str) -> str:
+    """``paper/3``: the protocol with the version this evaluation ran (``protocol_versions``)."""
+    version = out.get("protocol_versions", {}).get(protocol)
+    return protocol if version is None else f"{protocol}/{version}"

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from .._io import atomic_write
-from ._names import METRICS, label
+from ._names import METRICS, label, protocol_tag
 
 
 def _bars(r: dict[str, Any] | None) -> tuple[float, float, float]:
@@ -52,7 +52,7 @@ def render_plot(out: dict[str, Any], path: Path) -> None:
         ax.set_xticks(x, hands)
         ax.set_ylim(0, 1.05)
         ax.set_ylabel("success")
-        ax.set_title(f"{metric} success ({protocol})")
+        ax.set_title(f"{metric} success ({protocol_tag(out, protocol)})")
         ax.grid(axis="y", alpha=0.3)
     axes[0, 0].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from ..refine import RefineConfig
-from ._names import METRICS, STORED, label
+from ._names import METRICS, STORED, label, protocol_tag
 
 
 def _pct(r: dict[str, Any] | None) -> str:
@@ -43,6 +43,7 @@ def _header(out: dict[str, Any]) -> list[str]:
         f"proposal objects: {out['proposal_objects']}, {out['proposals_per_object']} proposals per object, "
         f"seed {out['seed']}",
         f"- training data of the baselines: {', '.join(out['train_data']) or 'none'} ({out['train_split']})",
+        f"- hold-test protocols: {', '.join(protocol_tag(out, p) for p in out['protocols'])}",
     ]
     for c in out["checkpoints"]:
         lines.append(
@@ -88,7 +89,7 @@ def _success_tables(out: dict[str, Any]) -> list[str]:
             ]
             if not present:
                 continue
-            lines += [f"## {metric.capitalize()} success ({protocol})", ""]
+            lines += [f"## {metric.capitalize()} success ({protocol_tag(out, protocol)})", ""]
             lines += _table_head("hand", [label(m) for m in present])
             for h in hands:
                 cells = [_pct(_row(out, h, metric, m, protocol)) for m in present]
@@ -102,7 +103,7 @@ def _time_tables(out: dict[str, Any], protocol: str) -> list[str]:
     """Time per successful grasp, per metric, method and hand."""
     ph, hands = out["per_hand"], list(out["hands"])
     lines = [
-        f"## Time per successful grasp ({protocol})",
+        f"## Time per successful grasp ({protocol_tag(out, protocol)})",
         "",
         "Proposal + prediction (+ the oracle's closing simulation) time per success; the hold test itself "
         "is not included (its time per test is in brackets). Scene compilation, shared by all methods, is "

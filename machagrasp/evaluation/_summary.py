@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from ..sim import PROTOCOL_VERSIONS
 from ._names import METRICS, method_order
 from ._stats import rate_entry
 
@@ -62,6 +63,7 @@ def _row(key: GroupKey, recs: list[dict[str, Any]], proposal_seconds: float) -> 
     hold_s = sum(r["hold_seconds"] for r in recs)
     row: dict[str, Any] = {
         "protocol": protocol,
+        "protocol_version": PROTOCOL_VERSIONS[protocol],
         "hand": h,
         "metric": metric,
         "method": method,
