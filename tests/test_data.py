@@ -29,11 +29,13 @@ from machagrasp.data import (
     read_shard,
     summarise,
 )
+from machagrasp.data._replay_cli import replay
 from machagrasp.data._synth import prepare
 from machagrasp.errors import DataError, MachaGraspError, VersionDriftWarning
 from machagrasp.hand import load_hand
 from machagrasp.hand._spatial import quat_wxyz_to_matrix
 from machagrasp.objects import load_object
+from machagrasp.sim import PROTOCOL_VERSIONS
 
 HANDS = ("barrett", "allegro")
 N_OBJECTS = 4
@@ -270,6 +272,23 @@ def test_stored_successes_pass_on_replay_in_a_fresh_process(data_dir):
         if r["replayed"]:
             assert r["success_rate"] == 1.0, (name, r["reasons"])
     assert res["success_rate"] == 1.0
+
+
+def test_replay_in_workers_gives_the_same_figures(data_dir):
+    """``holdtest --workers 2`` replays the (hand, object) groups in two processes: the same rates, reasons
+    and (seeded per object) perturbed rates as one process."""
+    one = replay(data_dir, protocol="dro", perturb=True, progress=False)
+    two = replay(data_dir, protocol="dro", perturb=True, progress=False, workers=2)
+    assert one["replayed"] == two["replayed"] > 0 and one["success_rate"] == two["success_rate"]
+    for name, r in one["per_hand"].items():
+        t = two["per_hand"][name]
+        assert (r["replayed"], r["success_rate"], r["reasons"]) == (
+            t["replayed"],
+            t["success_rate"],
+            t["reasons"],
+        )
+        assert r.get("perturbed_success_rate") == t.get("perturbed_success_rate")
+    assert one["protocol_version"] == PROTOCOL_VERSIONS["dro"]
 
 
 def test_stats(data_dir, capsys):

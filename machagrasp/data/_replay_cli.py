@@ -6,12 +6,13 @@ which imports nothing from :mod:`machagrasp.data`.
 
 from __future__ import annotations
 
+import functools
 import json
 import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 import tyro
@@ -31,7 +32,66 @@ class HoldtestArgs:
     perturb: bool = False
     """Also replay with 1 mm / 1 deg wrist and 0.01 rad joint noise and report that rate."""
     seed: int = 0
+    workers: int = 1
+    """Processes replaying objects in parallel; the rates do not depend on it."""
     json: Annotated[bool, tyro.conf.arg(name="json")] = False
+
+
+@dataclass(frozen=True)
+class _Task:
+    """The stored grasps of one (hand, object) pair: what one worker replays."""
+
+    hand_index: int
+    hand_source: str
+    object_index: int
+    object_id: str
+    T_object_wrist: np.ndarray
+    """(n, 4, 4)."""
+    q: np.ndarray
+    """(n, D)."""
+    config: Any  # SimConfig (imported lazily)
+    perturb: bool
+    seed: int
+
+
+@dataclass(frozen=True)
+class _Part:
+    hand_index: int
+    n: int
+    ok: int
+    ok_perturbed: int
+    reasons: Counter[str]
+    seconds: float
+
+
+@functools.cache
+def _hand(source: str):  # -> HandModel; one parse per process
+    from ..hand import load_hand
+
+    return load_hand(source)
+
+
+def _replay_task(task: _Task) -> _Part:
+    """Replay one object's grasps; the perturbations draw from a generator seeded by (seed, hand, object),
+    so the result does not depend on which worker runs it or in which order."""
+    from ..sim import HoldTester
+    from ._objects import cached_object
+    from ._synth import perturb as perturb_grasp
+
+    t0 = time.perf_counter()
+    hand = _hand(task.hand_source)
+    tester = HoldTester(hand, cached_object(task.object_id), task.config)
+    rng = np.random.default_rng([task.seed, task.hand_index, task.object_index])
+    reasons: Counter[str] = Counter()
+    ok = ok_p = 0
+    for T, q in zip(task.T_object_wrist, task.q, strict=True):
+        res = tester.run(T, q[: hand.dof])
+        ok += res.success
+        reasons[res.reason] += 1
+        if task.perturb:
+            Tp, qp = perturb_grasp(T, q[: hand.dof], rng)
+            ok_p += tester.run(Tp, np.clip(qp, hand.lower, hand.upper)).success
+    return _Part(task.hand_index, len(task.q), ok, ok_p, reasons, time.perf_counter() - t0)
 
 
 def replay(
@@ -42,23 +102,46 @@ def replay(
     perturb: bool = False,
     seed: int = 0,
     progress: bool = True,
+    workers: int = 1,
 ) -> dict:
-    """Re-run the hold test on a data set's stored stable grasps; per-hand success rates and reasons."""
+    """Re-run the hold test on a data set's stored stable grasps; per-hand success rates and reasons.
+    ``workers`` > 1 replays the (hand, object) groups in that many processes (same figures)."""
     from tqdm import tqdm
 
-    from ..hand import load_hand
-    from ..sim import PROTOCOL_VERSIONS, HoldTester, SimConfig
+    from .._procs import map_unordered
+    from ..sim import PROTOCOL_VERSIONS, SimConfig
     from ._dataset import load_grasps
-    from ._objects import cached_object
     from ._schema import read_manifest
-    from ._synth import perturb as perturb_grasp
 
     grasps = load_grasps(data)
     labelled_with = int(read_manifest(data, check_versions=False).get("protocol_version", 1))
     version = labelled_with if protocol == "strict" else PROTOCOL_VERSIONS[protocol]
     # strict 1 let the object float while the hand closed; replaying its labels needs that procedure
     cfg = SimConfig(protocol=protocol, hold_while_closing=not (protocol == "strict" and version < 2))  # type: ignore[arg-type]
-    rng = np.random.default_rng(seed)
+    tasks = []
+    for h, entry in enumerate(grasps.hands):
+        idx = even_subsample(np.nonzero(grasps.hand_index == h)[0], limit)
+        for o in dict.fromkeys(int(x) for x in grasps.object_index[idx]):  # objects in first-seen order
+            sel = idx[grasps.object_index[idx] == o]
+            tasks.append(
+                _Task(
+                    h,
+                    entry["source"],
+                    o,
+                    str(grasps.object_ids[o]),
+                    grasps.T_object_wrist[sel],
+                    grasps.q[sel],
+                    cfg,
+                    perturb,
+                    seed,
+                )
+            )
+    parts: list[_Part] = []
+    bar = tqdm(total=sum(len(t.q) for t in tasks), disable=not progress, unit="grasp", desc=protocol)
+    for part in map_unordered(_replay_task, tasks, workers):
+        parts.append(part)
+        bar.update(part.n)
+    bar.close()
     out: dict = {
         "data": str(data),
         "protocol": protocol,
@@ -66,40 +149,22 @@ def replay(
         "labelled_with": f"strict/{labelled_with}",
         "per_hand": {},
     }
-    total = ok_total = 0
     for h, entry in enumerate(grasps.hands):
-        idx = even_subsample(np.nonzero(grasps.hand_index == h)[0], limit)
-        hand = load_hand(entry["source"])
-        reasons: Counter[str] = Counter()
-        ok = ok_p = 0
-        testers: dict[int, HoldTester] = {}
-        t0 = time.perf_counter()
-        for i in tqdm(idx, desc=entry["name"], disable=not progress, unit="grasp"):
-            o = int(grasps.object_index[i])
-            if o not in testers:
-                testers = {o: HoldTester(hand, cached_object(str(grasps.object_ids[o])), cfg)}
-            tester = testers[o]
-            T, q = grasps.T_object_wrist[i], grasps.q[i, : hand.dof]
-            res = tester.run(T, q)
-            ok += res.success
-            reasons[res.reason] += 1
-            if perturb:
-                Tp, qp = perturb_grasp(T, q, rng)
-                ok_p += tester.run(Tp, np.clip(qp, hand.lower, hand.upper)).success
-        n = len(idx)
+        mine = [p for p in parts if p.hand_index == h]
+        n = sum(p.n for p in mine)
+        ok = sum(p.ok for p in mine)
         entry_out = {
             "replayed": n,
             "success_rate": ok / n if n else None,
-            "reasons": dict(reasons),
-            "seconds": round(time.perf_counter() - t0, 2),
+            "reasons": dict(sum((p.reasons for p in mine), Counter())),
+            "seconds": round(sum(p.seconds for p in mine), 2),
         }
         if perturb:
-            entry_out["perturbed_success_rate"] = ok_p / n if n else None
+            entry_out["perturbed_success_rate"] = sum(p.ok_perturbed for p in mine) / n if n else None
         out["per_hand"][entry["name"]] = entry_out
-        total += n
-        ok_total += ok
+    total = sum(p.n for p in parts)
     out["replayed"] = total
-    out["success_rate"] = ok_total / total if total else None
+    out["success_rate"] = sum(p.ok for p in parts) / total if total else None
     return out
 
 
@@ -116,6 +181,7 @@ def holdtest_main(argv: list[str]) -> int:
             perturb=args.perturb,
             seed=args.seed,
             progress=not args.json,
+            workers=args.workers,
         )
         for p in protocols
     }
