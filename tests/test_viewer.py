@@ -14,6 +14,8 @@ import json
 import re
 import shutil
 import socket
+import subprocess
+import sys
 import time
 import tomllib
 import urllib.request
@@ -59,7 +61,8 @@ CHROMIUM_ARGS = [
 ]
 SMALL = {"width": 720, "height": 540}
 LARGE = {"width": 1280, "height": 800}
-ARTIFACTS = Path(__file__).resolve().parent.parent / "test-artifacts"
+ROOT = Path(__file__).resolve().parent.parent
+ARTIFACTS = ROOT / "test-artifacts"
 
 needs_browser = pytest.mark.skipif(
     not CHROMIUM.exists(), reason="Debian's chromium (/usr/bin/chromium) is absent"
@@ -675,8 +678,10 @@ def test_port_is_free_after_stop(tab: Page, viewer: GraspViewer) -> None:
         s.listen()
 
 
-def test_update_latency_benchmark(capsys: pytest.CaptureFixture[str]) -> None:
-    """``machagrasp-viewer --bench``; runs after the browser tests' server has stopped (one server at a time)."""
+def test_update_latency_benchmark() -> None:
+    """``machagrasp-viewer --bench`` in its own process, as a user runs it, so that its peak RSS is the
+    server's alone (in the test process it would count every earlier test); runs after the browser tests'
+    server has stopped (one server at a time)."""
     argv = [
         "--bench",
         "--n",
@@ -691,8 +696,12 @@ def test_update_latency_benchmark(capsys: pytest.CaptureFixture[str]) -> None:
         "--seconds",
         "1",
     ]
-    assert viewer_main(argv) == 0
-    out = capsys.readouterr().out.strip().splitlines()
+    code = "import sys; from app.main import main; sys.exit(main(sys.argv[1:]))"
+    proc = subprocess.run(
+        [sys.executable, "-c", code, *argv], capture_output=True, text=True, timeout=300, cwd=ROOT
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    out = proc.stdout.strip().splitlines()
     assert len(out) == 1, out  # the figures only: the server's banner goes to stderr
     result = json.loads(out[0])
     assert result["bench"] == "viewer" and result["n"] == 8
