@@ -36,6 +36,7 @@ def test_model_card_tables_are_made_from_the_shipped_results() -> None:
         t.headline(_json("base_reproduction")),
         t.headline(_json("base_proposals"), "proposal"),
         t.anchors(_json("base_reproduction")),
+        t.anchors(_json("base_proposals"), "proposal"),
         t.fewshot(_json("fewshot")),
         t.seeds(_json("seeds")),
     ):

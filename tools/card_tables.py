@@ -2,6 +2,7 @@
 
 python tools/card_tables.py headline static_assets/checkpoints/eval/base_reproduction.json [proposal]
 python tools/card_tables.py anchors static_assets/checkpoints/eval/base_reproduction.json
+python tools/card_tables.py anchors static_assets/checkpoints/eval/base_proposals.json proposal
 python tools/card_tables.py fewshot static_assets/checkpoints/eval/fewshot.json
 python tools/card_tables.py readme static_assets/checkpoints/eval/base_reproduction.json \
     static_assets/checkpoints/eval/fewshot.json
@@ -88,20 +89,24 @@ def _seconds(rs: list[dict[str, Any] | None]) -> str:
     return f"{1000 * sum(xs) / len(xs):.1f} ms" if xs else "–"
 
 
-def anchors(out: dict[str, Any]) -> str:
+def anchors(out: dict[str, Any], metric: str = "reproduction") -> str:
     """Method x protocol x hand for our checkpoint, its network alone, the constant-pose baseline, the closing
-    oracle and the stored grasps, with the average over hands and the time per successful grasp; then the
-    published rows, marked as theirs."""
+    oracle and the stored grasps (those the result has), with the average over hands and the time per
+    successful grasp; then the published rows, marked as theirs."""
     first = out["methods"][0]
-    methods = [first, f"{first} alone", "mid+decode", "oracle", "stored"]
     hands = list(out["per_hand"])
+    methods = [
+        m
+        for m in (first, f"{first} alone", "mid+decode", "oracle", "stored")
+        if any(m in rows(out, metric, p)[h] for p in out["protocols"] for h in hands)
+    ]
     lines = [
         "| method | protocol | " + " | ".join(hands) + " | average | time per successful grasp |",
         "|---|---|" + "---|" * len(hands) + "---|---|",
     ]
     for m in methods:
         for p in out["protocols"]:
-            rs = [rows(out, "reproduction", p)[h].get(m) for h in hands]
+            rs = [rows(out, metric, p)[h].get(m) for h in hands]
             avg = [r["rate"] for r in rs if r]
             mean = f"{100 * sum(avg) / len(avg):.1f} %" if len(avg) == len(hands) else "–"
             time = _seconds(rs) if m != "stored" else "–"
@@ -220,7 +225,7 @@ if __name__ == "__main__":
     if kind == "headline":
         print(headline(data, sys.argv[3] if len(sys.argv) > 3 else "reproduction"))
     elif kind == "anchors":
-        print(anchors(data))
+        print(anchors(data, sys.argv[3] if len(sys.argv) > 3 else "reproduction"))
     elif kind == "fewshot":
         print(fewshot(data))
     elif kind == "readme":

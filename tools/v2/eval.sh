@@ -23,7 +23,7 @@ echo calibrated > runs/v2/CALIBRATED
 tools/v2/eval_anchors.sh
 $MG evaluate --checkpoint $C/kal.safetensors --compare $C/mse.safetensors --hands shadowhand allegro barrett \
   --data $D/unseen_real $D/unseen_proc --train-data $D/train --proposals-per-object 20 --max-objects 20 --max-grasps-per-hand 0 \
-  --workers 2 --no-progress --out $E/base_proposals.json --report $E/base_proposals.md --plot $E/base_proposals.png > logs/eval_prop.log 2>&1
+  --protocol all --workers 2 --no-progress --out $E/base_proposals.json --report $E/base_proposals.md --plot $E/base_proposals.png > logs/eval_prop.log 2>&1
 $MG evaluate --checkpoint $C/kal.safetensors --compare $C/mse.safetensors --hands shared \
   --data $D/unseen_real --train-data $D/train --proposals-per-object 20 --max-objects 4 --max-grasps-per-hand 0 \
   --baselines oracle mid --workers 2 --no-progress --out $E/zeroshot.json --report $E/zeroshot.md --plot $E/zeroshot.png > logs/eval_zs.log 2>&1
