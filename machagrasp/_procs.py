@@ -11,7 +11,19 @@ R = TypeVar("R")
 
 
 def peak_rss_mb(children: bool = False) -> float:
-    """Peak resident set size (MB) of this process, or of its largest finished child (``children``)."""
+    """Peak resident set size (MB) of this process, or of its largest finished child (``children``).
+
+    For this process it reads Linux's ``VmHWM``, the high-water mark of the current address space, which
+    starts afresh at ``exec``: ``getrusage``'s ``ru_maxrss`` survives ``exec``, so a command started from a
+    large process (a test run, a notebook) would report its parent's size. Elsewhere, ``ru_maxrss``."""
+    if not children:
+        try:
+            with open("/proc/self/status", encoding="ascii") as f:
+                for line in f:
+                    if line.startswith("VmHWM:"):
+                        return round(int(line.split()[1]) / 1024.0, 1)  # kB
+        except OSError:
+            pass
     who = resource.RUSAGE_CHILDREN if children else resource.RUSAGE_SELF
     return round(resource.getrusage(who).ru_maxrss / 1024.0, 1)
 

@@ -68,3 +68,20 @@ def test_map_unordered_runs_every_task_here_or_in_a_pool(workers: int) -> None:
     got = sorted(map_unordered(_square, range(7), workers, initializer=None))
     assert got == [x * x for x in range(7)]
     assert peak_rss_mb() > 10
+
+
+def test_peak_rss_of_a_command_is_its_own_not_its_parents() -> None:
+    """A command started from a large process reports its own peak (``ru_maxrss`` alone would carry the
+    parent's across ``exec``: the viewer benchmark read 1.5 GB when run from the test suite)."""
+    import subprocess
+    import sys
+
+    ballast = bytearray(300 * 1024 * 1024)  # 300 MB, touched so that it is resident
+    ballast[::4096] = b"x" * len(ballast[::4096])
+    code = "from machagrasp._procs import peak_rss_mb; print(peak_rss_mb())"
+    child = float(
+        subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    )
+    assert peak_rss_mb() > 300
+    assert 0 < child < peak_rss_mb() - 250, (child, peak_rss_mb())
+    del ballast
