@@ -50,7 +50,8 @@ class SimConfig:
     load a held object creeps at a speed set by solref / impratio; noslip projects that slip out, as PhysX's
     rigid Coulomb friction would not let it start."""
     anchor_noslip_iterations: int = 10
-    """``noslip_iterations`` of the anchors' protocols (paper 3, dro 2); 5 and 20 gave the same verdicts."""
+    """``noslip_iterations`` of the anchors' protocols (paper 3, dro 2); on 320 stored grasps 5 and 20 moved
+    the pass rate by at most one grasp per 80 against 10, and 0 (off) by 6-15 points."""
     condim: int = 4
     friction: tuple[float, float, float] = (1.0, 0.02, 0.0001)
     """Sliding, torsional, rolling (MuJoCo takes the larger of two touching geoms')."""
@@ -166,7 +167,7 @@ def protocol_config(base: SimConfig, protocol: str, hand_name: str = "") -> SimC
     * PhysX has no torsional or rolling friction: condim 3, friction (mu, 0, 0); MuJoCo takes the larger of
       two geoms' coefficients, so one number for hand and object is theirs. PhysX's friction sticks below
       its cone; MuJoCo's soft friction lets a loaded object creep, so both run the noslip solver (10
-      iterations; 5 and 20 gave the same verdicts on a probe).
+      iterations; 5 or 20 change a hand's pass rate by at most one grasp in 80 on a probe).
     * Density times the object's volume gives its mass; the hand's base is fixed (mocap weld), and for
       ``paper`` gravity leaves the hand (gravcomp), as in their validator.
     """
