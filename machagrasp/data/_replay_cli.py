@@ -12,12 +12,15 @@ import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Literal
 
 import numpy as np
 import tyro
 
 from .._io import even_subsample
+
+if TYPE_CHECKING:
+    from ..sim import SimConfig
 
 
 @dataclass(frozen=True)
@@ -49,7 +52,7 @@ class _Task:
     """(n, 4, 4)."""
     q: np.ndarray
     """(n, D)."""
-    config: Any  # SimConfig (imported lazily)
+    config: SimConfig
     perturb: bool
     seed: int
 

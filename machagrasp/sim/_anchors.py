@@ -105,21 +105,26 @@ def dro_targets(
     return q + cfg.dro_open * (open_limit - q), q + cfg.dro_close * (close_limit - q)
 
 
+def dro_start(scene: Scene, T: np.ndarray, q: np.ndarray, cfg: SimConfig) -> int:
+    """Put the scene in DRO's start state for ``q`` (D,) at ``T`` (4, 4): the hand at the opened start,
+    aimed at the closing target, the object free at rest. Returns the physics steps of DRO's closing."""
+    scene.reset()
+    q_start, q_target = dro_targets(scene.hand, q, cfg, dro_closing(scene, T, q))
+    scene.set_wrist(T)
+    scene.set_hand_q(q_start)
+    scene.set_targets(q_target)
+    mujoco.mj_forward(scene.model, scene.data)
+    return max(1, round(cfg.dro_close_steps * cfg.dro_step / cfg.timestep))
+
+
 def run_dro(
     scene: Scene, T: np.ndarray, q: np.ndarray, placement: Placement, cfg: SimConfig, record: Recorder | None
 ) -> HoldResult:
     """DRO-Grasp's check of ``q`` (D,) at ``T`` (4, 4)."""
     m, d = scene.model, scene.data
-    scene.reset()
-    closing = dro_closing(scene, T, q) if cfg.dro_pose_closing else None
-    q_start, q_target = dro_targets(scene.hand, q, cfg, closing)
-    scene.set_wrist(T)
-    scene.set_hand_q(q_start)
-    scene.set_targets(q_target)
-    mujoco.mj_forward(m, d)
+    steps = dro_start(scene, T, q, cfg)
     if record:
         record("close", 0.0)
-    steps = max(1, round(cfg.dro_close_steps * cfg.dro_step / cfg.timestep))
     mujoco.mj_step(m, d, nstep=steps)
     if record:
         record("close", d.time)

@@ -142,9 +142,6 @@ class SimConfig:
     dro_close_steps: int = 100
     """DRO steps of 0.01 s to close."""
     dro_step: float = 0.01
-    dro_pose_closing: bool = True
-    """Close each joint the way that turns its link toward the object's origin at this grasp (DRO's
-    controller); False: the hand's fixed ``closing_direction``."""
 
     @property
     def solimp5(self) -> list[float]:

@@ -14,7 +14,7 @@ from _sample import per_object
 from machagrasp.data import load_grasps
 from machagrasp.hand import load_hand
 from machagrasp.sim import HoldTester
-from machagrasp.sim._anchors import _dro_pushes, dro_closing, dro_targets
+from machagrasp.sim._anchors import _dro_pushes, dro_start
 
 g = load_grasps("static_assets/data/unseen_real")
 for hname in sys.argv[2].split(","):
@@ -26,15 +26,9 @@ for hname in sys.argv[2].split(","):
         for j in idx:
             T, q = g.T_object_wrist[j], g.q[j, : hand.dof]
             free.append(t.run(T, q, protocol="dro").success)
-            sc.reset()
-            qs, qt = dro_targets(hand, q, cfg, dro_closing(sc, T, q))
-            sc.reset()
-            sc.set_wrist(T)
-            sc.set_hand_q(qs)
-            sc.set_targets(qt)
-            mujoco.mj_forward(sc.model, sc.data)
+            steps = dro_start(sc, T, q, cfg)
             sc.hold_object(True)
-            mujoco.mj_step(sc.model, sc.data, nstep=round(cfg.dro_close_steps * cfg.dro_step / cfg.timestep))
+            mujoco.mj_step(sc.model, sc.data, nstep=steps)
             sc.hold_object(False)
             moved, _ = _dro_pushes(sc, cfg, None)
             held.append(bool(np.isfinite(moved).all() and moved[-1] <= cfg.max_translation))

@@ -10,7 +10,7 @@ from _sample import per_object
 from machagrasp.data import load_grasps
 from machagrasp.hand import load_hand
 from machagrasp.sim import HoldTester
-from machagrasp.sim._anchors import dro_closing, dro_targets
+from machagrasp.sim._anchors import dro_start
 
 g = load_grasps(sys.argv[1])
 per_hand = int(sys.argv[2])
@@ -25,15 +25,9 @@ for hname in ["shadowhand", "allegro", "barrett"]:
             r = t.run(T, q, protocol="dro")
             ok.append(r.success)
             reason.append(r.reason)
-            sc.reset()
-            qs, qt = dro_targets(hand, q, cfg, dro_closing(sc, T, q))
-            sc.reset()
-            sc.set_wrist(T)
-            sc.set_hand_q(qs)
-            sc.set_targets(qt)
-            mujoco.mj_forward(sc.model, sc.data)
+            steps = dro_start(sc, T, q, cfg)
             p0 = sc.data.qpos[sc.object_qpos : sc.object_qpos + 3].copy()
-            mujoco.mj_step(sc.model, sc.data, nstep=round(cfg.dro_close_steps * cfg.dro_step / cfg.timestep))
+            mujoco.mj_step(sc.model, sc.data, nstep=steps)
             moved.append(float(np.linalg.norm(sc.data.qpos[sc.object_qpos : sc.object_qpos + 3] - p0)))
     moved = np.array(moved) * 100
     ok = np.array(ok)
