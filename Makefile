@@ -38,11 +38,14 @@ CKPT := static_assets/checkpoints
 # The v2 sets: strict 2 labels, best of 4 pre-shapes per proposal, proposals tilted up to 20 deg, a recorded
 # perturbed replay (MODEL_CARD.md, "Data"). Resumable: re-run after an interruption.
 V2 := --preshapes 4 --tilt-deg 20 --replays --workers 2
+# The two unseen test sets also keep, of each proposal's strict-stable candidates, one that passes the anchors'
+# hold tests where one exists (issue 10; the training sets predate it).
+TESTSETS := $(V2) --anchor-checks paper dro
 data: $(VENV)/.installed
 	$(MG) synth --out $(DATA)/unseen_real --hands shadowhand allegro barrett robotiq3f \
-	  --objects ../shared/assets/objects/contactdb --proposals-per-object 12 --max-stable-per-object 8 --objects-per-shard 1 $(V2)
+	  --objects ../shared/assets/objects/contactdb --proposals-per-object 12 --max-stable-per-object 8 --objects-per-shard 1 $(TESTSETS)
 	$(MG) synth --out $(DATA)/unseen_proc --hands shadowhand allegro barrett robotiq3f --objects procedural:36,99 \
-	  --families capsule tshape bottle box mug torus --proposals-per-object 12 --max-stable-per-object 8 --objects-per-shard 2 $(V2)
+	  --families capsule tshape bottle box mug torus --proposals-per-object 12 --max-stable-per-object 8 --objects-per-shard 2 $(TESTSETS)
 	$(MG) synth --out $(DATA)/fewshot_robotiq3f --hands robotiq3f --objects procedural:100,1 \
 	  --families $(TRAIN_FAMILIES) --proposals-per-object 14 --max-stable-per-object 10 --objects-per-shard 5 $(V2)
 	$(MG) synth --out $(DATA)/train --hands shadowhand allegro barrett --objects procedural:1050,0 \

@@ -29,6 +29,7 @@ from machagrasp.data import (
     read_shard,
     summarise,
 )
+from machagrasp.data._objects import cached_object
 from machagrasp.data._replay_cli import replay
 from machagrasp.data._synth import prepare
 from machagrasp.errors import DataError, MachaGraspError, VersionDriftWarning
@@ -72,6 +73,7 @@ SCHEMA = {
     "robust": ("int8", lambda n, G: (G,)),
     "margin": ("float16", lambda n, G: (G,)),
     "tried": ("int8", lambda n, G: (G,)),
+    "anchors": ("int8", lambda n, G: (G,)),
 }
 
 
@@ -170,6 +172,7 @@ def test_shard_schema(data_dir):
         assert np.all(s["reason"][s["success"]] == REASONS.index("ok"))
         assert np.allclose(np.linalg.norm(s["wrist_quat"], axis=1), 1.0, atol=1e-5)
         assert np.all(s["robust"] == -1)  # --robust not given
+        assert np.all(s["anchors"] == -1)  # --anchor-checks not given
         assert np.all(np.isfinite(s["points"].astype(np.float32)))
         centroid = s["points"].astype(np.float32).mean(axis=1)
         assert np.all(np.linalg.norm(centroid, axis=1) < 0.01), "points are not in the object frame"
@@ -249,6 +252,100 @@ def test_resume_with_other_options_is_refused(data_dir, tmp_path, capsys):
         prepare(SynthConfig(hands=("barrett",), objects=f"procedural:{N_OBJECTS},7"), out)
     after = _shard_arrays(out)
     assert sorted(before) == sorted(after), "a refused resume must not touch the data set"
+
+
+def test_a_data_set_from_before_an_option_resumes_with_its_default(data_dir, tmp_path):
+    """Options added later (``anchor_checks``) are absent from older manifests; such a set resumes with the
+    default, which is the behaviour that made it, and other values are still refused."""
+    out = tmp_path / "old"
+    shutil.copytree(data_dir, out)
+    m = read_manifest(out)
+    for key in ("anchor_checks", "anchor_extra"):
+        del m["config"][key]
+    (out / "manifest.json").write_text(json.dumps(m))
+    assert synth(out) == 0
+    assert main(["synth", "--out", str(out), *OPTIONS, "--anchor-checks", "dro"]) == 2
+
+
+# ---------------------------------------------------------------------------------------------------
+# Anchor checks: the kept candidate also passes the anchors' hold tests
+# ---------------------------------------------------------------------------------------------------
+CHOICE = [
+    *("--hands", "barrett", "allegro", "--objects", "procedural:2,3", "--proposals-per-object", "4"),
+    *("--objects-per-shard", "1", "--points", "128", "--workers", "1", "--preshapes", "2"),
+]
+
+
+@pytest.fixture(scope="module")
+def choice_pair(tmp_path_factory) -> tuple[Path, Path]:
+    """The same tiny best-of-2 synthesis, strict-only and with ``--anchor-checks paper dro``."""
+    root = tmp_path_factory.mktemp("anchors")
+    assert main(["synth", "--out", str(root / "strict"), *CHOICE]) == 0
+    checks = ["--anchor-checks", "paper", "dro", "--anchor-extra", "3"]
+    assert main(["synth", "--out", str(root / "anchored"), *CHOICE, *checks]) == 0
+    return root / "strict", root / "anchored"
+
+
+def test_anchor_checks_keep_the_strict_proposals_and_prefer_grasps_that_pass(choice_pair):
+    """Which proposals are stable does not depend on the checks; where the strict winner passes them it is
+    kept bit for bit; every grasp marked as passing does pass both checks on replay, and one marked as failing
+    is the strict winner. The manifest records the checks and their protocol versions."""
+    from machagrasp.sim import HoldTester
+
+    plain, anchored = choice_pair
+    m = read_manifest(anchored)
+    assert m["config"]["anchor_checks"] == ["paper", "dro"]
+    assert m["anchor_check_versions"] == {
+        "paper": PROTOCOL_VERSIONS["paper"],
+        "dro": PROTOCOL_VERSIONS["dro"],
+    }
+    assert "anchor_check_versions" not in read_manifest(plain)
+    hands = [load_hand(h["name"]) for h in m["hands"]]
+    outcomes = {0: 0, 1: 0}
+    for pa, pb in zip(list_shards(plain), list_shards(anchored), strict=True):
+        a, b = read_shard(pa), read_shard(pb)
+        for key in ("hand_index", "object_index", "success"):
+            assert np.array_equal(a[key], b[key]), key
+        assert np.all(a["anchors"] == -1) and np.all(b["anchors"][~b["success"]] == -1)
+        obj = cached_object(str(b["object_ids"][0]))
+        for i in np.flatnonzero(b["success"]):
+            hand = hands[b["hand_index"][i]]
+            tester = HoldTester(hand, obj)
+            T = np.eye(4)
+            T[:3, :3] = quat_wxyz_to_matrix(b["wrist_quat"][i].astype(np.float64))
+            T[:3, 3] = b["wrist_pos"][i]
+            q = b["q"][i, : hand.dof].astype(np.float64)
+            passes = all(tester.run(T, q, protocol=p).success for p in ("paper", "dro"))
+            assert tester.run(T, q).success  # the label is strict-stable either way
+            assert passes == (b["anchors"][i] == 1), i
+            same = np.array_equal(a["q"][i], b["q"][i]) and np.array_equal(
+                a["wrist_pos"][i], b["wrist_pos"][i]
+            )
+            if b["anchors"][i] == 0:
+                assert same, "a proposal none of whose candidates passes keeps the strict winner"
+            outcomes[int(b["anchors"][i])] += 1
+            if same:
+                assert b["tried"][i] >= a["tried"][i]
+            else:
+                assert b["anchors"][i] == 1
+    assert outcomes[1] > 0, "no stored grasp passed the checks: the test shows nothing"
+    stats = summarise(anchored)
+    checked = sum(h["anchor_checks"]["checked"] for h in stats["per_hand"].values())
+    passed = sum(h["anchor_checks"]["passed"] for h in stats["per_hand"].values())
+    assert (checked, passed) == (sum(outcomes.values()), outcomes[1])
+    assert all("anchor_checks" not in h for h in summarise(plain)["per_hand"].values())
+
+
+def test_stored_grasps_marked_as_passing_replay_at_the_rate_they_claim(choice_pair):
+    """``holdtest --protocol dro`` on the anchored set: every grasp marked as passing passes, so its rate is
+    at least the marked share."""
+    _, anchored = choice_pair
+    res = replay(anchored, protocol="dro", progress=False)
+    stats = summarise(anchored)
+    for name, r in res["per_hand"].items():
+        a = stats["per_hand"][name]["anchor_checks"]
+        assert r["replayed"] == a["checked"]
+        assert r["success_rate"] * r["replayed"] >= a["passed"] - 1e-9, name
 
 
 # ---------------------------------------------------------------------------------------------------

@@ -10,10 +10,18 @@ The margin of a stable grasp is ``1 - max over the six pulls of max(translation 
 1 for an object that does not move, 0 at the limits. Candidates after the first stop as soon as they move
 more than the best margin allows (:meth:`~machagrasp.sim.HoldTester.run` with ``limits``), so a losing
 candidate costs only the start of its pulls.
+
+With ``anchor_checks`` (e.g. ``("paper", "dro")``) the label is still a strict-stable grasp, but the kept one is
+the widest-margin strict-stable candidate that *also* passes those hold tests (the anchors' checks; DRO-Grasp
+filters its own data set with its validator the same way). Where none of the proposal's pre-shapes does, up to
+``extra`` more are drawn from a generator of their own, so the data set's proposals, and every grasp whose
+strict winner already passes, are exactly what the strict-only rule makes; where none of those passes either,
+the strict winner is kept and its ``anchors`` column says so.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,6 +41,9 @@ class Candidate:
     """In (0, 1] for a stable grasp, NaN otherwise."""
     tried: int
     """Pre-shapes closed and tested."""
+    anchors: int = -1
+    """The kept grasp under the anchor checks: 1 passed them all, 0 did not, -1 none asked for (or the
+    proposal has no strict-stable candidate)."""
 
 
 def margin(result: HoldResult, max_translation: float, max_rotation_deg: float | None) -> float:
@@ -102,3 +113,61 @@ def best_of_preshapes(tester: HoldTester, T_object_wrist: np.ndarray, preshapes:
         )
         m = margin(winner.hold, cfg.max_translation, cfg.max_rotation_deg)
     return Candidate(winner, m, len(preshapes))
+
+
+def _closed(tester: HoldTester, T_object_wrist: np.ndarray, q_open: np.ndarray) -> OracleGrasp:
+    """One pre-shape closed at the wrist pose, quantised as a shard stores it, under the standard strict test."""
+    from ._synth import quantize_grasp
+
+    hand = tester.hand
+    q, T_sim, t = close_hand(tester, T_object_wrist, q_open)
+    T_sim, q = quantize_grasp(T_sim, np.clip(q, hand.lower, hand.upper))
+    return OracleGrasp(T_sim, q, t, tester.run(T_sim, q))
+
+
+def _passing(tester: HoldTester, ranked: list[tuple[float, OracleGrasp]], checks: Sequence[str]):
+    """The first of ``ranked`` (margin, grasp) that passes every protocol in ``checks``, else None."""
+    for m, g in ranked:
+        if all(tester.run(g.T_object_wrist, g.q, protocol=p).success for p in checks):  # type: ignore[arg-type]
+            return m, g
+    return None
+
+
+def _ranked(tester: HoldTester, grasps: list[OracleGrasp]) -> list[tuple[float, OracleGrasp]]:
+    """The strict-stable ones of ``grasps`` with their margins, widest first (ties: in order)."""
+    cfg = tester.config_for("strict")
+    stable = [
+        (margin(g.hold, cfg.max_translation, cfg.max_rotation_deg), g) for g in grasps if g.hold.success
+    ]
+    return sorted(stable, key=lambda mg: -mg[0])
+
+
+def best_with_anchor_checks(
+    tester: HoldTester,
+    T_object_wrist: np.ndarray,
+    preshapes: np.ndarray,
+    checks: Sequence[str],
+    extra: Callable[[], np.ndarray] | None = None,
+) -> Candidate:
+    """:func:`best_of_preshapes`, preferring candidates that also pass the hold tests ``checks``.
+
+    Every pre-shape (K, D) is closed and strict-tested under the standard limits; the strict-stable ones are
+    tried under ``checks`` widest margin first. If none passes, the pre-shapes ``extra()`` returns are tried
+    the same way (only for a proposal that has a strict-stable candidate, so which proposals are stable does
+    not depend on the checks). If none of those passes either, the result is the strict rule's winner.
+    """
+    grasps = [_closed(tester, T_object_wrist, q_open) for q_open in preshapes]
+    ranked = _ranked(tester, grasps)
+    if not ranked:
+        return Candidate(grasps[0], float("nan"), len(grasps))
+    tried = len(grasps)
+    found = _passing(tester, ranked, checks)
+    if found is None and extra is not None:
+        more = [_closed(tester, T_object_wrist, q_open) for q_open in extra()]
+        tried += len(more)
+        found = _passing(tester, _ranked(tester, more), checks)
+    if found is None:
+        m, g = ranked[0]
+        return Candidate(g, m, tried, anchors=0)
+    m, g = found
+    return Candidate(g, m, tried, anchors=1)

@@ -27,10 +27,12 @@ penetration        (G,) float16    m, at the placed pose
 robust             (G,) int8       perturbed replay: 1 passed, 0 failed, -1 not run
 margin             (G,) float16    1 - worst pull motion / limit of a stable grasp, NaN otherwise (*)
 tried              (G,) int8       pre-shapes closed and tested for this proposal (*)
+anchors            (G,) int8       the kept grasp passed the set's ``anchor_checks``: 1, 0; -1 not asked (**)
 seconds            (2,) float64    the shard's wall and CPU seconds
 =================  ==============  ==============================================================
 
 (*) since the best-of-N generator; shards without them read as NaN and 1.
+(**) since anchor checks (``SynthConfig.anchor_checks``); shards without it read as -1.
 
 Shards are written to a temporary name and renamed, so a crash never leaves half a shard; a resumed run
 skips the shards that exist.
@@ -68,7 +70,7 @@ GRASP_KEYS = (
 )
 
 
-CHOICE_KEYS = ("margin", "tried")
+CHOICE_KEYS = ("margin", "tried", "anchors")
 """Per-grasp columns of the best-of-N generator (absent from older shards)."""
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import MISSING, dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -69,6 +69,13 @@ class SynthConfig:
     replays: bool = False
     """Record one perturbed replay of every stable grasp (the ``robust`` column) without filtering on it
     (``robust`` filters)."""
+    anchor_checks: tuple[str, ...] = ()
+    """Hold-test protocols (``paper``, ``dro``) the kept candidate should also pass: of a proposal's
+    strict-stable candidates, the widest-margin one that passes them is stored (the label is still strict;
+    :func:`~machagrasp.data._choice.best_with_anchor_checks`). Empty: the widest strict margin, as before."""
+    anchor_extra: int = 16
+    """With ``anchor_checks``: pre-shapes drawn (from a generator of their own) for a stable proposal none of
+    whose ``preshapes`` passes them."""
 
     def to_json(self) -> dict[str, Any]:
         """The options as the manifest stores them (no families, also an empty tuple, is ``None``)."""
@@ -92,6 +99,13 @@ def _hand_entry(spec: str) -> dict[str, Any]:
     }
 
 
+def stored_config(manifest: dict[str, Any]) -> dict[str, Any]:
+    """The manifest's options, with the options added since it was written at their defaults (which keep
+    the behaviour that made it)."""
+    defaults = {f.name: f.default for f in fields(SynthConfig) if f.default is not MISSING}
+    return {**jsonable(defaults), **manifest["config"]}
+
+
 def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
     """Create or check the data set's manifest; returns it. A resumed run must use the same options."""
     out.mkdir(parents=True, exist_ok=True)
@@ -100,7 +114,7 @@ def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
     n_shards = (len(object_ids) + cfg.objects_per_shard - 1) // cfg.objects_per_shard
     if (out / "manifest.json").is_file():
         manifest = read_manifest(out)
-        if manifest["config"] != cfg.to_json() or [h["urdf_hash"] for h in manifest["hands"]] != [
+        if stored_config(manifest) != cfg.to_json() or [h["urdf_hash"] for h in manifest["hands"]] != [
             h["urdf_hash"] for h in hands
         ]:
             raise DataError(
@@ -115,6 +129,11 @@ def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
         "config": cfg.to_json(),
         "versions": package_versions(),
         "protocol_version": PROTOCOL_VERSIONS[cfg.protocol],
+        **(
+            {"anchor_check_versions": {p: PROTOCOL_VERSIONS[p] for p in cfg.anchor_checks}}
+            if cfg.anchor_checks
+            else {}
+        ),
         "hands": hands,
         "object_ids": object_ids,
         "n_shards": n_shards,
@@ -196,6 +215,7 @@ def _add_row(
     margin: float = float("nan"),
     tried: int = 1,
     filter_robust: bool = True,
+    anchors: int = -1,
 ) -> bool:
     """Append one attempt to the shard's columns; returns whether it is stored as stable (with
     ``filter_robust``, a failed perturbed replay makes it unstable)."""
@@ -217,6 +237,7 @@ def _add_row(
     rows["robust"].append(robust)
     rows["margin"].append(margin)
     rows["tried"].append(tried)
+    rows["anchors"].append(anchors)
     return ok
 
 
@@ -228,16 +249,20 @@ def _synthesise_pair(
     cfg: dict[str, Any],
     rows: dict[str, list],
     where: tuple[int, int],
+    seed_key: Sequence[int] = (),
 ) -> None:
     """Propose, close and hold-test up to ``proposals_per_object`` grasps of one (hand, object), in batches
     of 8, stopping early at ``max_stable_per_object``; each attempt goes into ``rows`` with
     ``where = (hand index, object index)``. With ``preshapes > 1`` each proposal keeps the widest-margin
-    stable grasp of that many pre-shapes."""
+    stable grasp of that many pre-shapes; with ``anchor_checks``, the widest-margin one that also passes them
+    (extra pre-shapes from a generator seeded by ``seed_key`` and the proposal's number)."""
     from ..sim import ProposalConfig, propose_wrist_poses
-    from ._choice import best_of_preshapes, candidate_preshapes
+    from ._choice import best_of_preshapes, best_with_anchor_checks, candidate_preshapes
 
     hand, limit = tester.hand, cfg["max_stable_per_object"]
     n_pre = cfg.get("preshapes", 1)
+    checks, n_extra = tuple(cfg.get("anchor_checks", ())), cfg.get("anchor_extra", 0)
+    draw = (cfg.get("spread_share", 0.8), cfg.get("flex_open", 0.5))
     proposal_cfg = ProposalConfig(tilt_deg=cfg.get("tilt_deg", 0.0))
     stable = tried = 0
     while tried < cfg["proposals_per_object"]:
@@ -247,16 +272,24 @@ def _synthesise_pair(
             return
         for T, q_open in zip(props.T_object_wrist, props.q_open, strict=True):
             tried += 1
-            shapes = candidate_preshapes(
-                hand, q_open, n_pre, rng, cfg.get("spread_share", 0.8), cfg.get("flex_open", 0.5)
-            )
-            found = best_of_preshapes(tester, T, shapes)
+            shapes = candidate_preshapes(hand, q_open, n_pre, rng, *draw)
+            if checks:
+                side = np.random.default_rng([*seed_key, tried, 1])  # leaves rng's stream as it was
+
+                def extra(q_open=q_open, side=side) -> np.ndarray:
+                    return candidate_preshapes(hand, q_open, n_extra + 1, side, *draw)[1:]
+
+                found = best_with_anchor_checks(tester, T, shapes, checks, extra if n_extra else None)
+            else:
+                found = best_of_preshapes(tester, T, shapes)
             g = found.grasp
             robust = -1
             if g.hold.success and (cfg["robust"] or cfg.get("replays", False)):
                 Tp, qp = perturb(g.T_object_wrist, g.q, rng)
                 robust = int(tester.run(Tp, np.clip(qp, hand.lower, hand.upper)).success)
-            stable += int(_add_row(rows, g, robust, *where, found.margin, found.tried, cfg["robust"]))
+            stable += int(
+                _add_row(rows, g, robust, *where, found.margin, found.tried, cfg["robust"], found.anchors)
+            )
             if limit and stable >= limit:
                 return
 
@@ -283,6 +316,7 @@ def _shard_arrays(
         "robust": np.array(rows["robust"], dtype=np.int8),
         "margin": np.array(rows["margin"], dtype=np.float16),
         "tried": np.array(rows["tried"], dtype=np.int8),
+        "anchors": np.array(rows["anchors"], dtype=np.int8),
         "seconds": np.array(seconds),
     }
 
@@ -303,8 +337,9 @@ def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]
         pts, nrm = obj.sample_surface(max(cfg["n_points"], 2048), seed=0)
         points.append(pts[: cfg["n_points"]].astype(np.float16))
         for hi, hand in enumerate(hands):
-            rng = np.random.default_rng([cfg["seed"], index, oi, hi])
-            _synthesise_pair(HoldTester(hand, obj, sim_cfg), pts, nrm, rng, cfg, rows, (hi, oi))
+            key = [cfg["seed"], index, oi, hi]
+            tester = HoldTester(hand, obj, sim_cfg)
+            _synthesise_pair(tester, pts, nrm, np.random.default_rng(key), cfg, rows, (hi, oi), key)
     seconds = [time.perf_counter() - t_wall, time.process_time() - t_cpu]
     arrays = _shard_arrays(rows, ids, points, cfg["n_points"], seconds)
     write_shard(out / "shards" / shard_name(index), arrays)
@@ -361,7 +396,7 @@ def summarise(out: Path) -> dict[str, Any]:
     """Counts per hand and per object family, from the shards on disk."""
     manifest = read_manifest(out)
     names = [h["name"] for h in manifest["hands"]]
-    per_hand = {n: {"attempts": 0, "stable": 0} for n in names}
+    per_hand: dict[str, dict[str, Any]] = {n: {"attempts": 0, "stable": 0} for n in names}
     per_family: dict[str, dict[str, dict[str, int]]] = {}
     reasons: dict[str, int] = {}
     cpu = wall = 0.0
@@ -379,6 +414,11 @@ def summarise(out: Path) -> dict[str, Any]:
             sel = s["hand_index"] == h
             per_hand[n]["attempts"] += int(sel.sum())
             per_hand[n]["stable"] += int(s["success"][sel].sum())
+            if "anchors" in s and (s["anchors"][sel] >= 0).any():  # kept grasps under the anchor checks
+                kept = sel & s["success"] & (s["anchors"] >= 0)
+                entry = per_hand[n].setdefault("anchor_checks", {"checked": 0, "passed": 0})
+                entry["checked"] += int(kept.sum())
+                entry["passed"] += int((s["anchors"][kept] == 1).sum())
             for f in np.unique(fam):
                 fsel = sel & (fam[s["object_index"]] == f)
                 entry = per_family.setdefault(n, {}).setdefault(str(f), {"attempts": 0, "stable": 0})

@@ -49,6 +49,11 @@ class SynthArgs:
     """Wrist proposals lean up to this far off the surface normal."""
     replays: bool = False
     """Record a perturbed replay of every stable grasp without filtering on it."""
+    anchor_checks: tuple[Literal["paper", "dro"], ...] = ()
+    """Of each proposal's strict-stable candidates keep the widest-margin one that also passes these hold
+    tests (the label stays strict); the ``anchors`` column records whether the kept one does."""
+    anchor_extra: int = 16
+    """With ``--anchor-checks``: more pre-shapes to draw for a stable proposal none of whose pass them."""
 
 
 def _parse_shard(text: str | None) -> tuple[int, int] | None:
@@ -84,6 +89,8 @@ def synth_main(argv: list[str]) -> int:
         flex_open=args.flex_open,
         tilt_deg=args.tilt_deg,
         replays=args.replays,
+        anchor_checks=args.anchor_checks,
+        anchor_extra=args.anchor_extra,
     )
     manifest = prepare(cfg, args.out)
     todo = pending_shards(args.out, manifest, _parse_shard(args.shard))
@@ -139,10 +146,14 @@ def stats_main(argv: list[str]) -> int:
     print(
         f"  cpu time {s['cpu_seconds'] / 3600:.2f} core-hours, {s['stable_per_cpu_hour']} stable per core-hour"
     )
+    checks = ", ".join(read_manifest(args.data)["config"].get("anchor_checks", ()))
     for hand, c in s["per_hand"].items():
         print(
             f"  {hand:<14} {c['stable']:>7} stable / {c['attempts']:>7}  yield {c['stable'] / max(c['attempts'], 1):.1%}"
         )
+        if "anchor_checks" in c:
+            a = c["anchor_checks"]
+            print(f"      also pass {checks}: {a['passed']} / {a['checked']}")
         for fam, fc in sorted(s["per_family"].get(hand, {}).items()):
             print(
                 f"      {fam:<14} {fc['stable']:>6} / {fc['attempts']:>6}  {fc['stable'] / max(fc['attempts'], 1):.0%}"
