@@ -265,6 +265,12 @@ def test_a_data_set_from_before_an_option_resumes_with_its_default(data_dir, tmp
     (out / "manifest.json").write_text(json.dumps(m))
     assert synth(out) == 0
     assert main(["synth", "--out", str(out), *OPTIONS, "--anchor-checks", "dro"]) == 2
+    with pytest.raises(DataError, match="anchor checks"):
+        prepare(
+            SynthConfig(hands=("barrett",), objects="procedural:1,0", anchor_checks=("strict",)),
+            tmp_path / "x",
+        )
+    assert not (tmp_path / "x").exists(), "a refused synthesis must not create its folder"
 
 
 # ---------------------------------------------------------------------------------------------------

@@ -207,10 +207,13 @@ def test_bad_joint_vector_is_a_typed_error() -> None:
 
 def test_stored_strict_successes_pass_the_anchors_checks() -> None:
     """On a fixed sample of the shipped unseen_real set (16 stored strict-2 grasps per hand, spread evenly as
-    ``evaluate`` picks them), the authors' check (paper 3) passes at least 90 %. DRO's check (dro 2) passes
-    fewer: its free object is pushed away by the first finger to arrive (``no_contact``), which is why
-    strict 2 holds the object while the hand closes (MODEL_CARD.md, "Beside the anchors"). On all 992 stored
-    grasps: paper 94.7 %, dro 79.8 %; on this sample paper 60 / 64 and dro 56 / 64 when this was written."""
+    ``evaluate`` picks them), the authors' check (paper 3) and DRO's (dro 2) each pass at least 90 %. The set
+    keeps, of each proposal's strict-stable candidates, one that passes both where one exists (``synth
+    --anchor-checks paper dro``), so this checks that the stored grasps replay under the anchors' checks as
+    they were labelled (the same physics in a fresh scene); the manifest-wide share is in ``machagrasp stats``
+    (959 / 992) and on all 992 ``holdtest`` gives paper 98.7 %, dro 97.4 %. Before the anchor checks the same
+    test set (the same proposals) passed 94.7 % and 79.8 %: DRO's free object is pushed away by the first
+    finger to arrive (MODEL_CARD.md, "Beside the anchors")."""
     grasps = load_grasps("static_assets/data/unseen_real")
     passed = {"paper": 0, "dro": 0}
     n = 0
@@ -226,4 +229,4 @@ def test_stored_strict_successes_pass_the_anchors_checks() -> None:
                 ).success  # type: ignore[arg-type]
             n += 1
     assert n == 64
-    assert passed["paper"] >= 0.9 * n and passed["dro"] >= 0.65 * n, passed
+    assert passed["paper"] >= 0.9 * n and passed["dro"] >= 0.9 * n, passed

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..hand import HandModel
-from ..sim import HoldResult, HoldTester, OracleGrasp, close_hand
+from ..sim import HoldResult, HoldTester, OracleGrasp, Protocol, close_hand
 
 
 @dataclass(frozen=True)
@@ -125,10 +125,12 @@ def _closed(tester: HoldTester, T_object_wrist: np.ndarray, q_open: np.ndarray) 
     return OracleGrasp(T_sim, q, t, tester.run(T_sim, q))
 
 
-def _passing(tester: HoldTester, ranked: list[tuple[float, OracleGrasp]], checks: Sequence[str]):
+def _passing(
+    tester: HoldTester, ranked: list[tuple[float, OracleGrasp]], checks: Sequence[Protocol]
+) -> tuple[float, OracleGrasp] | None:
     """The first of ``ranked`` (margin, grasp) that passes every protocol in ``checks``, else None."""
     for m, g in ranked:
-        if all(tester.run(g.T_object_wrist, g.q, protocol=p).success for p in checks):  # type: ignore[arg-type]
+        if all(tester.run(g.T_object_wrist, g.q, protocol=p).success for p in checks):
             return m, g
     return None
 
@@ -146,7 +148,7 @@ def best_with_anchor_checks(
     tester: HoldTester,
     T_object_wrist: np.ndarray,
     preshapes: np.ndarray,
-    checks: Sequence[str],
+    checks: Sequence[Protocol],
     extra: Callable[[], np.ndarray] | None = None,
 ) -> Candidate:
     """:func:`best_of_preshapes`, preferring candidates that also pass the hold tests ``checks``.

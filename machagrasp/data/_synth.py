@@ -69,7 +69,7 @@ class SynthConfig:
     replays: bool = False
     """Record one perturbed replay of every stable grasp (the ``robust`` column) without filtering on it
     (``robust`` filters)."""
-    anchor_checks: tuple[str, ...] = ()
+    anchor_checks: tuple[Protocol, ...] = ()
     """Hold-test protocols (``paper``, ``dro``) the kept candidate should also pass: of a proposal's
     strict-stable candidates, the widest-margin one that passes them is stored (the label is still strict;
     :func:`~machagrasp.data._choice.best_with_anchor_checks`). Empty: the widest strict margin, as before."""
@@ -108,6 +108,12 @@ def stored_config(manifest: dict[str, Any]) -> dict[str, Any]:
 
 def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
     """Create or check the data set's manifest; returns it. A resumed run must use the same options."""
+    unknown = [p for p in cfg.anchor_checks if p not in PROTOCOL_VERSIONS or p == cfg.protocol]
+    if unknown:
+        raise DataError(
+            f"anchor checks {unknown} are not other hold-test protocols than the label's ({cfg.protocol})",
+            fix=f"choose from {', '.join(p for p in PROTOCOL_VERSIONS if p != cfg.protocol)}",
+        )
     out.mkdir(parents=True, exist_ok=True)
     hands = [_hand_entry(h) for h in cfg.hands]
     object_ids = object_ids_for(cfg.objects, cfg.families, cfg.scale)
