@@ -293,9 +293,10 @@ def choice_pair(tmp_path_factory) -> tuple[Path, Path]:
 
 
 def test_anchor_checks_keep_the_strict_proposals_and_prefer_grasps_that_pass(choice_pair):
-    """Which proposals are stable does not depend on the checks; where the strict winner passes them it is
-    kept bit for bit; every grasp marked as passing does pass both checks on replay, and one marked as failing
-    is the strict winner. The manifest records the checks and their protocol versions."""
+    """Which proposals are stable does not depend on the checks; where the plain winner (the strict-only
+    set's grasp) passes them it is kept bit for bit, and one marked as failing is the plain winner; every
+    grasp marked as passing does pass both checks on replay. The manifest records the checks and their
+    protocol versions."""
     from machagrasp.sim import HoldTester
 
     plain, anchored = choice_pair
@@ -308,6 +309,7 @@ def test_anchor_checks_keep_the_strict_proposals_and_prefer_grasps_that_pass(cho
     assert "anchor_check_versions" not in read_manifest(plain)
     hands = [load_hand(h["name"]) for h in m["hands"]]
     outcomes = {0: 0, 1: 0}
+    plain_passed = 0
     for pa, pb in zip(list_shards(plain), list_shards(anchored), strict=True):
         a, b = read_shard(pa), read_shard(pb)
         for key in ("hand_index", "object_index", "success"):
@@ -327,6 +329,14 @@ def test_anchor_checks_keep_the_strict_proposals_and_prefer_grasps_that_pass(cho
             same = np.array_equal(a["q"][i], b["q"][i]) and np.array_equal(
                 a["wrist_pos"][i], b["wrist_pos"][i]
             )
+            Ta = np.eye(4)
+            Ta[:3, :3] = quat_wxyz_to_matrix(a["wrist_quat"][i].astype(np.float64))
+            Ta[:3, 3] = a["wrist_pos"][i]
+            qa = a["q"][i, : hand.dof].astype(np.float64)
+            if all(tester.run(Ta, qa, protocol=p).success for p in ("paper", "dro")):
+                assert same, "a plain winner that passes the checks must be kept bit for bit"
+                assert b["tried"][i] == a["tried"][i] and b["margin"][i] == a["margin"][i]
+                plain_passed += 1
             if b["anchors"][i] == 0:
                 assert same, "a proposal none of whose candidates passes keeps the strict winner"
             outcomes[int(b["anchors"][i])] += 1
@@ -334,7 +344,7 @@ def test_anchor_checks_keep_the_strict_proposals_and_prefer_grasps_that_pass(cho
                 assert b["tried"][i] >= a["tried"][i]
             else:
                 assert b["anchors"][i] == 1
-    assert outcomes[1] > 0, "no stored grasp passed the checks: the test shows nothing"
+    assert outcomes[1] > plain_passed > 0, "no grasp was kept, or none was re-chosen: the test shows little"
     stats = summarise(anchored)
     checked = sum(h["anchor_checks"]["checked"] for h in stats["per_hand"].values())
     passed = sum(h["anchor_checks"]["passed"] for h in stats["per_hand"].values())

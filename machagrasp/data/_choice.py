@@ -11,18 +11,18 @@ The margin of a stable grasp is ``1 - max over the six pulls of max(translation 
 more than the best margin allows (:meth:`~machagrasp.sim.HoldTester.run` with ``limits``), so a losing
 candidate costs only the start of its pulls.
 
-With ``anchor_checks`` (e.g. ``("paper", "dro")``) the label is still a strict-stable grasp, but the kept one is
-the widest-margin strict-stable candidate that *also* passes those hold tests (the anchors' checks; DRO-Grasp
-filters its own data set with its validator the same way). Where none of the proposal's pre-shapes does, up to
-``extra`` more are drawn from a generator of their own, so the data set's proposals, and every grasp whose
-strict winner already passes, are exactly what the strict-only rule makes; where none of those passes either,
-the strict winner is kept and its ``anchors`` column says so.
+With anchor checks (e.g. ``("paper", "dro")``, :func:`best_with_anchor_checks`) the label is still a
+strict-stable grasp that must also pass those hold tests (the anchors' checks; DRO-Grasp filters its own data
+set with its validator the same way): the plain winner if it does, else the widest-margin other strict-stable
+candidate that does, else one of up to ``extra`` more pre-shapes drawn from a generator of their own. So the
+data set's proposals, which of them are stable, and every grasp whose plain winner passes are exactly what the
+plain rule makes; where nothing passes the plain winner is kept and the ``anchors`` column says so.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -87,32 +87,39 @@ def best_of_preshapes(tester: HoldTester, T_object_wrist: np.ndarray, preshapes:
 
     The kept grasp is exactly as a shard stores it (quantised) and its hold result is the standard test's,
     so a replay reproduces it bit for bit."""
+    return _plain_best(tester, T_object_wrist, preshapes)[0]
+
+
+def _plain_best(
+    tester: HoldTester, T_object_wrist: np.ndarray, preshapes: np.ndarray
+) -> tuple[Candidate, list[OracleGrasp]]:
+    """:func:`best_of_preshapes` and every closed candidate but the kept one (hold results under the
+    tightened limits each was tested with)."""
     from ._synth import quantize_grasp
 
     hand, cfg = tester.hand, tester.config_for("strict")
-    first: OracleGrasp | None = None
+    closed: list[OracleGrasp] = []
     best: tuple[float, OracleGrasp] | None = None
     for q_open in preshapes:
         q, T_sim, t = close_hand(tester, T_object_wrist, q_open)
         T_sim, q = quantize_grasp(T_sim, np.clip(q, hand.lower, hand.upper))
         scale = 1.0 if best is None else 1.0 - best[0]  # a candidate must move less than this to win
         grasp = OracleGrasp(T_sim, q, t, tester.run(T_sim, q, limits=scale))
-        if first is None:
-            first = grasp
+        closed.append(grasp)
         if grasp.hold.success:
             m = margin(grasp.hold, cfg.max_translation, cfg.max_rotation_deg)
             if best is None or m > best[0]:
                 best = (m, grasp)
-    assert first is not None
     if best is None:
-        return Candidate(first, float("nan"), len(preshapes))
+        return Candidate(closed[0], float("nan"), len(preshapes)), closed[1:]
     m, winner = best
-    if winner is not first:  # tested under tightened limits: store the standard test's figures
+    losers = [g for g in closed if g is not winner]
+    if winner is not closed[0]:  # tested under tightened limits: store the standard test's figures
         winner = OracleGrasp(
             winner.T_object_wrist, winner.q, winner.close_time, tester.run(winner.T_object_wrist, winner.q)
         )
         m = margin(winner.hold, cfg.max_translation, cfg.max_rotation_deg)
-    return Candidate(winner, m, len(preshapes))
+    return Candidate(winner, m, len(preshapes)), losers
 
 
 def _closed(tester: HoldTester, T_object_wrist: np.ndarray, q_open: np.ndarray) -> OracleGrasp:
@@ -123,6 +130,13 @@ def _closed(tester: HoldTester, T_object_wrist: np.ndarray, q_open: np.ndarray) 
     q, T_sim, t = close_hand(tester, T_object_wrist, q_open)
     T_sim, q = quantize_grasp(T_sim, np.clip(q, hand.lower, hand.upper))
     return OracleGrasp(T_sim, q, t, tester.run(T_sim, q))
+
+
+def _retested(tester: HoldTester, grasp: OracleGrasp) -> OracleGrasp:
+    """A closed candidate with its strict result under the standard limits."""
+    return OracleGrasp(
+        grasp.T_object_wrist, grasp.q, grasp.close_time, tester.run(grasp.T_object_wrist, grasp.q)
+    )
 
 
 def _passing(
@@ -153,23 +167,25 @@ def best_with_anchor_checks(
 ) -> Candidate:
     """:func:`best_of_preshapes`, preferring candidates that also pass the hold tests ``checks``.
 
-    Every pre-shape (K, D) is closed and strict-tested under the standard limits; the strict-stable ones are
-    tried under ``checks`` widest margin first. If none passes, the pre-shapes ``extra()`` returns are tried
-    the same way (only for a proposal that has a strict-stable candidate, so which proposals are stable does
-    not depend on the checks). If none of those passes either, the result is the strict rule's winner.
+    The plain rule's winner is kept if it passes them (so such a grasp is stored bit for bit as without the
+    checks). Else the proposal's other strict-stable candidates (under the standard limits), then those of
+    the pre-shapes ``extra()`` returns, are tried widest margin first, and the first that passes is kept;
+    extras are drawn only for a proposal that has a strict-stable candidate, so which proposals are stable
+    does not depend on the checks. If none passes, the plain winner is kept, marked as failing.
     """
-    grasps = [_closed(tester, T_object_wrist, q_open) for q_open in preshapes]
-    ranked = _ranked(tester, grasps)
-    if not ranked:
-        return Candidate(grasps[0], float("nan"), len(grasps))
-    tried = len(grasps)
-    found = _passing(tester, ranked, checks)
+    plain, losers = _plain_best(tester, T_object_wrist, preshapes)
+    if not plain.grasp.hold.success:
+        return plain
+    if _passing(tester, [(plain.margin, plain.grasp)], checks) is not None:
+        return replace(plain, anchors=1)
+    others = [_retested(tester, g) for g in losers]
+    tried = plain.tried
+    found = _passing(tester, _ranked(tester, others), checks)
     if found is None and extra is not None:
         more = [_closed(tester, T_object_wrist, q_open) for q_open in extra()]
         tried += len(more)
         found = _passing(tester, _ranked(tester, more), checks)
     if found is None:
-        m, g = ranked[0]
-        return Candidate(g, m, tried, anchors=0)
+        return replace(plain, tried=tried, anchors=0)
     m, g = found
     return Candidate(g, m, tried, anchors=1)

@@ -70,9 +70,9 @@ class SynthConfig:
     """Record one perturbed replay of every stable grasp (the ``robust`` column) without filtering on it
     (``robust`` filters)."""
     anchor_checks: tuple[Protocol, ...] = ()
-    """Hold-test protocols (``paper``, ``dro``) the kept candidate should also pass: of a proposal's
-    strict-stable candidates, the widest-margin one that passes them is stored (the label is still strict;
-    :func:`~machagrasp.data._choice.best_with_anchor_checks`). Empty: the widest strict margin, as before."""
+    """Hold-test protocols (``paper``, ``dro``) the kept candidate should also pass: the plain winner if it
+    does, else the widest-margin other strict-stable candidate that does (the label is still strict;
+    :func:`~machagrasp.data._choice.best_with_anchor_checks`). Empty: the plain rule alone."""
     anchor_extra: int = 16
     """With ``anchor_checks``: pre-shapes drawn (from a generator of their own) for a stable proposal none of
     whose ``preshapes`` passes them."""
@@ -260,8 +260,8 @@ def _synthesise_pair(
     """Propose, close and hold-test up to ``proposals_per_object`` grasps of one (hand, object), in batches
     of 8, stopping early at ``max_stable_per_object``; each attempt goes into ``rows`` with
     ``where = (hand index, object index)``. With ``preshapes > 1`` each proposal keeps the widest-margin
-    stable grasp of that many pre-shapes; with ``anchor_checks``, the widest-margin one that also passes them
-    (extra pre-shapes from a generator seeded by ``seed_key`` and the proposal's number)."""
+    stable grasp of that many pre-shapes; with ``anchor_checks``, one that also passes them (extra pre-shapes
+    from a generator seeded by ``seed_key`` and the proposal's number)."""
     from ..sim import ProposalConfig, propose_wrist_poses
     from ._choice import best_of_preshapes, best_with_anchor_checks, candidate_preshapes
 

@@ -50,8 +50,8 @@ class SynthArgs:
     replays: bool = False
     """Record a perturbed replay of every stable grasp without filtering on it."""
     anchor_checks: tuple[Literal["paper", "dro"], ...] = ()
-    """Of each proposal's strict-stable candidates keep the widest-margin one that also passes these hold
-    tests (the label stays strict); the ``anchors`` column records whether the kept one does."""
+    """Keep a strict-stable candidate that also passes these hold tests: the plain winner if it does, else the
+    next widest margin that does (the label stays strict); the ``anchors`` column records whether it does."""
     anchor_extra: int = 16
     """With ``--anchor-checks``: more pre-shapes to draw for a stable proposal none of whose pass them."""
 
