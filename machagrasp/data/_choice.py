@@ -95,16 +95,12 @@ def _plain_best(
 ) -> tuple[Candidate, list[OracleGrasp]]:
     """:func:`best_of_preshapes` and every closed candidate but the kept one (hold results under the
     tightened limits each was tested with)."""
-    from ._synth import quantize_grasp
-
-    hand, cfg = tester.hand, tester.config_for("strict")
+    cfg = tester.config_for("strict")
     closed: list[OracleGrasp] = []
     best: tuple[float, OracleGrasp] | None = None
     for q_open in preshapes:
-        q, T_sim, t = close_hand(tester, T_object_wrist, q_open)
-        T_sim, q = quantize_grasp(T_sim, np.clip(q, hand.lower, hand.upper))
         scale = 1.0 if best is None else 1.0 - best[0]  # a candidate must move less than this to win
-        grasp = OracleGrasp(T_sim, q, t, tester.run(T_sim, q, limits=scale))
+        grasp = _closed(tester, T_object_wrist, q_open, limits=scale)
         closed.append(grasp)
         if grasp.hold.success:
             m = margin(grasp.hold, cfg.max_translation, cfg.max_rotation_deg)
@@ -115,21 +111,22 @@ def _plain_best(
     m, winner = best
     losers = [g for g in closed if g is not winner]
     if winner is not closed[0]:  # tested under tightened limits: store the standard test's figures
-        winner = OracleGrasp(
-            winner.T_object_wrist, winner.q, winner.close_time, tester.run(winner.T_object_wrist, winner.q)
-        )
+        winner = _retested(tester, winner)
         m = margin(winner.hold, cfg.max_translation, cfg.max_rotation_deg)
     return Candidate(winner, m, len(preshapes)), losers
 
 
-def _closed(tester: HoldTester, T_object_wrist: np.ndarray, q_open: np.ndarray) -> OracleGrasp:
-    """One pre-shape closed at the wrist pose, quantised as a shard stores it, under the standard strict test."""
+def _closed(
+    tester: HoldTester, T_object_wrist: np.ndarray, q_open: np.ndarray, limits: float = 1.0
+) -> OracleGrasp:
+    """One pre-shape closed at the wrist pose, quantised as a shard stores it, and strict-tested (motion
+    limits scaled by ``limits``)."""
     from ._synth import quantize_grasp
 
     hand = tester.hand
     q, T_sim, t = close_hand(tester, T_object_wrist, q_open)
     T_sim, q = quantize_grasp(T_sim, np.clip(q, hand.lower, hand.upper))
-    return OracleGrasp(T_sim, q, t, tester.run(T_sim, q))
+    return OracleGrasp(T_sim, q, t, tester.run(T_sim, q, limits=limits))
 
 
 def _retested(tester: HoldTester, grasp: OracleGrasp) -> OracleGrasp:

@@ -255,7 +255,7 @@ def _synthesise_pair(
     cfg: dict[str, Any],
     rows: dict[str, list],
     where: tuple[int, int],
-    seed_key: Sequence[int] = (),
+    seed_key: Sequence[int],
 ) -> None:
     """Propose, close and hold-test up to ``proposals_per_object`` grasps of one (hand, object), in batches
     of 8, stopping early at ``max_stable_per_object``; each attempt goes into ``rows`` with
