@@ -43,20 +43,14 @@ def _model(path: str):  # -> MachaGrasp
     return MachaGrasp.from_checkpoint(path)
 
 
-@functools.lru_cache(maxsize=4)
-def _hand(spec: str):  # -> HandModel
-    from ..hand import load_hand
-
-    return load_hand(spec)
-
-
 def evaluate_object(task: ObjectTask) -> dict[str, Any]:
     """Hold-test every method at the object's seeded wrist proposals; per method, success and failure
     reason per pose."""
     from ..data import cached_object
+    from ..hand import cached_hand
     from ..sim import HoldTester, close_hand, propose_wrist_poses
 
-    hand, obj = _hand(task.hand), cached_object(task.object_id)
+    hand, obj = cached_hand(task.hand), cached_object(task.object_id)
     tester = HoldTester(hand, obj)
     rng = np.random.default_rng([task.seed, zlib.crc32(task.object_id.encode())])
     pts, nrm = obj.sample_surface(2048, seed=0)

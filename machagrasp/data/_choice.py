@@ -136,14 +136,16 @@ def _retested(tester: HoldTester, grasp: OracleGrasp) -> OracleGrasp:
     )
 
 
+def _passes(tester: HoldTester, grasp: OracleGrasp, checks: Sequence[Protocol]) -> bool:
+    """Whether ``grasp`` passes every hold test in ``checks``."""
+    return all(tester.run(grasp.T_object_wrist, grasp.q, protocol=p).success for p in checks)
+
+
 def _passing(
     tester: HoldTester, ranked: list[tuple[float, OracleGrasp]], checks: Sequence[Protocol]
 ) -> tuple[float, OracleGrasp] | None:
     """The first of ``ranked`` (margin, grasp) that passes every protocol in ``checks``, else None."""
-    for m, g in ranked:
-        if all(tester.run(g.T_object_wrist, g.q, protocol=p).success for p in checks):
-            return m, g
-    return None
+    return next(((m, g) for m, g in ranked if _passes(tester, g, checks)), None)
 
 
 def _ranked(tester: HoldTester, grasps: list[OracleGrasp]) -> list[tuple[float, OracleGrasp]]:
@@ -173,7 +175,7 @@ def best_with_anchor_checks(
     plain, losers = _plain_best(tester, T_object_wrist, preshapes)
     if not plain.grasp.hold.success:
         return plain
-    if _passing(tester, [(plain.margin, plain.grasp)], checks) is not None:
+    if _passes(tester, plain.grasp, checks):
         return replace(plain, anchors=1)
     others = [_retested(tester, g) for g in losers]
     tried = plain.tried

@@ -6,7 +6,6 @@ which imports nothing from :mod:`machagrasp.data`.
 
 from __future__ import annotations
 
-import functools
 import json
 import time
 from collections import Counter
@@ -67,22 +66,16 @@ class _Part:
     seconds: float
 
 
-@functools.cache
-def _hand(source: str):  # -> HandModel; one parse per process
-    from ..hand import load_hand
-
-    return load_hand(source)
-
-
 def _replay_task(task: _Task) -> _Part:
     """Replay one object's grasps; the perturbations draw from a generator seeded by (seed, hand, object),
     so the result does not depend on which worker runs it or in which order."""
+    from ..hand import cached_hand
     from ..sim import HoldTester
     from ._objects import cached_object
     from ._synth import perturb as perturb_grasp
 
     t0 = time.perf_counter()
-    hand = _hand(task.hand_source)
+    hand = cached_hand(task.hand_source)
     tester = HoldTester(hand, cached_object(task.object_id), task.config)
     rng = np.random.default_rng([task.seed, task.hand_index, task.object_index])
     reasons: Counter[str] = Counter()

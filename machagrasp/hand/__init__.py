@@ -10,6 +10,7 @@ from ._kinematics import KAL_LENGTH_UNIT as KAL_LENGTH_UNIT
 from ._kinematics import HandKinematics as HandKinematics
 from ._meshes import load_mesh_arrays as load_mesh_arrays
 from ._model import HandModel as HandModel
+from ._model import cached_hand as cached_hand
 from ._model import load_hand as load_hand
 from ._model import load_hand_from_string as load_hand_from_string
 from ._model import resolve_hand_path as resolve_hand_path

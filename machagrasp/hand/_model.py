@@ -199,6 +199,13 @@ def load_hand(hand: str | Path, *, config: HandConfig | Path | None = None) -> H
     return load_hand_from_string(text, source=str(path), urdf_dir=path.parent, config=cfg)
 
 
+@functools.lru_cache(maxsize=8)
+def cached_hand(spec: str) -> HandModel:
+    """:func:`load_hand` of ``spec`` (a bundled name or URDF path), parsed once per process: for worker
+    processes that meet the same hand in many tasks (a file edited meanwhile is not re-read)."""
+    return load_hand(spec)
+
+
 def resolve_hand_path(hand: str | Path) -> Path:
     from ._bundled import bundled_hands
 
