@@ -33,8 +33,8 @@ import numpy as np
 import tyro
 
 from ._io import even_subsample
-from ._procs import map_unordered, peak_rss_mb, single_thread_worker
 from .errors import ConfigError
+from .procs import map_unordered, peak_rss_mb, single_thread_worker
 
 _T = TypeVar("_T")
 _R = TypeVar("_R")
@@ -64,7 +64,7 @@ def _worker_init() -> None:
 
 
 def _map(fn: Callable[[_T], _R], tasks: Iterable[_T], workers: int) -> Iterator[_R]:
-    """:func:`~machagrasp._procs.map_unordered` (completion order) with the bench's worker initialiser; with
+    """:func:`~machagrasp.procs.map_unordered` (completion order) with the bench's worker initialiser; with
     one worker the tasks run here and this process's torch threads stay as they are."""
     return map_unordered(fn, tasks, workers, initializer=_worker_init if workers > 1 else None)
 
@@ -112,7 +112,7 @@ def _oracle_set(args: tuple[str, str, int, int]) -> tuple[str, list[Grasp]]:
     out = []
     for T, q_open in zip(props.T_object_wrist, props.q_open):
         q, T_sim, _ = close_hand(tester, T, q_open)
-        out.append((oid, T_sim, np.clip(q, hand.lower, hand.upper)))
+        out.append((oid, T_sim, q))
     return oid, out
 
 
@@ -120,13 +120,13 @@ def _hold_chunk(args: tuple[str, str, dict[str, Any], np.ndarray, np.ndarray]) -
     """Hold-test one object's grasps under one SimConfig (a worker task)."""
     from .data import cached_object
     from .hand import load_hand
-    from .sim import HoldTester, SimConfig
+    from .sim import HoldTester, SimConfig, StrictConfig
 
     hand_src, oid, cfg, T, q = args
     start = time.time()  # wall clock: comparable between the worker processes
     t0 = time.perf_counter()
     hand = load_hand(hand_src)
-    tester = HoldTester(hand, cached_object(oid), SimConfig(**cfg))
+    tester = HoldTester(hand, cached_object(oid), SimConfig(strict=StrictConfig(**cfg)))
     t1, c1 = time.perf_counter(), time.process_time()
     res = [tester.run(T[i], q[i, : hand.dof]) for i in range(len(T))]
     t2, c2 = time.perf_counter(), time.process_time()
@@ -531,7 +531,7 @@ def _against_oracle(
     t = time.perf_counter()
     closed = [close_hand(tester, T, q) for T, q in zip(props.T_object_wrist, props.q_open)]
     close_s = time.perf_counter() - t
-    oracle_ok = sum(tester.run(Tc, np.clip(qc, hand.lower, hand.upper)).success for qc, Tc, _ in closed)
+    oracle_ok = sum(tester.run(Tc, qc).success for qc, Tc, _ in closed)
     fresh = MachaGrasp(model.net, model.meta, model.name)
     t = time.perf_counter()
     qm = fresh.predict(hand, obj, props.T_object_wrist).q

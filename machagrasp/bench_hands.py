@@ -24,8 +24,8 @@ import numpy as np
 import tyro
 
 from ._io import atomic_write_json, jsonable
-from ._procs import map_unordered
 from .errors import ConfigError, MachaGraspError
+from .procs import map_unordered
 
 DEFAULT_OBJECTS = ("procedural:cylinder:12", "procedural:box:23")
 """A 4.3 x 7.5 cm cylinder and a 4.1 x 4.9 x 5.1 cm box: graspable by every generated hand's opening."""

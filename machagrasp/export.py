@@ -30,16 +30,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import mujoco
 import numpy as np
 
 from . import __version__
 from ._io import atomic_write, atomic_write_text, jsonable
-from .errors import ArrayShapeError, ConfigError, HandConfigError, SimulationError
-from .hand import HandConfig, HandModel
-from .hand._config import config_path_for
+from .errors import ArrayShapeError, ConfigError, HandConfigError
+from .hand import HandConfig, HandModel, config_path_for
 from .objects import ObjectModel
-from .sim import HoldResult, Scene, SimConfig, build_scene, pose_to_wxyz
+from .sim import HoldResult, Scene, SimConfig, pose_to_wxyz, scene_and_spec
+from .sim import hold_margin as hold_margin
 
 GRASP_FORMAT = "machagrasp.grasp"
 GRASP_FORMAT_VERSION = 1
@@ -99,18 +98,6 @@ class Grasp:
 # -----------------------------------------------------------------------------------------------------
 # Ranking
 # -----------------------------------------------------------------------------------------------------
-def hold_margin(result: HoldResult, config: SimConfig) -> float:
-    """How much of the motion limits a passed test left: ``1 - max over the pulls of max(translation /
-    max_translation, rotation / max_rotation_deg)`` (1: the object did not move, 0: at the limits); NaN for a
-    failed test, and for the ``paper`` protocol, which has no motion limits. ``config``: the settings the test
-    ran with (:meth:`machagrasp.sim.HoldTester.config_for`)."""
-    from .data._choice import margin
-
-    if result.protocol == "paper":
-        return float("nan")
-    return float(margin(result, config.max_translation, config.max_rotation_deg))
-
-
 def rank(grasps: Sequence[Grasp]) -> list[Grasp]:
     """Best first: passed grasps by margin (widest first; NaN margins after the numbers), then failed ones by
     contact count, then untested ones; ties keep their order."""
@@ -205,53 +192,6 @@ def grasp_json(grasp: Grasp, *, checkpoint: str | Path | None = None) -> str:
 # -----------------------------------------------------------------------------------------------------
 # MJCF
 # -----------------------------------------------------------------------------------------------------
-def scene_spec(
-    hand: HandModel, obj: ObjectModel, config: SimConfig | None = None
-) -> tuple[mujoco.MjSpec, Scene]:
-    """The MjSpec of :func:`machagrasp.sim.build_scene`'s scene and the :class:`~machagrasp.sim.Scene` compiled
-    from it (its indices place the keyframes).
-
-    ``build_scene`` keeps no spec, so this runs its steps in its order (``machagrasp/sim/_scene.py``) and then
-    compares the result with ``build_scene``'s own model: a mismatch (``build_scene`` changed) is a
-    :class:`SimulationError`, never a silently different export.
-    """
-    from .sim import _scene as steps
-
-    cfg = config or SimConfig()
-    spec = steps._new_spec(hand, obj, cfg)
-    spec.worldbody.add_body(name="wrist_mocap", mocap=True)
-    steps._add_hand_bodies(spec, hand, cfg)
-    steps._add_equalities(spec, hand, cfg)
-    steps._add_actuators(spec, hand, cfg)
-    steps._add_object(spec, obj, cfg)
-    scene = steps._make_scene(hand, obj, cfg, steps._compile(spec, hand, obj))
-    steps._exclude_structural_contacts(scene, spec)
-    _check_same_model(scene.model, build_scene(hand, obj, cfg).model, hand, obj)
-    return spec, scene
-
-
-_COMPARED_SIZES = ("nq", "nv", "nu", "nbody", "njnt", "ngeom", "nmesh", "neq", "nexclude")
-
-
-def _check_same_model(ours: mujoco.MjModel, ref: mujoco.MjModel, hand: HandModel, obj: ObjectModel) -> None:
-    """Refuse an export whose model is not ``build_scene``'s (sizes, joint and body names, qpos layout)."""
-    diff = [k for k in _COMPARED_SIZES if getattr(ours, k) != getattr(ref, k)]
-    if not diff:
-        names = [(ours.joint(i).name, ref.joint(i).name) for i in range(ours.njnt)]
-        names += [(ours.body(i).name, ref.body(i).name) for i in range(ours.nbody)]
-        if any(a != b for a, b in names) or not np.array_equal(ours.jnt_qposadr, ref.jnt_qposadr):
-            diff = ["names or qpos layout"]
-        elif not np.allclose(ours.geom_size, ref.geom_size) or not np.allclose(ours.body_mass, ref.body_mass):
-            diff = ["geom sizes or masses"]
-    if diff:
-        raise SimulationError(
-            f"the exported MJCF would differ from build_scene's scene ({', '.join(diff)})",
-            source=hand.source,
-            element=obj.object_id,
-            fix="machagrasp/export.py:scene_spec must follow the steps of machagrasp.sim.build_scene",
-        )
-
-
 def keyframe(scene: Scene, grasp: Grasp) -> dict[str, list[float]]:
     """The keyframe of ``grasp`` in ``scene``: ``qpos`` (hand root at the wrist pose, joints at q, mimic
     followers derived, object at rest), ``mpos`` / ``mquat`` (the wrist mocap) and ``ctrl`` (q)."""
@@ -273,7 +213,7 @@ def mjcf_scene(grasps: Grasp | Sequence[Grasp], config: SimConfig | None = None)
 
     Raises:
         ConfigError: no grasp, or grasps of different hands or objects.
-        SimulationError: the scene cannot be built (or would differ from :func:`~machagrasp.sim.build_scene`'s).
+        SimulationError: the scene cannot be built.
     """
     items = [grasps] if isinstance(grasps, Grasp) else list(grasps)
     if not items:
@@ -281,7 +221,7 @@ def mjcf_scene(grasps: Grasp | Sequence[Grasp], config: SimConfig | None = None)
     hand, obj = items[0].hand, items[0].obj
     if any(g.hand.urdf_hash != hand.urdf_hash or g.obj.object_id != obj.object_id for g in items):
         raise ConfigError("the grasps of one MJCF scene must share their hand and object")
-    spec, scene = scene_spec(hand, obj, config)
+    scene, spec = scene_and_spec(hand, obj, (config or SimConfig()).strict)
     spec.modelname = f"{hand.name}__{obj.name}"
     root = ET.fromstring(spec.to_xml())
     # MjSpec.to_xml writes 6 significant digits; the keyframes are written here with every digit (repr), so

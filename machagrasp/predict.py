@@ -19,12 +19,12 @@ import numpy as np
 import torch
 import tyro
 
-from ._paths import static_assets
 from .checkpoint import load_checkpoint
 from .errors import CheckpointError, ConfigError, ObjectError
 from .hand import HandModel, hand_batch, load_hand
 from .model import MachaGraspNet, ModelConfig, MorphologyOutput, decode
 from .objects import ObjectModel, load_object
+from .paths import static_assets
 
 REFINE_POINTS = 4096
 """Surface points of an ObjectModel used by the contact refinement."""
@@ -314,7 +314,7 @@ class PredictArgs:
 
 
 def predict_main(argv: list[str]) -> int:
-    from .hand._spatial import matrix_to_quat_wxyz, quat_wxyz_to_matrix
+    from .geometry import matrix_to_quat_wxyz, quat_wxyz_to_matrix
 
     args = tyro.cli(PredictArgs, args=argv, prog="machagrasp predict")
     hand = load_hand(args.hand)
@@ -388,7 +388,7 @@ def _export_predictions(
     cfg = tester.config_for(args.protocol)  # an unknown protocol is a ConfigError here, before any test
     grasps = []
     for i in range(len(pred.q)):
-        result = tester.run(pred.T_object_wrist[i], pred.q[i], protocol=cfg.protocol)
+        result = tester.run(pred.T_object_wrist[i], pred.q[i], protocol=cfg.name)
         grasps.append(
             Grasp(
                 hand, obj, pred.T_object_wrist[i], pred.q[i], result, hold_margin(result, cfg),

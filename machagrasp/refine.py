@@ -33,8 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .hand import HandModel
-from .hand._types import BOX, CYLINDER, SPHERE, Primitive
+from .hand import BOX, CYLINDER, SPHERE, HandModel, Primitive
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,7 @@ os.environ.setdefault(
 
 from _support import ALL_HANDS, get_hand
 
-from machagrasp._paths import shared_assets
+from machagrasp.paths import shared_assets
 
 
 @pytest.fixture(params=ALL_HANDS or ["none:none"])

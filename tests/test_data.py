@@ -33,8 +33,8 @@ from machagrasp.data._objects import cached_object
 from machagrasp.data._replay_cli import replay
 from machagrasp.data._synth import prepare
 from machagrasp.errors import DataError, MachaGraspError, VersionDriftWarning
+from machagrasp.geometry import quat_wxyz_to_matrix
 from machagrasp.hand import load_hand
-from machagrasp.hand._spatial import quat_wxyz_to_matrix
 from machagrasp.objects import load_object
 from machagrasp.sim import PROTOCOL_VERSIONS
 

@@ -16,7 +16,7 @@ import torch
 
 from machagrasp import export
 from machagrasp.cli import main as cli_main
-from machagrasp.errors import ArrayShapeError, ConfigError, HandConfigError, SimulationError
+from machagrasp.errors import ArrayShapeError, ConfigError, HandConfigError
 from machagrasp.export import Grasp
 from machagrasp.hand import HandConfig, bundled_hands, load_hand, shared_hands
 from machagrasp.objects import load_object
@@ -145,14 +145,18 @@ def test_mjcf_with_a_keyframe_per_grasp_and_a_mimic_hand(grasps: list[Grasp], tm
     assert np.allclose(m.key_qpos[0][sc.movable_qpos], hand.movable_q(g.q), atol=1e-15)
 
 
-def test_scene_spec_refuses_to_drift_from_build_scene(
-    grasps: list[Grasp], monkeypatch: pytest.MonkeyPatch
-) -> None:
+def test_the_exported_scene_is_build_scenes_scene(grasps: list[Grasp]) -> None:
     g = grasps[0]
-    other = build_scene(load_hand("allegro"), g.obj)
-    monkeypatch.setattr(export, "build_scene", lambda *a, **k: other)
-    with pytest.raises(SimulationError, match="differ from build_scene"):
-        export.mjcf_scene(g)
+    m = mujoco.MjModel.from_xml_string(export.mjcf_scene(g))
+    ref = build_scene(g.hand, g.obj).model
+    for size in ("nq", "nv", "nu", "nbody", "njnt", "ngeom", "neq", "nexclude"):
+        assert getattr(m, size) == getattr(ref, size), size
+    assert [m.body(i).name for i in range(m.nbody)] == [ref.body(i).name for i in range(ref.nbody)]
+    assert np.array_equal(m.jnt_qposadr, ref.jnt_qposadr)
+    assert np.allclose(m.body_mass, ref.body_mass, rtol=1e-5) and np.allclose(
+        m.geom_size, ref.geom_size, rtol=1e-5
+    )
+    assert np.allclose(m.actuator_forcerange, ref.actuator_forcerange) and m.opt.timestep == ref.opt.timestep
 
 
 def test_gallery_npz(grasps: list[Grasp]) -> None:

@@ -14,7 +14,6 @@ import trimesh
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from machagrasp._paths import shared_assets
 from machagrasp.errors import MachaGraspError, ObjectError, ObjectLoadError, ObjectScaleError
 from machagrasp.objects import (
     MESH_EXTENSIONS,
@@ -35,6 +34,7 @@ from machagrasp.objects import _convex as convex_module
 from machagrasp.objects import _model as model_module
 from machagrasp.objects._make_demo_objects import DEMO_OBJECTS
 from machagrasp.objects._make_demo_objects import main as make_demo_objects
+from machagrasp.paths import shared_assets
 
 
 def assert_same_surface(a: trimesh.Trimesh, b: trimesh.Trimesh, *, tol: float, what: str) -> None:

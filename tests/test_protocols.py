@@ -19,11 +19,13 @@ from machagrasp.objects import object_from_id, procedural
 from machagrasp.sim import (
     PROTOCOL_VERSIONS,
     PROTOCOLS,
+    DroConfig,
     HoldTester,
+    PaperConfig,
     SimConfig,
+    StrictConfig,
     oracle_grasp,
     propose_wrist_poses,
-    protocol_config,
 )
 from machagrasp.sim._anchors import dro_closing, dro_targets
 from machagrasp.sim._hold import object_volume
@@ -49,23 +51,42 @@ def _stable(spec: str):
 
 
 def test_protocol_settings_follow_the_anchors() -> None:
-    base = SimConfig()
-    assert protocol_config(base, "strict") == base
-    shadow, allegro = protocol_config(base, "paper", "shadowhand"), protocol_config(base, "paper", "allegro")
-    assert (shadow.kp, allegro.kp) == (10.0, 20.0)
+    cfg = SimConfig()
+    assert cfg.of("strict") == StrictConfig() and cfg.of("paper") == PaperConfig()
+    shadow = HoldTester(get_hand("bundled:shadowhand"), procedural.generate("box", 3)).config_for("paper")
+    allegro = _tester("bundled:allegro").config_for("paper")
+    assert isinstance(shadow, PaperConfig) and isinstance(allegro, PaperConfig)
+    assert (shadow.kp, allegro.kp) == (
+        10.0,
+        20.0,
+    )  # the authors' per-hand stiffness, from PaperConfig.hand_kp
+    assert PaperConfig(hand_kp=(("allegro", 7.0),)).for_hand("allegro").kp == 7.0
     assert allegro.friction[0] == 7.0 and allegro.object_density == 15.0 and allegro.force_limit == 100.0
-    assert allegro.kv == 0.1 and allegro.paper_gravity == (0.0, -9.8, 0.0) and not allegro.hand_gravity
-    assert round(allegro.paper_steps / 60 / allegro.timestep) == 400  # 200 steps of 1/60 s, 2 substeps each
-    dro = protocol_config(base, "dro", "allegro")
+    assert allegro.kv == 0.1 and allegro.gravity == (0.0, -9.8, 0.0)
+    assert (
+        round(allegro.steps * allegro.step / allegro.timestep) == 400
+    )  # 200 steps of 1/60 s, 2 substeps each
+    dro = _tester("bundled:allegro").config_for("dro")
+    assert isinstance(dro, DroConfig)
     assert (dro.kp, dro.kv, dro.friction[0], dro.object_density) == (1000.0, 200.0, 3.0, 500.0)
     assert dro.pull_accel == 0.5 and dro.max_translation == 0.02 and dro.max_rotation_deg is None
     assert dro.urdf_effort and dro.joint_damping == 0.0
-    # PhysX's friction sticks; MuJoCo's creeps unless the noslip solver runs (paper 3, dro 2), strict keeps none
-    assert allegro.noslip_iterations == dro.noslip_iterations == 10 and base.noslip_iterations == 0
-    assert protocol_config(SimConfig(anchor_noslip_iterations=5), "paper", "allegro").noslip_iterations == 5
-    with pytest.raises(ConfigError, match="unknown hold-test protocol"):
-        protocol_config(base, "lenient")
-    assert set(PROTOCOL_VERSIONS) == set(PROTOCOLS) and PROTOCOL_VERSIONS["strict"] == 2
+    # PhysX's friction sticks; MuJoCo's creeps unless the noslip solver runs; strict keeps none
+    assert allegro.noslip_iterations == dro.noslip_iterations == 10 and StrictConfig().noslip_iterations == 0
+    for bad in (lambda: SimConfig().of("lenient"), lambda: SimConfig(protocol="lenient")):  # type: ignore[arg-type]
+        with pytest.raises(ConfigError, match="unknown hold-test protocol"):
+            bad()
+    assert set(PROTOCOL_VERSIONS) == set(PROTOCOLS)
+    assert {c.name: c.version for c in (StrictConfig, PaperConfig, DroConfig)} == PROTOCOL_VERSIONS
+
+
+def test_scaled_limits_stop_a_test_earlier_and_leave_paper_alone() -> None:
+    strict = StrictConfig().with_limits(0.5)
+    assert strict.max_translation == 0.01 and strict.max_rotation_deg == 7.5
+    assert (
+        DroConfig().with_limits(0.5).max_rotation_deg is None
+        and PaperConfig().with_limits(0.5) == PaperConfig()
+    )
 
 
 def test_anchor_scenes_carry_their_physics() -> None:
@@ -81,9 +102,6 @@ def test_anchor_scenes_carry_their_physics() -> None:
     assert tester.scene.model.opt.noslip_iterations == 0
     paper = tester.scene_for("paper")
     assert np.allclose(paper.model.opt.gravity, [0, -9.8, 0])
-    assert (
-        paper.model.body_gravcomp[paper.object_body] == 0 and paper.model.body_gravcomp[paper.palm_body] == 1
-    )
     assert np.allclose(tester.scene.model.opt.gravity, 0.0)  # strict: gravity off
     dro = tester.scene_for("dro")
     efforts = [tester.hand.joint(n).effort for n in tester.hand.dof_names]
@@ -93,7 +111,7 @@ def test_anchor_scenes_carry_their_physics() -> None:
 def test_dro_start_and_target_straddle_q() -> None:
     hand = get_hand("bundled:allegro")
     q = hand.mid_q
-    start, target = dro_targets(hand, q, SimConfig())
+    start, target = dro_targets(hand, q, DroConfig())
     flex = hand.closing_direction != 0
     toward_open = (start - q) * hand.closing_direction
     toward_closed = (target - q) * hand.closing_direction
@@ -181,16 +199,6 @@ def test_a_hand_1cm_inside_the_object_passes_paper_and_fails_strict() -> None:
     paper = tester.run(inside, g.q, protocol="paper")
     assert strict.reason == "penetration" and strict.penetration >= 0.01
     assert paper.success and paper.penetration >= 0.01, paper
-
-
-def test_strict_version_1_closing_is_still_available() -> None:
-    """Data sets labelled by strict 1 replay under it (``hold_while_closing=False``)."""
-    g = _stable("bundled:allegro")
-    v1 = HoldTester(
-        get_hand("bundled:allegro"), procedural.generate("box", 3), SimConfig(hold_while_closing=False)
-    )
-    res = v1.run(g.T_object_wrist, g.q)
-    assert res.protocol == "strict" and res.steps > 0
 
 
 def test_recorded_strict_test_shows_close_release_and_pulls() -> None:

@@ -1,4 +1,4 @@
-"""machagrasp._io and machagrasp._procs: the one atomic writer, JSON conversion, even subsampling, the pool."""
+"""machagrasp._io and machagrasp.procs: the one atomic writer, JSON conversion, even subsampling, the pool."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from machagrasp._io import atomic_write, atomic_write_json, even_subsample, jsonable
-from machagrasp._procs import map_unordered, peak_rss_mb
+from machagrasp.procs import map_unordered, peak_rss_mb
 
 
 def test_atomic_write_keeps_the_old_file_when_writing_fails(tmp_path: Path) -> None:
@@ -78,7 +78,7 @@ def test_peak_rss_of_a_command_is_its_own_not_its_parents() -> None:
 
     ballast = bytearray(300 * 1024 * 1024)  # 300 MB, touched so that it is resident
     ballast[::4096] = b"x" * len(ballast[::4096])
-    code = "from machagrasp._procs import peak_rss_mb; print(peak_rss_mb())"
+    code = "from machagrasp.procs import peak_rss_mb; print(peak_rss_mb())"
     child = float(
         subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     )

@@ -14,6 +14,7 @@ from machagrasp.objects import procedural
 from machagrasp.sim import (
     HoldTester,
     SimConfig,
+    StrictConfig,
     build_scene,
     oracle_grasp,
     propose_wrist_poses,
@@ -144,7 +145,7 @@ def test_early_success_keeps_verdicts():
     """The early exit at rest gives the same verdict as the full 1 s pulls on the oracle's grasps."""
     hand = get_hand("bundled:barrett")
     obj = procedural.generate("cylinder", 5)
-    full = HoldTester(hand, obj, SimConfig(early_success=False))
+    full = HoldTester(hand, obj, SimConfig(strict=StrictConfig(early_success=False)))
     fast = HoldTester(hand, obj, SimConfig())
     pts, nrm = obj.sample_surface(1024, 0)
     props = propose_wrist_poses(full.scene, pts, nrm, 8, np.random.default_rng(1))

@@ -8,7 +8,7 @@ from typing import Annotated, Any
 
 import tyro
 
-from .._paths import static_assets
+from ..paths import static_assets
 
 TRAIN_FAMILIES: tuple[str, ...] = (
     "box",

@@ -65,7 +65,7 @@ def evaluate_object(task: ObjectTask) -> dict[str, Any]:
     if task.oracle:
         closed = [close_hand(tester, T[i], props.q_open[i]) for i in range(len(T))]
         Ts = np.array([c[1] for c in closed])
-        qs = np.array([np.clip(c[0], hand.lower, hand.upper) for c in closed])
+        qs = np.array([c[0] for c in closed])
         out["oracle"] = _holds(tester, Ts, qs)
     return out
 
@@ -86,7 +86,7 @@ def run_heldout(
     ``on_object(objects done)`` at the start and after each one)."""
     from tqdm import tqdm
 
-    from .._procs import map_unordered, single_thread_worker
+    from ..procs import map_unordered, single_thread_worker
 
     results: dict[str, dict[str, Any]] = {}
     tally = {"before": 0, "after": 0, "n": 0}

@@ -27,7 +27,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..hand import HandModel
-from ..sim import HoldResult, HoldTester, OracleGrasp, Protocol, close_hand
+from ..sim import HoldTester, OracleGrasp, Protocol, hold_margin, oracle_grasp
 
 
 @dataclass(frozen=True)
@@ -44,16 +44,6 @@ class Candidate:
     anchors: int = -1
     """The kept grasp under the anchor checks: 1 passed them all, 0 did not, -1 none asked for (or the
     proposal has no strict-stable candidate)."""
-
-
-def margin(result: HoldResult, max_translation: float, max_rotation_deg: float | None) -> float:
-    """``1 - max(translation / limit, rotation / limit)`` over the pulls of a passed test; NaN if it failed."""
-    if not result.success:
-        return float("nan")
-    worst = float(np.nanmax(result.translation)) / max_translation
-    if max_rotation_deg is not None:
-        worst = max(worst, float(np.nanmax(result.rotation_deg)) / max_rotation_deg)
-    return 1.0 - worst
 
 
 def candidate_preshapes(
@@ -75,9 +65,8 @@ def candidate_preshapes(
     flex = c != 0
     half = span * spread_share / 2
     drawn = rng.uniform(hand.mid_q - half, hand.mid_q + half, size=(n - 1, hand.dof))
-    opening_limit = np.where(c > 0, hand.lower, hand.upper)
     inward = rng.uniform(0.0, flex_open, size=(n - 1, hand.dof)) * span * c  # toward closing
-    drawn[:, flex] = (opening_limit + inward)[:, flex]
+    drawn[:, flex] = (hand.opening_limit + inward)[:, flex]
     out[1:] = np.clip(drawn, hand.lower, hand.upper)
     return out
 
@@ -100,10 +89,10 @@ def _plain_best(
     best: tuple[float, OracleGrasp] | None = None
     for q_open in preshapes:
         scale = 1.0 if best is None else 1.0 - best[0]  # a candidate must move less than this to win
-        grasp = _closed(tester, T_object_wrist, q_open, limits=scale)
+        grasp = oracle_grasp(tester, T_object_wrist, q_open, stored=True, limits=scale)
         closed.append(grasp)
         if grasp.hold.success:
-            m = margin(grasp.hold, cfg.max_translation, cfg.max_rotation_deg)
+            m = hold_margin(grasp.hold, cfg)
             if best is None or m > best[0]:
                 best = (m, grasp)
     if best is None:
@@ -112,21 +101,8 @@ def _plain_best(
     losers = [g for g in closed if g is not winner]
     if winner is not closed[0]:  # tested under tightened limits: store the standard test's figures
         winner = _retested(tester, winner)
-        m = margin(winner.hold, cfg.max_translation, cfg.max_rotation_deg)
+        m = hold_margin(winner.hold, cfg)
     return Candidate(winner, m, len(preshapes)), losers
-
-
-def _closed(
-    tester: HoldTester, T_object_wrist: np.ndarray, q_open: np.ndarray, limits: float = 1.0
-) -> OracleGrasp:
-    """One pre-shape closed at the wrist pose, quantised as a shard stores it, and strict-tested (motion
-    limits scaled by ``limits``)."""
-    from ._synth import quantize_grasp
-
-    hand = tester.hand
-    q, T_sim, t = close_hand(tester, T_object_wrist, q_open)
-    T_sim, q = quantize_grasp(T_sim, np.clip(q, hand.lower, hand.upper))
-    return OracleGrasp(T_sim, q, t, tester.run(T_sim, q, limits=limits))
 
 
 def _retested(tester: HoldTester, grasp: OracleGrasp) -> OracleGrasp:
@@ -151,9 +127,7 @@ def _passing(
 def _ranked(tester: HoldTester, grasps: list[OracleGrasp]) -> list[tuple[float, OracleGrasp]]:
     """The strict-stable ones of ``grasps`` with their margins, widest first (ties: in order)."""
     cfg = tester.config_for("strict")
-    stable = [
-        (margin(g.hold, cfg.max_translation, cfg.max_rotation_deg), g) for g in grasps if g.hold.success
-    ]
+    stable = [(hold_margin(g.hold, cfg), g) for g in grasps if g.hold.success]
     return sorted(stable, key=lambda mg: -mg[0])
 
 
@@ -181,7 +155,7 @@ def best_with_anchor_checks(
     tried = plain.tried
     found = _passing(tester, _ranked(tester, others), checks)
     if found is None and extra is not None:
-        more = [_closed(tester, T_object_wrist, q_open) for q_open in extra()]
+        more = [oracle_grasp(tester, T_object_wrist, q_open, stored=True) for q_open in extra()]
         tried += len(more)
         found = _passing(tester, _ranked(tester, more), checks)
     if found is None:

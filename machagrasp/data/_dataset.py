@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import DataError
-from ..hand._spatial import quat_wxyz_to_matrix
+from ..geometry import quat_wxyz_to_matrix
 from ._schema import list_shards, read_manifest, read_shard
 
 SPLITS = ("train", "val", "test")

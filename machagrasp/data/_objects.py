@@ -7,9 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .._paths import shared_assets
 from ..errors import DataError
 from ..objects import MESH_EXTENSIONS, SHARED_TOKEN, ObjectModel, mesh_id, procedural, resolve_object
+from ..paths import shared_assets
 
 
 def parse_procedural(spec: str) -> tuple[int, int]:

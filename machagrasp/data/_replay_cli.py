@@ -17,6 +17,7 @@ import numpy as np
 import tyro
 
 from .._io import even_subsample
+from ..errors import DataError
 
 if TYPE_CHECKING:
     from ..sim import SimConfig
@@ -29,8 +30,8 @@ class HoldtestArgs:
     limit: int | None = None
     """Replay at most this many stable grasps per hand (evenly spread over the data set)."""
     protocol: Literal["strict", "paper", "dro", "all"] = "strict"
-    """Hold-test protocol; ``all`` replays under each. ``strict`` replays a data set under the strict version
-    that labelled it (its manifest's ``protocol_version``; 1 where none is recorded)."""
+    """Hold-test protocol; ``all`` replays under each. ``strict`` needs a data set labelled by the current
+    strict version (its manifest's ``protocol_version``)."""
     perturb: bool = False
     """Also replay with 1 mm / 1 deg wrist and 0.01 rad joint noise and report that rate."""
     seed: int = 0
@@ -104,16 +105,22 @@ def replay(
     ``workers`` > 1 replays the (hand, object) groups in that many processes (same figures)."""
     from tqdm import tqdm
 
-    from .._procs import map_unordered
-    from ..sim import PROTOCOL_VERSIONS, SimConfig
+    from ..procs import map_unordered
+    from ..sim import PROTOCOL_VERSIONS, SimConfig, check_protocol
     from ._dataset import load_grasps
     from ._schema import read_manifest
 
     grasps = load_grasps(data)
     labelled_with = int(read_manifest(data, check_versions=False).get("protocol_version", 1))
-    version = labelled_with if protocol == "strict" else PROTOCOL_VERSIONS[protocol]
-    # strict 1 let the object float while the hand closed; replaying its labels needs that procedure
-    cfg = SimConfig(protocol=protocol, hold_while_closing=not (protocol == "strict" and version < 2))  # type: ignore[arg-type]
+    if protocol == "strict" and labelled_with != PROTOCOL_VERSIONS["strict"]:
+        raise DataError(
+            f"the data set was labelled by strict/{labelled_with}; this machagrasp runs "
+            f"strict/{PROTOCOL_VERSIONS['strict']}, so its labels cannot be replayed",
+            source=data,
+            fix="re-synthesise it with `machagrasp synth`, or replay it with the machagrasp version that made it",
+        )
+    version = PROTOCOL_VERSIONS[check_protocol(protocol)]
+    cfg = SimConfig(protocol=protocol)  # type: ignore[arg-type]
     tasks = []
     for h, entry in enumerate(grasps.hands):
         idx = even_subsample(np.nonzero(grasps.hand_index == h)[0], limit)

@@ -16,9 +16,9 @@ from typing import Any
 import numpy as np
 
 from .._io import jsonable
-from .._procs import map_unordered, single_thread_worker
 from .._versions import package_versions
 from ..errors import DataError
+from ..procs import map_unordered, single_thread_worker
 from ..sim import PROTOCOL_VERSIONS, Protocol
 from ._objects import cached_object, object_ids_for
 from ._schema import (
@@ -167,7 +167,7 @@ def perturb(
 ) -> tuple[np.ndarray, np.ndarray]:
     """The robustness perturbation (``robust`` synthesis, ``holdtest --perturb``): Gaussian noise of 1 mm on
     the wrist position, 1 deg about a random axis on its orientation, and 0.01 rad per joint."""
-    from ..hand._spatial import axis_angle_to_matrix
+    from ..geometry import axis_angle_to_matrix
 
     axis = rng.normal(size=3)
     axis /= np.linalg.norm(axis)
@@ -175,26 +175,6 @@ def perturb(
     Tp[:3, :3] = axis_angle_to_matrix(axis, np.radians(rot_deg) * rng.normal()) @ T[:3, :3]
     Tp[:3, 3] = T[:3, 3] + rng.normal(scale=trans, size=3)
     return Tp, q + rng.normal(scale=joint, size=q.shape)
-
-
-def quantize_grasp(T: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The grasp exactly as a shard stores it (float32 position, wxyz quaternion and joints), so that a
-    replay reproduces the stored verdict bit for bit."""
-    from ..hand._spatial import matrix_to_quat_wxyz, quat_wxyz_to_matrix
-
-    Tq = np.eye(4)
-    Tq[:3, :3] = quat_wxyz_to_matrix(matrix_to_quat_wxyz(T[:3, :3]).astype(np.float32).astype(np.float64))
-    Tq[:3, 3] = T[:3, 3].astype(np.float32)
-    return Tq, q.astype(np.float32).astype(np.float64)
-
-
-def stored_oracle_grasp(tester, T: np.ndarray, q_open: np.ndarray):  # -> OracleGrasp
-    """The closing oracle, hold-testing the grasp as it will be stored."""
-    from ..sim import OracleGrasp, close_hand
-
-    q, T_sim, t = close_hand(tester, T, q_open)
-    T_sim, q = quantize_grasp(T_sim, np.clip(q, tester.hand.lower, tester.hand.upper))
-    return OracleGrasp(T_sim, q, t, tester.run(T_sim, q))
 
 
 def _load_hands(manifest: dict[str, Any]) -> list[Any]:
@@ -225,7 +205,7 @@ def _add_row(
 ) -> bool:
     """Append one attempt to the shard's columns; returns whether it is stored as stable (with
     ``filter_robust``, a failed perturbed replay makes it unstable)."""
-    from ..hand._spatial import matrix_to_quat_wxyz
+    from ..geometry import matrix_to_quat_wxyz
 
     qpad = np.zeros(Q_PAD, dtype=np.float32)
     qpad[: len(g.q)] = g.q

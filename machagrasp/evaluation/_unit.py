@@ -30,15 +30,6 @@ def open_pose(hand: Any) -> np.ndarray:
     return hand.mid_q - 0.25 * (hand.upper - hand.lower) * hand.closing_direction
 
 
-def flex_open(hand: Any, q: np.ndarray) -> np.ndarray:
-    """(n, D) -> the open pre-shape at q: flex joints at their opening limit, spread joints kept."""
-    out = np.array(q, dtype=np.float64, copy=True)
-    flex = hand.closing_direction != 0
-    opening_limit = np.where(hand.closing_direction > 0, hand.lower, hand.upper)
-    out[:, flex] = opening_limit[flex]
-    return out
-
-
 class UnitRun:
     """The methods run on one unit; :attr:`out` collects their hold-test records."""
 
@@ -61,7 +52,7 @@ class UnitRun:
             "model_errors": {},
         }
         self.base = self.job.baselines.get(unit.hand)
-        self.flex_squeeze = (self.tester.config.squeeze * (hand.upper - hand.lower))[
+        self.flex_squeeze = (self.tester.config.strict.squeeze * (hand.upper - hand.lower))[
             hand.closing_direction != 0
         ]
 
@@ -198,7 +189,7 @@ class UnitRun:
         qs, Ts = [], []
         for i in range(len(T)):
             qc, Tc, _ = close_hand(self.tester, T[i], q_open[i])
-            qs.append(np.clip(qc, hand.lower, hand.upper))
+            qs.append(qc)
             Ts.append(Tc)
         dt = time.perf_counter() - t
         self.record(
@@ -211,7 +202,7 @@ class UnitRun:
         if not len(unit.q):
             return
         q_gt = np.asarray(unit.q, dtype=np.float64)
-        self.run_methods("reproduction", unit.T, flex_open(self.hand, q_gt), q_gt)
+        self.run_methods("reproduction", unit.T, self.hand.flex_opened(q_gt), q_gt)
         if STORED in job.methods:
             self.record("reproduction", STORED, unit.T, q_gt, 0.0, q_gt)
         if job.margins and job.checkpoints:

@@ -12,8 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from .._procs import map_unordered
 from ..errors import MachaGraspError
+from ..procs import map_unordered
 from ._baselines import HandBaselines
 
 

@@ -5,6 +5,7 @@ from ._bundled import more_hands as more_hands
 from ._bundled import shared_hands as shared_hands
 from ._checks import HandWarning as HandWarning
 from ._config import HandConfig as HandConfig
+from ._config import config_path_for as config_path_for
 from ._kinematics import KAL_LAMBDA as KAL_LAMBDA
 from ._kinematics import KAL_LENGTH_UNIT as KAL_LENGTH_UNIT
 from ._kinematics import HandKinematics as HandKinematics
@@ -21,8 +22,13 @@ from ._tokens import HandTokens as HandTokens
 from ._tokens import collate_hands as collate_hands
 from ._tokens import hand_batch as hand_batch
 from ._tokens import hand_tokens as hand_tokens
+from ._types import BOX as BOX
+from ._types import CYLINDER as CYLINDER
+from ._types import DUMMY as DUMMY
+from ._types import SPHERE as SPHERE
 from ._types import Geometry as Geometry
 from ._types import Joint as Joint
 from ._types import Link as Link
 from ._types import Mimic as Mimic
 from ._types import Primitive as Primitive
+from ._urdf import resolve_mesh_path as resolve_mesh_path

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .._paths import shared_assets, static_assets
+from ..paths import shared_assets, static_assets
 
 
 def bundled_hands() -> dict[str, Path]:

@@ -20,12 +20,12 @@ import numpy as np
 import torch
 
 from ..errors import HandConfigError, HandError, NoMovableJointError, UnknownHandError
+from ..geometry import axis_angle_to_matrix, make_transform, matrix_to_rpy
 from ._analysis import Analysis, HandFrame, Role, analyse, sample_configurations
 from ._checks import HandWarning
 from ._config import HandConfig, config_path_for
 from ._kinematics import HandKinematics
 from ._palm import Palm, find_palm, palm_of
-from ._spatial import axis_angle_to_matrix, make_transform, matrix_to_rpy
 from ._tree import LinkTree
 from ._types import BOX, CYLINDER, Joint, Link, frozen_array
 from ._urdf import ParsedURDF, parse_urdf
@@ -116,6 +116,25 @@ class HandModel:
     def mid_q(self) -> np.ndarray:
         """(D,) the mid-range pose."""
         return (self.lower + self.upper) / 2
+
+    @property
+    def opening_limit(self) -> np.ndarray:
+        """(D,) each joint's limit on its opening side: the lower one where it closes toward the upper (the
+        upper one for joints without a closing direction, whose value :meth:`flex_opened` keeps)."""
+        return np.where(self.closing_direction > 0, self.lower, self.upper)
+
+    @property
+    def closing_limit(self) -> np.ndarray:
+        """(D,) each joint's limit on its closing side (the lower one for joints without a closing
+        direction)."""
+        return np.where(self.closing_direction > 0, self.upper, self.lower)
+
+    def flex_opened(self, q: np.ndarray) -> np.ndarray:
+        """(..., D) ``q`` with every flex joint at its opening limit; spread and wrist joints keep their value."""
+        out = np.array(q, dtype=np.float64, copy=True)
+        flex = self.closing_direction != 0
+        out[..., flex] = self.opening_limit[flex]
+        return out
 
     @property
     def wrist_mask(self) -> np.ndarray:

@@ -12,7 +12,7 @@ import functools
 
 import numpy as np
 
-from ._spatial import make_transform
+from ..geometry import make_transform
 from ._types import BOX, CYLINDER, DUMMY, SPHERE, Geometry, Primitive, frozen_array
 
 

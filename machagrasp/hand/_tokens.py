@@ -17,7 +17,7 @@ import numpy as np
 import torch
 
 from ..errors import ConfigError
-from ._spatial import matrix_to_rpy
+from ..geometry import matrix_to_rpy
 from ._types import Primitive
 
 TOKEN_DIM = 31

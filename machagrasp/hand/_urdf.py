@@ -24,9 +24,9 @@ from ..errors import (
     URDFParseError,
     URDFStructureError,
 )
+from ..geometry import xyz_rpy_to_transform
 from ._meshes import load_mesh_arrays
 from ._primitives import fit_primitive
-from ._spatial import xyz_rpy_to_transform
 from ._types import Geometry, GeometryKind, Inertial, Joint, JointType, Link, Mimic, frozen_array
 
 SUPPORTED_JOINTS = ("revolute", "continuous", "prismatic", "fixed")

@@ -35,8 +35,8 @@ from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
+from ..geometry import axis_angle_to_matrix, make_transform, matrix_to_rpy, quat_wxyz_to_matrix
 from ._analysis import Role
-from ._spatial import axis_angle_to_matrix, make_transform, matrix_to_rpy, quat_wxyz_to_matrix
 
 if TYPE_CHECKING:
     from ._model import HandModel

@@ -21,6 +21,7 @@ from ._ids import is_object_id as is_object_id
 from ._ids import mesh_id as mesh_id
 from ._ids import parse_object_id as parse_object_id
 from ._ids import procedural_id as procedural_id
+from ._ids import resolve_mesh_path as resolve_mesh_path
 from ._loading import load_object_bytes as load_object_bytes
 from ._model import ObjectModel as ObjectModel
 from ._model import surface_centroid as surface_centroid

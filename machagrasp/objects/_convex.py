@@ -18,8 +18,8 @@ import trimesh
 from scipy.spatial import ConvexHull, QhullError
 
 from .._io import atomic_write
-from .._paths import cache_dir
 from ..errors import ObjectError
+from ..paths import cache_dir
 
 _LOG = logging.getLogger(__name__)
 _CACHE_VERSION = "1"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .._paths import static_assets
+from ..paths import static_assets
 
 MESH_EXTENSIONS: tuple[str, ...] = (".obj", ".stl", ".ply", ".off", ".glb", ".gltf")
 """File types :func:`machagrasp.objects.load_object` reads (lower case, with the dot)."""

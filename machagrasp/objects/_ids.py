@@ -7,7 +7,7 @@
 - ``upload:<sha1>``: bytes parsed in memory; it names the data but cannot be rebuilt.
 
 A mesh path that starts with ``$SHARED/`` lives in the shared third-party test data
-(:func:`machagrasp._paths.shared_assets`), so that data sets stay portable between machines.
+(:func:`machagrasp.paths.shared_assets`), so that data sets stay portable between machines.
 """
 
 from __future__ import annotations
@@ -16,8 +16,8 @@ import dataclasses
 import math
 from pathlib import Path, PurePath
 
-from .._paths import shared_assets
 from ..errors import ObjectError, ObjectLoadError
+from ..paths import shared_assets
 
 PROCEDURAL_PREFIX = "procedural:"
 MESH_PREFIX = "mesh:"

@@ -2,9 +2,14 @@
 
 from ._config import PROTOCOL_VERSIONS as PROTOCOL_VERSIONS
 from ._config import PROTOCOLS as PROTOCOLS
+from ._config import DroConfig as DroConfig
+from ._config import PaperConfig as PaperConfig
+from ._config import Physics as Physics
 from ._config import Protocol as Protocol
+from ._config import ProtocolConfig as ProtocolConfig
 from ._config import SimConfig as SimConfig
-from ._config import protocol_config as protocol_config
+from ._config import StrictConfig as StrictConfig
+from ._config import check_protocol as check_protocol
 from ._config import protocol_label as protocol_label
 from ._hold import HoldTester as HoldTester
 from ._hold import hold_test as hold_test
@@ -24,5 +29,7 @@ from ._result import DIRECTION_NAMES as DIRECTION_NAMES
 from ._result import DRO_PUSH_ORDER as DRO_PUSH_ORDER
 from ._result import Frame as Frame
 from ._result import HoldResult as HoldResult
+from ._result import hold_margin as hold_margin
 from ._scene import Scene as Scene
 from ._scene import build_scene as build_scene
+from ._scene import scene_and_spec as scene_and_spec

@@ -10,7 +10,8 @@ the object's origin (their controller); start 25 % of the way from ``q`` toward 
 0.5 x the object's mass (0.5 m/s^2) along +x, +y, +z, -x, -y, -z in turn, 1 s each; success = the object
 ends at most 2 cm from where the pushes began. No rotation, contact or penetration check.
 
-:func:`~machagrasp.sim.protocol_config` holds their physics (friction, density, gains) and its mapping.
+:class:`~machagrasp.sim.PaperConfig` and :class:`~machagrasp.sim.DroConfig` hold their physics (friction,
+density, gains) and its mapping.
 """
 
 from __future__ import annotations
@@ -19,14 +20,19 @@ import mujoco
 import numpy as np
 
 from ..hand import HandModel
-from ._config import SimConfig
+from ._config import DroConfig, PaperConfig
 from ._result import DIRECTION_NAMES, DIRECTIONS, DRO_PUSH_ORDER, HoldResult, Placement
 from ._scene import Scene
 from ._strict import Recorder
 
 
 def run_paper(
-    scene: Scene, T: np.ndarray, q: np.ndarray, placement: Placement, cfg: SimConfig, record: Recorder | None
+    scene: Scene,
+    T: np.ndarray,
+    q: np.ndarray,
+    placement: Placement,
+    cfg: PaperConfig,
+    record: Recorder | None,
 ) -> HoldResult:
     """The authors' check of ``q`` (D,) at ``T`` (4, 4). The scene's model carries the gravity."""
     m, d = scene.model, scene.data
@@ -36,7 +42,7 @@ def run_paper(
     scene.set_targets(q)
     mujoco.mj_forward(m, d)
     p0 = d.qpos[scene.object_qpos : scene.object_qpos + 3].copy()
-    total = max(1, round(cfg.paper_steps * (1.0 / 60.0) / cfg.timestep))
+    total = max(1, round(cfg.steps * cfg.step / cfg.timestep))
     chunk = max(1, 4 * cfg.check_every)
     if record:
         record("gravity", 0.0)
@@ -94,18 +100,18 @@ def dro_closing(scene: Scene, T: np.ndarray, q: np.ndarray) -> np.ndarray:
 
 
 def dro_targets(
-    hand: HandModel, q: np.ndarray, cfg: SimConfig, closing: np.ndarray | None = None
+    hand: HandModel, q: np.ndarray, cfg: DroConfig, closing: np.ndarray | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(start (D,), target (D,)): ``dro_open`` of the way toward the opening limits and ``dro_close`` toward
+    """(start (D,), target (D,)): ``open`` of the way toward the opening limits and ``close`` toward
     the closing limits, along ``closing`` (D,) (default: the hand's fixed ``closing_direction``); joints
     without a closing direction (spread, wrist) stay at ``q``."""
     c = hand.closing_direction if closing is None else closing
     open_limit = np.where(c > 0, hand.lower, np.where(c < 0, hand.upper, q))
     close_limit = np.where(c > 0, hand.upper, np.where(c < 0, hand.lower, q))
-    return q + cfg.dro_open * (open_limit - q), q + cfg.dro_close * (close_limit - q)
+    return q + cfg.open * (open_limit - q), q + cfg.close * (close_limit - q)
 
 
-def dro_start(scene: Scene, T: np.ndarray, q: np.ndarray, cfg: SimConfig) -> int:
+def dro_start(scene: Scene, T: np.ndarray, q: np.ndarray, cfg: DroConfig) -> int:
     """Put the scene in DRO's start state for ``q`` (D,) at ``T`` (4, 4): the hand at the opened start,
     aimed at the closing target, the object free at rest. Returns the physics steps of DRO's closing."""
     scene.reset()
@@ -114,11 +120,11 @@ def dro_start(scene: Scene, T: np.ndarray, q: np.ndarray, cfg: SimConfig) -> int
     scene.set_hand_q(q_start)
     scene.set_targets(q_target)
     mujoco.mj_forward(scene.model, scene.data)
-    return max(1, round(cfg.dro_close_steps * cfg.dro_step / cfg.timestep))
+    return max(1, round(cfg.close_steps * cfg.step / cfg.timestep))
 
 
 def run_dro(
-    scene: Scene, T: np.ndarray, q: np.ndarray, placement: Placement, cfg: SimConfig, record: Recorder | None
+    scene: Scene, T: np.ndarray, q: np.ndarray, placement: Placement, cfg: DroConfig, record: Recorder | None
 ) -> HoldResult:
     """DRO-Grasp's check of ``q`` (D,) at ``T`` (4, 4)."""
     m, d = scene.model, scene.data
@@ -164,7 +170,7 @@ def run_dro(
 _DRO_ORDER = np.array(DRO_PUSH_ORDER)
 
 
-def _dro_pushes(scene: Scene, cfg: SimConfig, record: Recorder | None) -> tuple[np.ndarray, int]:
+def _dro_pushes(scene: Scene, cfg: DroConfig, record: Recorder | None) -> tuple[np.ndarray, int]:
     """DRO's force phase: from the closed state, without a reset between them, push the object with
     ``object_mass * pull_accel`` along +x, +y, +z, -x, -y, -z (object frame = their world) for ``pull_time``
     each. Returns the object's distance (6,) from where the pushes began at the end of each push (the last

@@ -1,78 +1,53 @@
-"""Every setting of the MuJoCo scene and the hold tests, in one frozen dataclass, and the three protocols.
+"""The settings of the MuJoCo scene and of the three hold-test protocols, as frozen dataclasses.
 
-``strict`` is the project's own test (the label of every data set); ``paper`` and ``dro`` reproduce the
-anchors' Isaac Gym validators as closely as MuJoCo allows, so that our figures can stand beside theirs
-(``docs/design.md``, "Hold-test protocols", has the mapping). :func:`protocol_config` turns the strict
-defaults into a protocol's settings for one hand.
+:class:`Physics` holds what a compiled scene needs (time step, contacts, drives, the object's mass); each
+protocol's settings extend it with its own procedure: :class:`StrictConfig` (the project's own test, the
+label of every data set), :class:`PaperConfig` and :class:`DroConfig` (the anchors' Isaac Gym validators as
+closely as MuJoCo allows, so that our figures can stand beside theirs; ``docs/design.md``, "Hold-test
+protocols", has the mapping). :class:`SimConfig` bundles the three with the protocol a tester runs by default.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from typing import Literal
+from dataclasses import dataclass, field, replace
+from typing import ClassVar, Literal, Self, TypeAlias, TypeVar, cast
 
 from ..errors import ConfigError
 
 Protocol = Literal["strict", "paper", "dro"]
 PROTOCOLS: tuple[Protocol, ...] = ("strict", "paper", "dro")
-PROTOCOL_VERSIONS: dict[str, int] = {"strict": 2, "paper": 3, "dro": 2}
-"""Bumped whenever a protocol's procedure changes; every result and manifest records it.
-
-strict 1: the object free while the hand closes from the 20 % pre-shape. strict 2: a table holds the object
-while the hand closes, then releases it (:attr:`SimConfig.hold_while_closing`). paper 1: our first, rough
-version (friction 1, 0.1 kg, kp 8); paper 2: the authors' settings; paper 3: and MuJoCo's noslip solver, so that
-friction sticks as PhysX's does instead of letting the object creep out under gravity. dro 1: first version
-(fixed closing directions, each push from the closed state, the largest motion); dro 2: DRO's controller
-(each joint closes toward the object's origin at the grasp), its six pushes in its order without a reset,
-its verdict (the object's distance at the end), and noslip."""
-Closing = Literal["held", "free"]
-
-
-def protocol_label(protocol: str) -> str:
-    """``strict/2``: the protocol with its version."""
-    return f"{protocol}/{PROTOCOL_VERSIONS[protocol]}"
 
 
 @dataclass(frozen=True)
-class SimConfig:
-    """Physics and protocol settings. The defaults are the project's ``strict`` hold test."""
+class Physics:
+    """What a compiled scene needs. The defaults are the ``strict`` protocol's."""
 
-    protocol: Protocol = "strict"
-    """``strict``: penetration check, pre-shape + squeeze, six 1 g pulls. ``paper`` / ``dro``: the anchors'
-    checks (:func:`protocol_config` sets their physics)."""
-
-    # --- physics ------------------------------------------------------------------------------------
     timestep: float = 0.004
-    """Seconds per step; 0.004 agreed with 0.002 on 94-99 % of verdicts in probes at half the cost."""
+    """Seconds per physics step."""
     impratio: float = 10.0
     noslip_iterations: int = 0
-    """MuJoCo's noslip post-solver iterations (0: off; strict). MuJoCo's friction is soft: under a steady
-    load a held object creeps at a speed set by solref / impratio; noslip projects that slip out, as PhysX's
-    rigid Coulomb friction would not let it start."""
-    anchor_noslip_iterations: int = 10
-    """``noslip_iterations`` of the anchors' protocols (paper 3, dro 2); on 320 stored grasps 5 and 20 moved
-    the pass rate by at most one grasp per 80 against 10, and 0 (off) by 6-15 points."""
+    """MuJoCo's noslip post-solver iterations (0: off). MuJoCo's friction is soft: under a steady load a held
+    object creeps at a speed set by solref / impratio; noslip projects that slip out, as PhysX's rigid
+    Coulomb friction would not let it start."""
     condim: int = 4
     friction: tuple[float, float, float] = (1.0, 0.02, 0.0001)
     """Sliding, torsional, rolling (MuJoCo takes the larger of two touching geoms')."""
     solimp: tuple[float, float, float] = (0.95, 0.99, 0.001)
-    """Stiffer than MuJoCo's default; cut penetration failures on mesh-heavy hands in a probe."""
+    """Stiffer than MuJoCo's default, so force-limited fingers do not sink into mesh-heavy objects."""
     solref: tuple[float, float] = (0.008, 1.0)
-    """Contact time constant and damping ratio; 2 x timestep is the stiffest stable choice (MuJoCo's default
-    0.02 let force-limited fingers sink 5-20 mm into a held object)."""
+    """Contact time constant and damping ratio; 2 x timestep is the stiffest stable choice."""
     max_hull_vertices: int = 64
-    """Cap on the vertices of every collision hull (MuJoCo's maxhullvert): a 642-vertex sphere costs ~3x more
-    per step than its 64-vertex hull, which deviates by ~3 % of the radius."""
+    """Cap on the vertices of every collision hull (MuJoCo's maxhullvert): fewer vertices, cheaper steps."""
     object_mass: float = 0.1
     """kg; the inertia follows from the object's geometry."""
     object_density: float | None = None
-    """kg/m^3; when set, the object's mass is this times its volume (the anchors' protocols)."""
+    """kg/m^3; when set, the object's mass is this times its volume (:meth:`for_object`)."""
     joint_damping: float = 0.15
     """N·m·s/rad; overrides the URDF's damping (e.g. barrett's 100)."""
     joint_armature: float = 0.01
     self_collision: bool = False
-    """Simulate finger-finger contact. Off by default: the hold test checks self-penetration kinematically at
-    the placed pose, and hand-object contact alone decides holding; off halves the cost per step."""
+    """Simulate finger-finger contact. Off: the hold test checks self-penetration kinematically at the
+    placed pose, and hand-object contact alone decides holding (at half the cost per step)."""
     kp: float = 8.0
     """Position actuator gain (N·m/rad)."""
     kv: float = 0.0
@@ -82,10 +57,29 @@ class SimConfig:
     urdf_effort: bool = False
     """Take each actuator's force limit from its joint's URDF ``effort`` where one is given (else
     ``force_limit``), as Isaac Gym does unless told otherwise."""
-    hand_gravity: bool = False
-    """Whether gravity (when a protocol turns it on) acts on the hand's links; off = MuJoCo gravcomp."""
+    gravity: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    """m/s^2 in the object (world) frame. It acts on the hand's links too, which their drives hold."""
 
-    # --- strict protocol ----------------------------------------------------------------------------
+    @property
+    def solimp5(self) -> list[float]:
+        """MuJoCo's five-number solimp (the last two, midpoint and power, at their defaults)."""
+        return [*self.solimp, 0.5, 2.0]
+
+    def for_object(self, volume: float) -> Self:
+        """These settings for an object of ``volume`` m^3: a density-based mass resolved."""
+        if self.object_density is None:
+            return self
+        return replace(self, object_mass=max(self.object_density * volume, 1e-4))
+
+
+@dataclass(frozen=True)
+class StrictConfig(Physics):
+    """``strict``: penetration check, pre-shape + squeeze with the object held, release, six 1 g pulls."""
+
+    name: ClassVar[Protocol] = "strict"
+    version: ClassVar[int] = 2
+    """Bumped whenever the procedure changes; every result and manifest records it (CHANGELOG.md)."""
+
     penetration_limit: float = 0.005
     """m; hand-object penetration at the placed pose beyond this fails (``penetration``)."""
     self_penetration_limit: float = 0.005
@@ -94,14 +88,11 @@ class SimConfig:
     """Fraction of each flex joint's range the pre-shape opens along its opening direction."""
     squeeze: float = 0.1
     """Fraction of the range the targets go past q along the closing direction."""
-    hold_while_closing: bool = True
-    """strict 2: hold the object still while the fingers close (as a table would), then release it and let
-    it settle for ``release_time`` before the pulls. Free (strict 1), the first finger to arrive pushes the
-    weightless object out of a grasp that holds once closed."""
     close_time: float = 0.3
-    """s over which the targets ramp from the pre-shape to q + squeeze."""
+    """s over which the targets ramp from the pre-shape to q + squeeze, the object held still (as a table
+    would hold it: the first finger to arrive must not push a weightless object away)."""
     settle_time: float = 0.2
-    """s held at the final targets before the pulls (with the object still held, if it is)."""
+    """s held at the final targets before the release, the object still held."""
     release_time: float = 0.1
     """s the released object settles in the closed hand before the pulls start from where it came to rest."""
     release_tau: float | None = 0.01
@@ -115,7 +106,7 @@ class SimConfig:
     max_translation: float = 0.02
     """m the object may move relative to the hand during a pull."""
     max_rotation_deg: float | None = 15.0
-    """Degrees the object may turn relative to the hand during a pull; None: not checked (dro)."""
+    """Degrees the object may turn relative to the hand during a pull; None: not checked."""
     check_every: int = 5
     """Steps between motion checks (early exit); the verdict uses the maximum over these samples."""
     early_success: bool = True
@@ -127,85 +118,161 @@ class SimConfig:
     rest_window: float = 0.06
     """s over which the creep rate is measured."""
 
-    # --- paper protocol -----------------------------------------------------------------------------
-    paper_steps: int = 200
-    """The authors' steps of 1/60 s (each two physics substeps)."""
-    paper_gravity: tuple[float, float, float] = (0.0, -9.8, 0.0)
-    """m/s^2 in the object frame: the authors' validator pulls along the world's -y with the object at the
-    origin; our world is the object frame."""
+    def for_hand(self, hand_name: str) -> StrictConfig:
+        """The same settings for every hand."""
+        return self
 
-    # --- dro protocol -------------------------------------------------------------------------------
-    dro_open: float = 0.25
+    def with_limits(self, scale: float) -> StrictConfig:
+        """The motion limits scaled by ``scale`` (a test then stops once a grasp moves more than that)."""
+        return _scaled_limits(self, scale)
+
+
+PAPER_DT = 1.0 / 120.0
+"""The authors' 1/60 s step with its 2 substeps."""
+
+
+@dataclass(frozen=True)
+class PaperConfig(Physics):
+    """``paper``: the MachaGrasp authors' validator. Hand fixed, start = target = q, gravity on the object
+    along the object frame's -y for 200 steps of 1/60 s; success = any hand-object contact at the end.
+
+    The mapping from their Isaac Gym settings: a PhysX PD drive clamped to its effort is MuJoCo's position
+    actuator with ``kp``, ``kv`` and that force range (no passive joint damping); PhysX's implicit rigid steps
+    run as MuJoCo steps of their substep with ``solref >= 2 dt``; PhysX has no torsional or rolling friction
+    (condim 3, one coefficient for hand and object), and its friction sticks below the cone, which MuJoCo's
+    soft friction does only with the noslip solver; their object density times the object's volume gives its
+    mass."""
+
+    name: ClassVar[Protocol] = "paper"
+    version: ClassVar[int] = 3
+
+    timestep: float = PAPER_DT
+    solref: tuple[float, float] = (2 * PAPER_DT, 1.0)
+    condim: int = 3
+    friction: tuple[float, float, float] = (7.0, 0.0, 0.0)
+    noslip_iterations: int = 10
+    object_density: float | None = 15.0
+    kp: float = 20.0
+    """The authors' drive stiffness, for hands :attr:`hand_kp` does not list."""
+    hand_kp: tuple[tuple[str, float], ...] = (("shadowhand", 10.0),)
+    """(hand name, stiffness) where the authors' configuration sets a hand its own."""
+    kv: float = 0.1
+    joint_damping: float = 0.0
+    force_limit: float = 100.0
+    gravity: tuple[float, float, float] = (0.0, -9.8, 0.0)
+    """The authors' validator pulls along the world's -y with the object at the origin; our world is the
+    object frame."""
+    steps: int = 200
+    """The authors' steps of :attr:`step` s (each two physics substeps)."""
+    step: float = 1.0 / 60.0
+    check_every: int = 5
+    """Recorded playback: a frame every ``4 * check_every`` physics steps."""
+
+    def for_hand(self, hand_name: str) -> PaperConfig:
+        """The settings for the hand named ``hand_name``: its own stiffness where the authors set one."""
+        kp = dict(self.hand_kp).get(hand_name, self.kp)
+        return self if kp == self.kp else replace(self, kp=kp)
+
+    def with_limits(self, scale: float) -> PaperConfig:
+        """The same settings: the authors' check has no motion limits."""
+        return self
+
+
+DRO_DT = 0.002
+"""MuJoCo's actuator stiffness is explicit: ``dt sqrt(kp / I)`` must stay well under 2 at kp 1000."""
+
+
+@dataclass(frozen=True)
+class DroConfig(Physics):
+    """``dro``: DRO-Grasp's validator. Gravity off; each finger joint closes toward the object's origin from
+    25 % of the way toward open to 15 % toward closed over 100 steps of 0.01 s; then, without a reset, six
+    pushes of 0.5 x the object's mass along +x, +y, +z, -x, -y, -z, 1 s each; success = the object ends at
+    most 2 cm from where the pushes began. The mapping is :class:`PaperConfig`'s, with the URDF's ``effort``
+    as the force range (Isaac's default; 100 where none)."""
+
+    name: ClassVar[Protocol] = "dro"
+    version: ClassVar[int] = 2
+
+    timestep: float = DRO_DT
+    solref: tuple[float, float] = (0.008, 1.0)
+    condim: int = 3
+    friction: tuple[float, float, float] = (3.0, 0.0, 0.0)
+    noslip_iterations: int = 10
+    object_density: float | None = 500.0
+    kp: float = 1000.0
+    kv: float = 200.0
+    joint_damping: float = 0.0
+    force_limit: float = 100.0
+    urdf_effort: bool = True
+    open: float = 0.25
     """The start lies this far from q toward the opening limits."""
-    dro_close: float = 0.15
+    close: float = 0.15
     """The target lies this far from q toward the closing limits."""
-    dro_close_steps: int = 100
-    """DRO steps of 0.01 s to close."""
-    dro_step: float = 0.01
+    close_steps: int = 100
+    """DRO's steps of :attr:`step` s to close."""
+    step: float = 0.01
+    pull_time: float = 1.0
+    """s each push lasts."""
+    pull_accel: float = 0.5
+    """m/s^2: the push is object_mass times this."""
+    max_translation: float = 0.02
+    """m the object may end from where the pushes began."""
+    max_rotation_deg: float | None = None
+    """DRO checks no rotation."""
+    check_every: int = 5
+    """Recorded playback: a frame every ``4 * check_every`` physics steps."""
 
-    @property
-    def solimp5(self) -> list[float]:
-        """MuJoCo's five-number solimp (the last two, midpoint and power, at their defaults)."""
-        return [*self.solimp, 0.5, 2.0]
+    def for_hand(self, hand_name: str) -> DroConfig:
+        """The same settings for every hand."""
+        return self
+
+    def with_limits(self, scale: float) -> DroConfig:
+        """The distance limit scaled by ``scale``."""
+        return _scaled_limits(self, scale)
 
 
-def protocol_config(base: SimConfig, protocol: str, hand_name: str = "") -> SimConfig:
-    """The settings of ``protocol`` for the hand named ``hand_name``, derived from ``base`` (the strict ones).
+def _scaled_limits(cfg: _Limited, scale: float) -> _Limited:
+    if scale == 1.0:
+        return cfg
+    rot = None if cfg.max_rotation_deg is None else cfg.max_rotation_deg * scale
+    return replace(cfg, max_translation=cfg.max_translation * scale, max_rotation_deg=rot)
 
-    The mapping from the anchors' Isaac Gym settings (``docs/design.md``):
 
-    * Isaac's drive is a PD torque ``k (q* - q) - c q'`` clamped to the effort limit as a whole: MuJoCo's
-      position actuator with ``kp = k`` and ``kv = c`` and that force range (no passive joint damping). The
-      limit is 100 where the authors set it, and the URDF's ``effort`` for DRO (Isaac's default; 100 where
-      a URDF gives none).
-    * PhysX steps are implicit and rigid; MuJoCo's soft contacts need ``solref >= 2 dt`` and its explicit
-      actuator stiffness ``dt sqrt(kp / I) < 2``. So the authors' 1/60 s with 2 substeps runs at 1/120 s,
-      and DRO's 0.01 s at 0.002 s (5 substeps), with the anchors' step counts in their own time.
-    * PhysX has no torsional or rolling friction: condim 3, friction (mu, 0, 0); MuJoCo takes the larger of
-      two geoms' coefficients, so one number for hand and object is theirs. PhysX's friction sticks below
-      its cone; MuJoCo's soft friction lets a loaded object creep, so both run the noslip solver (10
-      iterations; 5 or 20 change a hand's pass rate by at most one grasp in 80 on a probe).
-    * Density times the object's volume gives its mass; the hand's base is fixed (mocap weld), and for
-      ``paper`` gravity leaves the hand (gravcomp), as in their validator.
-    """
-    if protocol == "strict":
-        return replace(base, protocol="strict")
-    if protocol == "paper":
-        dt = 1.0 / 120.0
-        return replace(
-            base,
-            protocol="paper",
-            timestep=dt,
-            solref=(max(base.solref[0], 2 * dt), 1.0),
-            condim=3,
-            friction=(7.0, 0.0, 0.0),
-            noslip_iterations=base.anchor_noslip_iterations,
-            object_density=15.0,
-            kp=10.0 if "shadow" in hand_name.lower() else 20.0,
-            kv=0.1,
-            joint_damping=0.0,
-            force_limit=100.0,
-            hand_gravity=False,
+ProtocolConfig: TypeAlias = StrictConfig | PaperConfig | DroConfig
+_Limited = TypeVar("_Limited", StrictConfig, DroConfig)
+
+PROTOCOL_VERSIONS: dict[str, int] = {c.name: c.version for c in (StrictConfig, PaperConfig, DroConfig)}
+"""Each protocol's current version; every result and manifest records the one it ran."""
+
+
+def protocol_label(protocol: str, version: int | None = None) -> str:
+    """``strict/2``: the protocol with its version (default: the current one)."""
+    return f"{protocol}/{PROTOCOL_VERSIONS[protocol] if version is None else version}"
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """The settings of all three protocols, and the one a :class:`~machagrasp.sim.HoldTester` runs unless
+    told otherwise."""
+
+    protocol: Protocol = "strict"
+    strict: StrictConfig = field(default_factory=StrictConfig)
+    paper: PaperConfig = field(default_factory=PaperConfig)
+    dro: DroConfig = field(default_factory=DroConfig)
+
+    def __post_init__(self) -> None:
+        check_protocol(self.protocol)
+
+    def of(self, protocol: str) -> ProtocolConfig:
+        """The settings of ``protocol``; an unknown name is a :class:`~machagrasp.errors.ConfigError`."""
+        cfg: ProtocolConfig = getattr(self, check_protocol(protocol))
+        return cfg
+
+
+def check_protocol(protocol: str) -> Protocol:
+    """``protocol`` if it names a hold-test protocol, else a :class:`~machagrasp.errors.ConfigError`."""
+    if protocol not in PROTOCOLS:
+        raise ConfigError(
+            f"unknown hold-test protocol {protocol!r}", fix=f"choose one of {', '.join(PROTOCOLS)}"
         )
-    if protocol == "dro":
-        dt = 0.002
-        return replace(
-            base,
-            protocol="dro",
-            timestep=dt,
-            solref=(max(base.solref[0], 2 * dt), 1.0),
-            condim=3,
-            friction=(3.0, 0.0, 0.0),
-            noslip_iterations=base.anchor_noslip_iterations,
-            object_density=500.0,
-            kp=1000.0,
-            kv=200.0,
-            joint_damping=0.0,
-            force_limit=100.0,
-            urdf_effort=True,
-            pull_accel=0.5,
-            pull_time=1.0,
-            max_translation=0.02,
-            max_rotation_deg=None,
-        )
-    raise ConfigError(f"unknown hold-test protocol {protocol!r}", fix=f"choose one of {', '.join(PROTOCOLS)}")
+    return cast(Protocol, protocol)

@@ -7,23 +7,24 @@ protocol and that protocol's version.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 
 import mujoco
 import numpy as np
 
-from ..errors import ArrayShapeError, ConfigError
+from ..errors import ArrayShapeError
+from ..geometry import matrix_to_quat_wxyz, quat_wxyz_to_matrix
 from ..hand import HandModel
-from ..hand._spatial import matrix_to_quat_wxyz, quat_wxyz_to_matrix
 from ..objects import ObjectModel
 from ._anchors import run_dro, run_paper
-from ._config import PROTOCOLS, Protocol, SimConfig, protocol_config
+from ._config import Protocol, ProtocolConfig, SimConfig
 from ._result import DIRECTION_NAMES as DIRECTION_NAMES
 from ._result import Frame, HoldResult, Placement
 from ._scene import Scene, build_scene
 from ._strict import run_strict
 
-_RUNNERS = {"strict": run_strict, "paper": run_paper, "dro": run_dro}
+_RUNNERS: dict[str, Callable[..., HoldResult]] = {"strict": run_strict, "paper": run_paper, "dro": run_dro}
 
 
 def object_volume(obj: ObjectModel) -> float:
@@ -34,10 +35,10 @@ def object_volume(obj: ObjectModel) -> float:
 
 class HoldTester:
     """Hold tests of one (hand, object) pair; each protocol's scene is compiled once, on first use (reuse the
-    tester: compiling costs 10-700 ms).
+    tester: compiling a scene is the costly part).
 
-    ``config`` holds the strict settings (and the default protocol); :func:`protocol_config` derives the
-    others from it. ``scene`` (optional) is an already compiled strict scene of ``config``.
+    ``config`` holds every protocol's settings and the protocol :meth:`run` uses by default. ``scene``
+    (optional) is an already compiled strict scene of ``config.strict``.
     """
 
     def __init__(
@@ -45,39 +46,26 @@ class HoldTester:
     ) -> None:
         self.config = config or SimConfig()
         self.hand, self.obj = hand, obj
-        self._configs: dict[str, SimConfig] = {}
+        self._configs: dict[str, ProtocolConfig] = {}
         self._scenes: dict[str, Scene] = {}
         self.scene = scene or self.scene_for("strict")
         """The strict scene, which proposals and the closing oracle use too."""
         self._scenes.setdefault("strict", self.scene)
 
-    def config_for(self, protocol: str) -> SimConfig:
-        """The settings ``protocol`` runs with on this pair (density-based masses resolved)."""
+    def config_for(self, protocol: str) -> ProtocolConfig:
+        """The settings ``protocol`` runs with on this pair (the hand's own gains and a density-based mass
+        resolved)."""
         if protocol not in self._configs:
-            if protocol not in PROTOCOLS:
-                raise ConfigError(
-                    f"unknown hold-test protocol {protocol!r}", fix=f"choose one of {', '.join(PROTOCOLS)}"
-                )
-            cfg = protocol_config(self.config, protocol, self.hand.name)
+            cfg = self.config.of(protocol).for_hand(self.hand.name)
             if cfg.object_density is not None:
-                cfg = replace(cfg, object_mass=max(cfg.object_density * object_volume(self.obj), 1e-4))
+                cfg = cfg.for_object(object_volume(self.obj))
             self._configs[protocol] = cfg
         return self._configs[protocol]
 
     def scene_for(self, protocol: str) -> Scene:
         """The compiled scene of ``protocol`` (built on first use)."""
         if protocol not in self._scenes:
-            cfg = self.config_for(protocol)
-            scene = build_scene(self.hand, self.obj, cfg)
-            if cfg.urdf_effort:
-                _limit_forces_by_urdf_effort(scene, cfg.force_limit)
-            if protocol == "paper":
-                scene.model.opt.gravity[:] = cfg.paper_gravity
-                if not cfg.hand_gravity:  # the hand's base is fixed and gravity acts on the object only
-                    scene.model.body_gravcomp[
-                        ~np.isin(np.arange(scene.model.nbody), [0, scene.object_body])
-                    ] = 1
-            self._scenes[protocol] = scene
+            self._scenes[protocol] = build_scene(self.hand, self.obj, self.config_for(protocol))
         return self._scenes[protocol]
 
     # ------------------------------------------------------------------------------------------------
@@ -105,10 +93,7 @@ class HoldTester:
         if T.shape != (4, 4) or not np.all(np.isfinite(T)):
             raise ArrayShapeError(f"T_object_wrist must be a finite (4, 4) transform, got shape {T.shape}")
         proto = protocol or self.config.protocol
-        scene, cfg = self.scene_for(proto), self.config_for(proto)
-        if limits != 1.0:
-            rot = None if cfg.max_rotation_deg is None else cfg.max_rotation_deg * limits
-            cfg = replace(cfg, max_translation=cfg.max_translation * limits, max_rotation_deg=rot)
+        scene, cfg = self.scene_for(proto), self.config_for(proto).with_limits(limits)
         placement = self._place(scene, T, q)
         frames: list[Frame] = []
         recorder = (lambda phase, t: frames.append(_frame(scene, phase, t))) if record else None
@@ -129,17 +114,6 @@ class HoldTester:
         mujoco.mj_forward(scene.model, scene.data)
         pen = scene.penetrations()[0]
         return Placement(pen, scene.self_collision_check())
-
-
-def _limit_forces_by_urdf_effort(scene: Scene, default: float) -> None:
-    """Each actuator's force range from its joint's URDF ``effort`` (``default`` where it is 0 or absent)."""
-    m, hand = scene.model, scene.hand
-    for name in hand.dof_names:
-        effort = hand.joint(name).effort
-        act = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"act_{name}")
-        if act >= 0:
-            limit = effort if effort > 0 else default
-            m.actuator_forcerange[act] = (-limit, limit)
 
 
 def _frame(scene: Scene, phase: str, t: float) -> Frame:

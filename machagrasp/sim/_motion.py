@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from ._config import SimConfig
+from ._config import StrictConfig
 from ._scene import Scene
 
 
@@ -45,12 +45,12 @@ class Motion:
 class _Creep:
     """Recent (step, position, rotation) samples, for the early end of a pull."""
 
-    def __init__(self, cfg: SimConfig, chunk: int) -> None:
+    def __init__(self, cfg: StrictConfig, chunk: int) -> None:
         self.window = max(2 * chunk, round(cfg.rest_window / cfg.timestep))
         self.start_after = round(cfg.rest_after / cfg.timestep)
         self.samples: deque[tuple[int, np.ndarray, np.ndarray]] = deque()
 
-    def settled(self, cfg: SimConfig, done: int, total: int, p, R, max_t: float, max_r: float) -> bool:
+    def settled(self, cfg: StrictConfig, done: int, total: int, p, R, max_t: float, max_r: float) -> bool:
         """Whether the creep measured over the window, extrapolated (x2) over the steps left, stays under
         both limits: then the verdict cannot change, and the pull may stop."""
         self.samples.append((done, p, R))
@@ -67,14 +67,14 @@ class _Creep:
         return max_t + 2 * v * left < cfg.max_translation and rot_ok
 
 
-def _crossed(cfg: SimConfig, max_t: float, max_r: float) -> bool:
+def _crossed(cfg: StrictConfig, max_t: float, max_r: float) -> bool:
     too_far = max_t >= cfg.max_translation or not math.isfinite(max_t)
     return too_far or (cfg.max_rotation_deg is not None and max_r >= cfg.max_rotation_deg)
 
 
 def watch(
     scene: Scene,
-    cfg: SimConfig,
+    cfg: StrictConfig,
     n_steps: int,
     *,
     early_success: bool,
@@ -123,7 +123,7 @@ class Pulls:
 
 def pull_six_ways(
     scene: Scene,
-    cfg: SimConfig,
+    cfg: StrictConfig,
     directions: np.ndarray,
     on_sample: Callable[[int], None] | None = None,
 ) -> Pulls:

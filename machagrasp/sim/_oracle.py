@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from ..geometry import matrix_to_quat_wxyz, quat_wxyz_to_matrix
 from ._hold import HoldTester
 from ._result import HoldResult
 
@@ -46,14 +47,14 @@ class OracleGrasp:
 def close_hand(
     tester: HoldTester, T_object_wrist: np.ndarray, q_open: np.ndarray, config: OracleConfig | None = None
 ) -> tuple[np.ndarray, np.ndarray, float]:
-    """Close from ``q_open`` (D,) at the wrist pose; returns the reached q (D,), the simulated wrist pose in
-    the object frame (4, 4) and the simulated time."""
+    """Close from ``q_open`` (D,) at the wrist pose; returns the reached q (D,, within the limits), the
+    simulated wrist pose in the object frame (4, 4) and the simulated time."""
     cfg = config or OracleConfig()
     sc, hand = tester.scene, tester.hand
     m, d = sc.model, sc.data
     span = hand.upper - hand.lower
     closing = hand.closing_direction
-    limit = np.where(closing > 0, hand.upper, np.where(closing < 0, hand.lower, q_open))
+    limit = np.where(closing != 0, hand.closing_limit, q_open)
     try:
         sc.reset()
         sc.hold_object(True)
@@ -83,15 +84,35 @@ def close_hand(
             still = still + chunk if (speed < cfg.stall_speed and (reached or k * dt > 0.2)) else 0
             if still >= n_stall_needed:
                 break
-        return sc.hand_q(), sc.wrist_in_object(), float(d.time)
+        return hand.clip(sc.hand_q()), sc.wrist_in_object(), float(d.time)
     finally:
         sc.hold_object(False)
 
 
+def as_stored(T_object_wrist: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The grasp exactly as a data set stores it (float32 position, wxyz quaternion and joints), so that a
+    replay of the stored grasp reproduces its verdict bit for bit."""
+    Tq = np.eye(4)
+    quat = matrix_to_quat_wxyz(T_object_wrist[:3, :3]).astype(np.float32).astype(np.float64)
+    Tq[:3, :3] = quat_wxyz_to_matrix(quat)
+    Tq[:3, 3] = T_object_wrist[:3, 3].astype(np.float32)
+    return Tq, q.astype(np.float32).astype(np.float64)
+
+
 def oracle_grasp(
-    tester: HoldTester, T_object_wrist: np.ndarray, q_open: np.ndarray, config: OracleConfig | None = None
+    tester: HoldTester,
+    T_object_wrist: np.ndarray,
+    q_open: np.ndarray,
+    config: OracleConfig | None = None,
+    *,
+    stored: bool = False,
+    limits: float = 1.0,
 ) -> OracleGrasp:
-    """Close, then hold-test the result with the tester's protocol."""
+    """Close from ``q_open`` (D,) at the wrist pose, then hold-test the result with the tester's protocol.
+
+    ``stored``: test the grasp as a data set stores it (:func:`as_stored`). ``limits``: scale the test's
+    motion limits (:meth:`HoldTester.run`)."""
     q, T, t = close_hand(tester, T_object_wrist, q_open, config)
-    q = np.clip(q, tester.hand.lower, tester.hand.upper)
-    return OracleGrasp(T, q, t, tester.run(T, q))
+    if stored:
+        T, q = as_stored(T, q)
+    return OracleGrasp(T, q, t, tester.run(T, q, limits=limits))

@@ -17,8 +17,8 @@ import mujoco
 import numpy as np
 
 from ..errors import NoProposalError
+from ..geometry import axis_angle_to_matrix
 from ..hand import HandModel
-from ..hand._spatial import axis_angle_to_matrix
 from ._scene import Scene
 
 
@@ -72,11 +72,7 @@ def open_preshape(hand: HandModel, rng: np.random.Generator, spread_range: float
     their range."""
     centre = hand.mid_q
     half = (hand.upper - hand.lower) * spread_range / 2
-    q = rng.uniform(centre - half, centre + half)
-    flex = hand.closing_direction != 0
-    opening_limit = np.where(hand.closing_direction > 0, hand.lower, hand.upper)
-    q[flex] = opening_limit[flex]
-    return q
+    return hand.flex_opened(rng.uniform(centre - half, centre + half))
 
 
 def wrist_from_surface(hand: HandModel, p: np.ndarray, n: np.ndarray, k: float, roll: float) -> np.ndarray:

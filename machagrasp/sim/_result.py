@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._config import PROTOCOL_VERSIONS, Protocol
+from ._config import PROTOCOL_VERSIONS, PaperConfig, Protocol, ProtocolConfig
 
 DIRECTIONS = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=np.float64)
 """(6, 3) the pull directions, in the object frame."""
@@ -91,3 +91,16 @@ class Placement:
             steps=steps,
             **kw,
         )
+
+
+def hold_margin(result: HoldResult, config: ProtocolConfig) -> float:
+    """How much of the motion limits a passed test left: ``1 - max over the pulls of max(translation /
+    max_translation, rotation / max_rotation_deg)`` (1: the object did not move, 0: at the limits); NaN for a
+    failed test, and under ``paper``, which has no motion limits. ``config``: the settings the test ran with
+    (:meth:`~machagrasp.sim.HoldTester.config_for`)."""
+    if not result.success or isinstance(config, PaperConfig):
+        return float("nan")
+    worst = float(np.nanmax(result.translation)) / config.max_translation
+    if config.max_rotation_deg is not None:
+        worst = max(worst, float(np.nanmax(result.rotation_deg)) / config.max_rotation_deg)
+    return 1.0 - worst

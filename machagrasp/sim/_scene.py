@@ -7,7 +7,7 @@ static bodies, drops visuals, needs mesh paths rewritten and sometimes ``balance
 * the hand's wrist link, a free body, and below it one body per link, joints at the body origins (the URDF's
   joint frame is the child link frame); collision primitives and meshes (MuJoCo collides a mesh's convex
   hull); position actuators on the independent DoF; mimic followers as joint equalities;
-* ``object``: a free body whose geoms are the object's convex parts, mass ``SimConfig.object_mass``.
+* ``object``: a free body whose geoms are the object's convex parts, mass ``Physics.object_mass``.
 
 The world frame is the object frame, so a wrist pose ``T_object_wrist`` is the hand root's world pose.
 """
@@ -22,11 +22,10 @@ import mujoco
 import numpy as np
 
 from ..errors import SimulationError
-from ..hand import HandModel
-from ..hand._spatial import matrix_to_quat_wxyz
-from ..hand._types import Geometry, Joint, Link
+from ..geometry import matrix_to_quat_wxyz
+from ..hand import Geometry, HandModel, Joint, Link
 from ..objects import ObjectModel
-from ._config import SimConfig
+from ._config import Physics, StrictConfig
 
 if TYPE_CHECKING:
     import trimesh
@@ -56,7 +55,8 @@ class Scene:
 
     hand: HandModel
     obj: ObjectModel
-    config: SimConfig
+    config: Physics
+    """The settings the scene was compiled with."""
     model: mujoco.MjModel
     data: mujoco.MjData
     dof_qpos: np.ndarray
@@ -173,7 +173,7 @@ class Scene:
 HAND_TYPE, HAND_AFFINITY, OBJECT_TYPE, OBJECT_AFFINITY = 1, 2, 2, 1
 
 
-def _add_geom(body: mujoco.MjsBody, spec: mujoco.MjSpec, g: Geometry, name: str, cfg: SimConfig) -> None:
+def _add_geom(body: mujoco.MjsBody, spec: mujoco.MjSpec, g: Geometry, name: str, cfg: Physics) -> None:
     T = g.T_link_geom
     kw = dict(
         pos=T[:3, 3],
@@ -205,14 +205,22 @@ def _add_geom(body: mujoco.MjsBody, spec: mujoco.MjSpec, g: Geometry, name: str,
         body.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=f"{name}_mesh", **kw)
 
 
-def build_scene(hand: HandModel, obj: ObjectModel, config: SimConfig | None = None) -> Scene:
-    """Compile the MuJoCo model of ``hand`` around ``obj``.
+def build_scene(hand: HandModel, obj: ObjectModel, config: Physics | None = None) -> Scene:
+    """Compile the MuJoCo model of ``hand`` around ``obj`` (:func:`scene_and_spec` without the spec)."""
+    return scene_and_spec(hand, obj, config)[0]
+
+
+def scene_and_spec(
+    hand: HandModel, obj: ObjectModel, config: Physics | None = None
+) -> tuple[Scene, mujoco.MjSpec]:
+    """The compiled :class:`Scene` of ``hand`` around ``obj`` and the MjSpec it was compiled from (for an
+    MJCF export).
 
     The steps, in the order that fixes MuJoCo's ids: the options, the wrist mocap body and the hand's bodies,
     the equalities, the actuators, the object; then the compile, the indices of :class:`Scene`, and the
     exclusion of the hand's structural self-contacts (which compiles once more).
     """
-    cfg = config or SimConfig()
+    cfg = config or StrictConfig()
     spec = _new_spec(hand, obj, cfg)
     spec.worldbody.add_body(name="wrist_mocap", mocap=True)
     _add_hand_bodies(spec, hand, cfg)
@@ -222,12 +230,12 @@ def build_scene(hand: HandModel, obj: ObjectModel, config: SimConfig | None = No
     model = _compile(spec, hand, obj)
     scene = _make_scene(hand, obj, cfg, model)
     _exclude_structural_contacts(scene, spec)
-    return scene
+    return scene, spec
 
 
-def _new_spec(hand: HandModel, obj: ObjectModel, cfg: SimConfig) -> mujoco.MjSpec:
-    """An empty spec with the compiler settings and physics options of every scene (no gravity: the hold
-    test applies its pulls as forces)."""
+def _new_spec(hand: HandModel, obj: ObjectModel, cfg: Physics) -> mujoco.MjSpec:
+    """An empty spec with the compiler settings and physics options of the scene (gravity only where a
+    protocol asks for it: the hold tests apply their pulls as forces)."""
     spec = mujoco.MjSpec()
     spec.compiler.degree = False
     spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
@@ -238,11 +246,11 @@ def _new_spec(hand: HandModel, obj: ObjectModel, cfg: SimConfig) -> mujoco.MjSpe
     opt.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     opt.impratio = cfg.impratio
     opt.noslip_iterations = cfg.noslip_iterations
-    opt.gravity = [0.0, 0.0, 0.0]
+    opt.gravity = list(cfg.gravity)
     return spec
 
 
-def _add_hand_bodies(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> None:
+def _add_hand_bodies(spec: mujoco.MjSpec, hand: HandModel, cfg: Physics) -> None:
     """The wrist link as a free body (joint ``hand_root``) and, depth first, one body per link below it with
     its joint."""
     links = {lk.name: lk for lk in hand.links}
@@ -264,7 +272,7 @@ def _add_hand_bodies(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> No
 
 
 def _add_link_body(
-    spec: mujoco.MjSpec, parent: mujoco.MjsBody, lk: Link, T: np.ndarray, cfg: SimConfig
+    spec: mujoco.MjSpec, parent: mujoco.MjsBody, lk: Link, T: np.ndarray, cfg: Physics
 ) -> mujoco.MjsBody:
     """The body ``h_<link>`` at pose ``T`` (4, 4) in ``parent``, with its inertia and collision geoms."""
     body = parent.add_body(name=f"h_{lk.name}", pos=T[:3, 3], quat=matrix_to_quat_wxyz(T[:3, :3]))
@@ -295,7 +303,7 @@ def _link_inertia(lk: Link) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
     return mass, ipos, iquat, diag
 
 
-def _add_joint(body: mujoco.MjsBody, j: Joint, cfg: SimConfig) -> None:
+def _add_joint(body: mujoco.MjsBody, j: Joint, cfg: Physics) -> None:
     """The hinge or slide joint of the movable URDF joint ``j`` at ``body``'s origin (limited unless
     continuous)."""
     jt = mujoco.mjtJoint.mjJNT_SLIDE if j.type == "prismatic" else mujoco.mjtJoint.mjJNT_HINGE
@@ -311,7 +319,7 @@ def _add_joint(body: mujoco.MjsBody, j: Joint, cfg: SimConfig) -> None:
         joint.limited = mujoco.mjtLimited.mjLIMITED_TRUE
 
 
-def _add_equalities(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> None:
+def _add_equalities(spec: mujoco.MjSpec, hand: HandModel, cfg: Physics) -> None:
     """The weld of the hand to the wrist mocap, one joint equality per mimic follower, and the (inactive)
     weld ``object_hold`` that holds the object in place while the closing oracle closes the hand."""
     spec.add_equality(
@@ -345,7 +353,7 @@ def _add_equalities(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> Non
     hold.active = False
 
 
-def _add_actuators(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> None:
+def _add_actuators(spec: mujoco.MjSpec, hand: HandModel, cfg: Physics) -> None:
     """One force-limited position actuator ``act_<dof>`` per independent DoF, its control range the limits;
     its force ``kp (target - q) - kv q'`` is clamped as a whole, as an Isaac Gym PD drive's is."""
     for d, name in enumerate(hand.dof_names):
@@ -353,11 +361,14 @@ def _add_actuators(spec: mujoco.MjSpec, hand: HandModel, cfg: SimConfig) -> None
         act.set_to_position(kp=cfg.kp, kv=cfg.kv)
         act.ctrlrange = [hand.lower[d], hand.upper[d]]
         act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
-        act.forcerange = [-cfg.force_limit, cfg.force_limit]
+        limit = cfg.force_limit
+        if cfg.urdf_effort and hand.joint(name).effort > 0:
+            limit = hand.joint(name).effort
+        act.forcerange = [-limit, limit]
         act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
 
 
-def _add_object(spec: mujoco.MjSpec, obj: ObjectModel, cfg: SimConfig) -> None:
+def _add_object(spec: mujoco.MjSpec, obj: ObjectModel, cfg: Physics) -> None:
     """The free body ``object`` (joint ``object_root``): one mesh geom per convex part, mass
     ``cfg.object_mass``."""
     ob = spec.worldbody.add_body(name="object")
@@ -427,7 +438,7 @@ def _compile(spec: mujoco.MjSpec, hand: HandModel, obj: ObjectModel) -> mujoco.M
         ) from None
 
 
-def _make_scene(hand: HandModel, obj: ObjectModel, cfg: SimConfig, model: mujoco.MjModel) -> Scene:
+def _make_scene(hand: HandModel, obj: ObjectModel, cfg: Physics, model: mujoco.MjModel) -> Scene:
     """The :class:`Scene` of a compiled model: fresh data and the addresses of its joints, bodies and geoms."""
 
     def jid(name: str) -> int:

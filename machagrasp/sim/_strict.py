@@ -4,8 +4,8 @@
    hand self-penetration (``self_collision``).
 2. Start from a pre-shape opened by 20 % of each flex joint's range and ramp the position targets to ``q``
    plus a squeeze of 10 % of the range along the closing direction (spread and wrist joints go straight to
-   ``q``), then settle. Since version 2 the object is held still meanwhile, as a table would hold it; then it
-   is released and slides for 0.1 s, against a fading damping, into the balance of the finger forces.
+   ``q``), then settle, the object held still meanwhile as a table would hold it; then it is released and
+   slides for 0.1 s, against a fading damping, into the balance of the finger forces.
 3. From that state, for each of ±x, ±y, ±z: reset to it and pull the object with m·g for 1 s. Success: in
    every direction the object moves < 2 cm and turns < 15° relative to the palm.
 """
@@ -18,7 +18,7 @@ import mujoco
 import numpy as np
 
 from ..hand import HandModel
-from ._config import SimConfig
+from ._config import StrictConfig
 from ._motion import Motion, pull_six_ways, watch
 from ._result import DIRECTION_NAMES, DIRECTIONS, HoldResult, Placement
 from ._scene import Scene
@@ -27,7 +27,7 @@ Recorder = Callable[[str, float], None]
 """``record(phase, time)``: append a playback frame of the scene's current state."""
 
 
-def strict_targets(hand: HandModel, q: np.ndarray, cfg: SimConfig) -> tuple[np.ndarray, np.ndarray]:
+def strict_targets(hand: HandModel, q: np.ndarray, cfg: StrictConfig) -> tuple[np.ndarray, np.ndarray]:
     """(pre-shape (D,), final targets (D,)): opened by ``preshape_open`` and squeezed by ``squeeze`` of each
     joint's range along its closing direction, within the limits."""
     span = hand.upper - hand.lower
@@ -37,13 +37,18 @@ def strict_targets(hand: HandModel, q: np.ndarray, cfg: SimConfig) -> tuple[np.n
 
 
 def close_onto_object(
-    scene: Scene, T: np.ndarray, q_pre: np.ndarray, q_tgt: np.ndarray, cfg: SimConfig, record: Recorder | None
+    scene: Scene,
+    T: np.ndarray,
+    q_pre: np.ndarray,
+    q_tgt: np.ndarray,
+    cfg: StrictConfig,
+    record: Recorder | None,
 ) -> int:
-    """Ramp the targets from ``q_pre`` to ``q_tgt`` over ``close_time`` and settle; returns the steps taken.
-    With ``hold_while_closing`` the object stays held afterwards (the caller releases it)."""
+    """Ramp the targets from ``q_pre`` to ``q_tgt`` over ``close_time`` and settle, the object held still;
+    returns the steps taken. The object stays held afterwards (the caller releases it)."""
     m, d = scene.model, scene.data
     scene.reset()
-    scene.hold_object(cfg.hold_while_closing)
+    scene.hold_object(True)
     scene.set_wrist(T)
     scene.set_hand_q(q_pre)
     scene.set_targets(q_pre)
@@ -64,7 +69,12 @@ def close_onto_object(
 
 
 def run_strict(
-    scene: Scene, T: np.ndarray, q: np.ndarray, placement: Placement, cfg: SimConfig, record: Recorder | None
+    scene: Scene,
+    T: np.ndarray,
+    q: np.ndarray,
+    placement: Placement,
+    cfg: StrictConfig,
+    record: Recorder | None,
 ) -> HoldResult:
     """The strict test of ``q`` (D,) at ``T`` (4, 4), after the kinematic ``placement``."""
     if placement.penetration > cfg.penetration_limit:
@@ -97,12 +107,11 @@ def run_strict(
             failed,
         )
 
-    if cfg.hold_while_closing:
-        motion = release(scene, cfg, record)
-        steps += motion.steps
-        if motion.unstable:
-            nan6 = np.full(6, np.nan)
-            return verdict(False, "unstable", nan6, nan6.copy(), "release")
+    motion = release(scene, cfg, record)
+    steps += motion.steps
+    if motion.unstable:
+        nan6 = np.full(6, np.nan)
+        return verdict(False, "unstable", nan6, nan6.copy(), "release")
 
     t0 = scene.data.time
     on_pull = (lambda i: record(DIRECTION_NAMES[i], scene.data.time - t0)) if record else None
@@ -114,7 +123,7 @@ def run_strict(
     return verdict(False, reason, pulls.translation, pulls.rotation_deg, DIRECTION_NAMES[pulls.failed])
 
 
-def release(scene: Scene, cfg: SimConfig, record: Recorder | None) -> Motion:
+def release(scene: Scene, cfg: StrictConfig, record: Recorder | None) -> Motion:
     """Let go of the held object and let it settle for ``release_time`` against a fading damping
     (``release_tau``); returns its motion relative to the palm meanwhile."""
     m, d = scene.model, scene.data

@@ -10,11 +10,11 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from .._paths import static_assets
 from ..checkpoint import load_checkpoint
 from ..data import GraspSet
 from ..errors import ConfigError
 from ..model import MachaGraspNet
+from ..paths import static_assets
 from .config import DEFAULT_AE, TrainConfig, preset_config
 from .data import HandTable
 from .pretrain import load_autoencoder

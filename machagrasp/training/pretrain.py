@@ -16,10 +16,10 @@ import torch
 from torch import Tensor, nn
 
 from .._io import atomic_write
-from .._procs import peak_rss_mb
 from ..data import AugmentConfig, augment_points, load_grasps, rotation_bank
 from ..errors import CheckpointError, ConfigError
 from ..model import ModelConfig, PointAutoencoder, PointDecoderConfig, PointNet2Encoder, chamfer_distance
+from ..procs import peak_rss_mb
 from .config import DEFAULT_AE, preset_config
 from .step import lr_factor
 

@@ -11,11 +11,11 @@ from typing import Any
 import torch
 
 from .._io import atomic_write, atomic_write_json
-from .._procs import peak_rss_mb
 from ..checkpoint import save_checkpoint, torch_load_safe
 from ..data import GraspSet
 from ..errors import ConfigError
 from ..model import MachaGraspNet
+from ..procs import peak_rss_mb
 from .config import TrainConfig
 from .data import HandTable
 from .distributed import barrier

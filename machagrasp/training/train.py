@@ -11,9 +11,9 @@ import numpy as np
 import torch
 from torch import nn
 
-from .._procs import peak_rss_mb
 from ..data import AugmentConfig, GraspSet, rotation_bank
 from ..model import MachaGraspNet
+from ..procs import peak_rss_mb
 from .config import TrainConfig
 from .data import BatchMaker, HandTable, build_hand_table, load_splits, split_tensors
 from .distributed import barrier, init_distributed

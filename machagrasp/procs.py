@@ -9,6 +9,8 @@ from typing import Any, TypeVar
 T = TypeVar("T")
 R = TypeVar("R")
 
+__all__ = ["map_unordered", "peak_rss_mb", "single_thread_worker"]
+
 
 def peak_rss_mb(children: bool = False) -> float:
     """Peak resident set size (MB) of this process, or of its largest finished child (``children``).

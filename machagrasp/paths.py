@@ -8,6 +8,8 @@ from pathlib import Path
 PACKAGE_ROOT = Path(__file__).resolve().parent
 PROJECT_ROOT = PACKAGE_ROOT.parent
 
+__all__ = ["PACKAGE_ROOT", "PROJECT_ROOT", "cache_dir", "shared_assets", "static_assets"]
+
 
 def static_assets() -> Path:
     """The bundled assets folder (``MACHAGRASP_ASSETS`` overrides)."""

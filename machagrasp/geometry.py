@@ -1,4 +1,4 @@
-"""Small rigid-transform helpers in numpy (float64).
+"""Rigid-transform helpers in numpy (float64), shared by every layer.
 
 Conventions: transforms are (4, 4) homogeneous matrices acting on column vectors (``T_a_b`` maps frame ``b``
 coordinates into frame ``a``); quaternions are (4,) ``wxyz`` (MuJoCo's order).
@@ -7,6 +7,16 @@ coordinates into frame ``a``); quaternions are (4,) ``wxyz`` (MuJoCo's order).
 from __future__ import annotations
 
 import numpy as np
+
+__all__ = [
+    "axis_angle_to_matrix",
+    "make_transform",
+    "matrix_to_quat_wxyz",
+    "matrix_to_rpy",
+    "quat_wxyz_to_matrix",
+    "rpy_to_matrix",
+    "xyz_rpy_to_transform",
+]
 
 
 def rpy_to_matrix(rpy: np.ndarray) -> np.ndarray:
