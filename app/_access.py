@@ -17,12 +17,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from machagrasp.errors import ConfigError, PathNotAllowedError
-from machagrasp.hand import HandModel, bundled_hands
-from machagrasp.hand._urdf import (
-    resolve_mesh_path,
-)  # the parser's own rule, so the check cannot drift from it
+from machagrasp.hand import (
+    HandModel,
+    bundled_hands,
+    resolve_mesh_path,  # the parser's own rule, so the check cannot drift from it
+)
 from machagrasp.objects import MeshId, ProceduralId, is_object_id, list_demo_objects, parse_object_id
-from machagrasp.objects._ids import resolve_mesh_path as resolve_object_mesh_path
+from machagrasp.objects import resolve_mesh_path as resolve_object_mesh_path
 
 LOOPBACK_HOSTS = ("127.0.0.1", "localhost", "::1")
 BLOCKED_FIX = "upload the file instead, or restart the viewer with --allow-paths DIR"

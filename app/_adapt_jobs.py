@@ -2,7 +2,7 @@
 the GUI never waits, and a cancel can kill the whole run (its synthesis and evaluation pools included).
 
 :class:`AdaptJob` runs one command at a time in its own session (process group), with stdout and stderr in
-log files beside the run, polls the run's ``--progress-file`` (:mod:`machagrasp.adapt._progress`) and
+log files beside the run, polls the run's ``--progress-file`` (written by ``machagrasp adapt``) and
 reports it, then reports how it ended: the ``--json`` summary on success, the last line of stderr on a
 failure, or a cancel.
 """

@@ -18,7 +18,7 @@ import threading
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 from machagrasp.adapt import AdaptFolder
 from machagrasp.errors import MachaGraspError
@@ -28,10 +28,7 @@ from machagrasp.hand import HandConfig, HandModel
 from ._adapt_jobs import AdaptJob, AdaptOutcome, AdaptProgress, AdaptRequest
 from ._errors import error_text
 from ._panels import AdaptPanel, set_value
-from ._state import COMPARE, PRIMARY, HandOrigin, ViewState
-
-if TYPE_CHECKING:
-    from ._viewer import GraspViewer
+from ._state import HandOrigin, ViewState
 
 QUICK: tuple[str, ...] = (
     "--objects", "procedural:40,1",
@@ -43,13 +40,11 @@ QUICK: tuple[str, ...] = (
     "--eval-objects", "procedural:6,99",
     "--eval-proposals", "6",
 )  # fmt: skip
-"""About 40 % of the default run's work: 40 few-shot objects (up to 6 stable grasps of 12 proposals each),
-15 epochs, 30 calibration grasps, 6 held-out objects x 6 wrist proposals. Measured on robotiq3f from the
-bundled KAL checkpoint: 69 s wall, 35 CPU-seconds, at nice 19 on 2 cores busy with a training run."""
+"""A short run: 40 few-shot objects (up to 6 stable grasps of 12 proposals each), 15 epochs, 30 calibration
+grasps, 6 held-out objects x 6 wrist proposals (a fraction of the default run's work)."""
 
 SIZES: dict[str, tuple[str, ...]] = {"Quick": QUICK, "Standard": ()}
-"""The panel's run sizes -> ``machagrasp adapt`` options (Standard: the command's defaults, sized for about 5
-minutes on 2 cores)."""
+"""The panel's run sizes -> ``machagrasp adapt`` options (Standard: the command's defaults)."""
 
 CommandFn = Callable[[str, Path, Path, Path, Sequence[str]], list[str]]
 
@@ -66,7 +61,7 @@ def eta_seconds(
     ``start_fraction`` when the clock started: a resumed run starts part done); ``0.0`` once ``done`` or at
     ``fraction`` 1, ``None`` ("estimating") before ``ETA_MIN_GAIN`` of the run in ``ETA_MIN_SECONDS``.
 
-    The fraction weighs each stage by its typical share of a run (:data:`machagrasp.adapt._progress.STAGE_WEIGHTS`),
+    The fraction weighs each stage by its typical share of a run (``machagrasp adapt``'s progress file does),
     which varies with the hand and the machine, so this is a rough figure that corrects itself as the run goes."""
     if done or fraction >= 1.0:
         return 0.0
@@ -184,24 +179,28 @@ def figures_markdown(result: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def use_adapted(viewer: GraspViewer, outcome: AdaptOutcome) -> str:
+class ModelHost(Protocol):
+    """What an adaptation's result is handed to (:class:`app._live.LiveView` is one)."""
+
+    def shown_hand(self) -> HandModel:
+        """The hand shown now."""
+        ...
+
+    def use_checkpoints(self, main: Path, compare: Path) -> None:
+        """``main`` (read again from disk) as the main model, ``compare`` as the compare one."""
+        ...
+
+
+def use_adapted(host: ModelHost, outcome: AdaptOutcome) -> str:
     """Load a finished run's checkpoint as the main model (the base as the compare hand) if the hand it was
     made for is still shown; what was done, as markdown."""
     req = outcome.request
     ckpt, base = req.checkpoint, Path(req.context["base"])
-    with viewer.state.lock:
-        same = hand_key(viewer.state.hand) == req.context["hand_key"]
-    if not same:
+    if hand_key(host.shown_hand()) != req.context["hand_key"]:
         return (
             f"The hand changed while it ran: show **{req.label}** again and load `{ckpt}` in the Model panel."
         )
-    viewer.models.forget(ckpt)  # a rerun rewrote the file
-    viewer.load_checkpoint(ckpt, PRIMARY)
-    viewer.load_checkpoint(base, COMPARE)
-    with viewer.state.lock:
-        set_value(viewer.panels.model.checkpoint, str(ckpt))
-        set_value(viewer.panels.compare.checkpoint, str(base))
-        viewer.apply_compare_visibility()
+    host.use_checkpoints(ckpt, base)  # read again: a rerun rewrote the file
     return "Main hand: the adapted checkpoint; compare hand: the base one (before)."
 
 
@@ -239,8 +238,9 @@ class HandAdaptation:
 
     def start(self, size: str | None = None) -> AdaptRequest:
         """Adapt the shown hand from the main checkpoint (from its base, if it is an adaptation's result) with
-        the ``size`` options (default: the panel's choice), in the background. Raises :class:`MachaGraspError` while another adaptation runs, for an
-        unknown size, or when the main hand's model is no checkpoint file."""
+        the ``size`` options (default: the panel's choice), in the background. Raises
+        :class:`MachaGraspError` while another adaptation runs, for an unknown size, or when the main hand's
+        model is no checkpoint file."""
         chosen = size or str(self._panel.size.value)
         if chosen not in SIZES:
             raise MachaGraspError(f"unknown run size {chosen!r}", fix=f"use one of {tuple(SIZES)}")
@@ -275,6 +275,18 @@ class HandAdaptation:
             self._t0, self._eta_from, self._last = time.monotonic(), None, None
             self._show_running(f"**{hand.name}** ({chosen.lower()}): starting … (run folder `{out}`)")
         return request
+
+    def run(
+        self, size: str | None = None, *, wait: bool = False, timeout: float = 3600.0
+    ) -> AdaptOutcome | None:
+        """:meth:`start`; with ``wait``, block and return how it ended (else ``None``). Raises
+        :class:`MachaGraspError` as :meth:`start` does, and when ``timeout`` (s) passes first."""
+        self.start(size)
+        if not wait:
+            return None
+        if not self.job.wait(timeout):
+            raise MachaGraspError(f"the adaptation took longer than {timeout:.0f} s (it is still running)")
+        return self.job.last
 
     def _refuse_if_busy(self) -> None:
         if self.job.busy:

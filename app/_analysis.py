@@ -276,3 +276,40 @@ class AnalysisDrawing:
 
     def remove(self) -> None:
         self.root.remove()
+
+
+class AnalysisView:
+    """The shown hand's analysis: its drawing in the scene (one :class:`AnalysisDrawing` per hand), the
+    panel's text and its override fields; call under the view's lock.
+
+    Args:
+        scene: the server's scene.
+        panel: the "Hand analysis" widgets (``show`` says whether the drawing is visible).
+    """
+
+    def __init__(self, scene: viser.SceneApi, panel: AnalysisPanel) -> None:
+        self._scene = scene
+        self._panel = panel
+        self.drawing: AnalysisDrawing | None = None
+
+    def install(self, hand: HandModel) -> None:
+        """A new hand: a new drawing, its analysis in the panel and its overrides in the fields."""
+        if self.drawing is not None:
+            self.drawing.remove()
+        self.drawing = AnalysisDrawing(self._scene, hand, visible=bool(self._panel.show.value))
+        fill_overrides(self._panel, hand)
+        self._panel.summary.content = summary_markdown(hand)
+        self._panel.roles.content = roles_markdown(hand)
+        self._panel.unsure.content = unsure_markdown(hand)
+
+    def show(self, visible: bool, T_world_wrist: np.ndarray, q: np.ndarray) -> None:
+        """Draw (or hide) the analysis, at the wrist ``T_world_wrist`` (4, 4) and articulation ``q`` (D,)."""
+        if self.drawing is not None:
+            self.drawing.set_visible(visible)
+            self.drawing.set_pose(T_world_wrist, q)
+
+    def follow(self, T_world_wrist: np.ndarray, q: np.ndarray) -> None:
+        """Move a visible drawing to the shown pose (``q`` (D,) of the drawing's hand; any other is skipped)."""
+        d = self.drawing
+        if d is not None and d.visible and len(q) == d.hand.dof:
+            d.set_pose(T_world_wrist, q)

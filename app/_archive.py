@@ -26,8 +26,8 @@ from machagrasp.errors import HandArchiveError, UnsafeArchiveError
 MAX_FILES = 2000
 """Members an archive may hold."""
 BOMB_RATIO = 200.0
-"""A member larger than :data:`BOMB_MIN_BYTES` compressed by more than this is refused as a zip bomb (meshes
-compress 2-10x; a run of zeros 1000x)."""
+"""A member larger than :data:`BOMB_MIN_BYTES` compressed by more than this is refused as a zip bomb (a mesh
+compresses far less; a run of zeros far more)."""
 BOMB_MIN_BYTES = 2_000_000
 CHUNK = 1 << 20
 TEMP_PREFIX = "machagrasp-hand-"

@@ -41,4 +41,4 @@ class ViewerConfig:
     resumes."""
     torch_threads: int = 1
     """torch intra-op threads (0: leave torch's default). The per-move model work is a few small matrices:
-    one thread avoids oversubscribing a shared CPU (2 threads under load ran 100x slower here)."""
+    one thread avoids oversubscribing a shared CPU, where more threads contend for the cores."""

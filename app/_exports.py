@@ -5,14 +5,28 @@ from __future__ import annotations
 
 import html
 import re
+from typing import Protocol
 
 import numpy as np
 
 from machagrasp.errors import MachaGraspError
-from machagrasp.export import Grasp, python_snippet
+from machagrasp.export import Grasp, gallery_npz, grasp_json, mjcf_scene, python_snippet
 
-from ._panels import MODE_LIVE
+from ._panels import MODE_LIVE, ExportPanel
 from ._state import ViewState
+
+
+class ShownGallery(Protocol):
+    """What the exports read of the grasp gallery (:class:`app._gallery_panel.GraspGallery` is one)."""
+
+    @property
+    def selected(self) -> Grasp | None:
+        """The gallery grasp the scene shows (``None``: the live view)."""
+        ...
+
+    def grasps(self) -> list[Grasp]:
+        """The gallery's grasps, best first."""
+        ...
 
 
 def _safe(name: str) -> str:
@@ -23,14 +37,14 @@ def file_stem(state: ViewState) -> str:
     return f"{_safe(state.hand.name)}__{_safe(state.obj.name)}"
 
 
-def current_grasp(state: ViewState) -> Grasp:
+def current_grasp(state: ViewState, selected: Grasp | None = None) -> Grasp:
     """The main hand as shown, with the hold result of exactly this wrist pose and articulation: the last hold
-    test's, or the gallery's when a gallery row is shown; call under ``state.lock``."""
+    test's, or the gallery's when the gallery row ``selected`` is shown; call under ``state.lock``."""
     st, slot = state, state.primary
     T, q = st.T.copy(), slot.q.copy()
     if q.shape != (st.hand.dof,):
         raise MachaGraspError("the hand has no articulation to export yet", fix="move the wrist or a slider")
-    sel = st.gallery.selected
+    sel = selected
     if sel is not None and np.array_equal(sel.T_object_wrist, T) and np.array_equal(sel.q, q):
         return sel
     result = None
@@ -50,9 +64,9 @@ def current_grasp(state: ViewState) -> Grasp:
     )
 
 
-def snippet(state: ViewState) -> str:
-    """The "copy as Python" script of the grasp shown."""
-    g = current_grasp(state)
+def snippet(state: ViewState, selected: Grasp | None = None) -> str:
+    """The "copy as Python" script of the grasp shown (see :func:`current_grasp`)."""
+    g = current_grasp(state, selected)
     origin = state.origin
     hand_ref = origin.ref if origin is not None else state.hand.source
     return python_snippet(
@@ -80,3 +94,57 @@ def snippet_html(code: str, note: str) -> str:
         f"{html.escape(code)}</textarea>"
         f"<div>{html.escape(note)}</div></div>"
     )
+
+
+class Exports:
+    """The export panel's files: ``(file name, bytes)`` for a download, and the snippet box.
+
+    Args:
+        state: the view exported (read under its lock).
+        panel: the "Export" widgets.
+        gallery: the grasp gallery (its grasps, and the row shown).
+    """
+
+    def __init__(self, state: ViewState, panel: ExportPanel, gallery: ShownGallery) -> None:
+        self._state, self._panel, self._gallery = state, panel, gallery
+
+    def current_grasp(self) -> Grasp:
+        """The main hand as shown, with the hold result of exactly this pose and articulation if it was tested."""
+        with self._state.lock:
+            return current_grasp(self._state, self._gallery.selected)
+
+    def json(self) -> tuple[str, bytes]:
+        """``(file name, JSON)`` of the grasp shown."""
+        st = self._state
+        with st.lock:
+            g, stem, ckpt = current_grasp(st, self._gallery.selected), file_stem(st), st.primary.checkpoint
+        return f"{stem}_grasp.json", grasp_json(g, checkpoint=ckpt).encode()
+
+    def mjcf(self) -> tuple[str, bytes]:
+        """``(file name, MJCF)``: the hold test's MuJoCo scene with a keyframe at the grasp shown."""
+        st = self._state
+        with st.lock:
+            g, stem = current_grasp(st, self._gallery.selected), file_stem(st)
+        return f"{stem}_grasp.xml", mjcf_scene(g).encode()
+
+    def gallery(self) -> tuple[str, bytes]:
+        """``(file name, .npz)`` of the gallery, best first. Raises :class:`MachaGraspError` when it is empty."""
+        with self._state.lock:
+            grasps, stem = self._gallery.grasps(), file_stem(self._state)
+        if not grasps:
+            raise MachaGraspError("the gallery is empty", fix="fill it first (Grasp gallery → Fill gallery)")
+        return f"{stem}_gallery.npz", gallery_npz(grasps)
+
+    def snippet(self) -> str:
+        """A Python script that rebuilds the grasp shown with the public API (and shows it in the panel)."""
+        st = self._state
+        with st.lock:
+            code = snippet(st, self._gallery.selected)
+            origin = st.origin
+        note = (
+            "unzip the uploaded hand beside the script first"
+            if origin is not None and origin.kind == "upload"
+            else ""
+        )
+        self._panel.snippet.content = snippet_html(code, note)
+        return code

@@ -1,13 +1,13 @@
-"""The grasp gallery: N wrist proposals for the current hand and object, the main model's prediction at each,
-their hold tests in a background thread, and the ranked list in the panel.
+"""Filling a grasp gallery in a background thread: N wrist proposals for a hand and object, the main model's
+prediction at each, and their hold tests (the panel around it is :mod:`app._gallery_panel`).
 
-Every step is a library call: :func:`machagrasp.sim.propose_wrist_poses`, the model (through the viewer's
-lock: a model is not thread-safe), :meth:`machagrasp.sim.HoldTester.run`, and
-:func:`machagrasp.export.hold_margin` / :func:`~machagrasp.export.rank`. The gallery has its own
-:class:`~app._hold_jobs.SceneCache`, so it never shares a MuJoCo scene with the hold-test panel's thread.
+Every step is a library call: :func:`machagrasp.sim.propose_wrist_poses`, the model (through the caller's
+``predict``, which takes the view's lock: a model is not thread-safe), :meth:`machagrasp.sim.HoldTester.run`,
+and :func:`machagrasp.export.hold_margin`. The jobs have their own :class:`~app._hold_jobs.SceneCache`, so they
+never share a MuJoCo scene with the hold-test panel's thread.
 
 Stale work is dropped: a new fill, a cancel, or a change of hand or object bumps the job token, and the
-running job stops at its next step without touching the panel.
+running job stops at its next step without reporting.
 """
 
 from __future__ import annotations
@@ -19,18 +19,14 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-import viser
 
 from machagrasp.errors import MachaGraspError
-from machagrasp.export import Grasp, hold_margin, rank
+from machagrasp.export import Grasp, hold_margin
 from machagrasp.hand import HandModel
 from machagrasp.objects import ObjectModel
 from machagrasp.sim import Protocol, propose_wrist_poses
 
-from ._errors import error_text
 from ._hold_jobs import SceneCache
-from ._panels import GalleryPanel, set_value
-from ._state import Gallery, ViewState
 
 PredictFn = Callable[[HandModel, ObjectModel, np.ndarray], tuple[np.ndarray, np.ndarray, str]]
 """(hand, obj, T) -> (amplitudes (K,), q (D,), model name); raises when the hand or object changed."""
@@ -151,102 +147,3 @@ class GalleryJobs:
                 )
             )  # fmt: skip
         on_progress(100.0, "done")
-
-
-def row_label(rank_no: int, g: Grasp, selected: bool) -> str:
-    """A row of the ranked list: rank, verdict, margin and contacts."""
-    r = g.result
-    mark = "▶ " if selected else ""
-    if r is None:
-        return f"{mark}{rank_no}. not tested"
-    verdict = "✓ holds" if r.success else f"✗ {r.reason}"
-    margin = f"margin {g.margin:.2f}" if np.isfinite(g.margin) else "margin —"
-    return f"{mark}{rank_no}. {verdict} · {margin} · {r.contact_count} contacts"
-
-
-class GalleryView:
-    """Shows ``state.gallery`` in ``panel``: progress, status and one button per listed grasp.
-
-    Args:
-        gui: the server's GUI (row buttons are added to the panel's folder).
-        panel: the gallery widgets.
-        state: the gallery shown (read and written under ``state.lock``).
-        on_pick: called (in viser's thread pool) with the grasp of a clicked row.
-    """
-
-    def __init__(
-        self, gui: viser.GuiApi, panel: GalleryPanel, state: ViewState, on_pick: Callable[[Grasp], None]
-    ) -> None:
-        self._gui = gui
-        self._panel = panel
-        self._state = state
-        self._on_pick = on_pick
-
-    @property
-    def gallery(self) -> Gallery:
-        return self._state.gallery
-
-    def clear(self, note: str = "") -> None:
-        """Empty the list (the hand or object changed); call under ``state.lock``."""
-        self._state.gallery = Gallery(only_successes=self.gallery.only_successes)
-        self.progress(100.0, "")
-        self._panel.status.content = note
-        self.render()
-
-    def add(self, grasp: Grasp) -> None:
-        """A new hold-tested grasp: re-rank and redraw; call under ``state.lock``."""
-        self.gallery.grasps = rank([*self.gallery.grasps, grasp])
-        self.render()
-
-    def progress(self, value: float, text: str) -> None:
-        p = self._panel
-        running = value < 100.0
-        p.progress.visible = running
-        p.progress.animated = running
-        set_value(p.progress, value)
-        p.fill.disabled = running
-        p.cancel.disabled = not running
-        if text:
-            p.status.content = f"{text} …" if running else text
-
-    def summary(self) -> str:
-        g = self.gallery.grasps
-        ok = sum(x.success for x in g)
-        return f"{len(g)} grasps, {ok} hold" + (
-            " (showing successes only)" if self.gallery.only_successes else ""
-        )
-
-    def render(self) -> None:
-        """Rebuild the row buttons from the gallery (best first); call under ``state.lock``."""
-        p = self._panel
-        for b in p.rows:
-            b.remove()
-        p.rows = []
-        shown = self.gallery.shown()
-        with p.rows_folder:
-            for i, g in enumerate(shown):
-                ok = g.success
-                b = self._gui.add_button(
-                    row_label(i + 1, g, g is self.gallery.selected), color="green" if ok else "gray"
-                )
-                b.on_click(self._picker(g))
-                p.rows.append(b)
-        p.previous.disabled = p.next.disabled = not shown
-
-    def _picker(self, grasp: Grasp) -> Callable[[viser.GuiEvent], None]:
-        def pick(event: viser.GuiEvent) -> None:
-            try:
-                self._on_pick(grasp)
-            except Exception as e:
-                self._panel.status.content = f"**Error:** {error_text(e)}"
-
-        return pick
-
-    def step(self, delta: int) -> Grasp | None:
-        """The listed grasp ``delta`` rows from the selected one (the first when none is selected)."""
-        shown = self.gallery.shown()
-        if not shown:
-            return None
-        sel = self.gallery.selected
-        i = shown.index(sel) + delta if sel in shown else (0 if delta >= 0 else len(shown) - 1)
-        return shown[int(np.clip(i, 0, len(shown) - 1))]

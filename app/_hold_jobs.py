@@ -1,7 +1,7 @@
 """Hold tests in a background thread, so the GUI never waits on physics.
 
 A :class:`HoldJobs` runs one batch at a time (one task per visible hand) on cached
-:class:`machagrasp.sim.HoldTester` objects (compiling a scene costs 10-700 ms, so one is kept per
+:class:`machagrasp.sim.HoldTester` objects (compiling a MuJoCo scene takes a while, so one is kept per
 (hand, object)), and reports progress and results through callbacks.
 """
 

@@ -34,7 +34,9 @@ class HoldResults:
         self.outcomes: list[HoldOutcome] = []
         """The last finished batch (empty after the hand or object changed)."""
 
-    def run(self, *, wait: bool, timeout: float, protocol: str | None = None) -> list[HoldOutcome]:
+    def run(
+        self, *, wait: bool = False, timeout: float = 120.0, protocol: str | None = None
+    ) -> list[HoldOutcome]:
         """Hold-test every visible hand at the current wrist with ``protocol`` (default: the panel's choice),
         in the background; with ``wait``, block until done and return the outcomes (else ``[]``). Raises
         :class:`MachaGraspError` if a test is running or the protocol is unknown."""
@@ -70,6 +72,11 @@ class HoldResults:
         p.play.disabled = True
         p.frame.disabled = True
 
+    def show(self, outcome: HoldOutcome) -> None:
+        """Show ``outcome`` (a gallery grasp's test) as its hand's last hold test; call under ``state.lock``."""
+        self._state.slots[outcome.task.slot].outcome = outcome
+        self._panel.result.content = format_outcome(outcome)
+
     def chosen(self) -> HoldOutcome | None:
         """The outcome picked in the playback dropdown."""
         choice = self._panel.playback.value
@@ -79,14 +86,15 @@ class HoldResults:
         return None
 
     def sync_frame_slider(self) -> None:
-        """Size the frame slider to the chosen recording (disabled without one); call under ``state.lock``."""
-        o = self.chosen()
-        p = self._panel
-        n = len(o.result.trajectory) if o is not None and o.result is not None else 0
-        p.play.disabled = n == 0
-        p.frame.disabled = n == 0
-        p.frame.max = max(1, n - 1)
-        set_value(p.frame, 0)
+        """Size the frame slider to the chosen recording (disabled without one)."""
+        with self._state.lock:
+            o = self.chosen()
+            p = self._panel
+            n = len(o.result.trajectory) if o is not None and o.result is not None else 0
+            p.play.disabled = n == 0
+            p.frame.disabled = n == 0
+            p.frame.max = max(1, n - 1)
+            set_value(p.frame, 0)
 
     def _on_progress(self, value: float, text: str) -> None:
         p = self._panel

@@ -50,7 +50,7 @@ class Playback:
         self._thread: threading.Thread | None = None
         self._showing_frame = False
 
-    def play(self, slot: str, *, fps: float) -> threading.Thread:
+    def play(self, slot: str, *, fps: float = 30.0) -> threading.Thread:
         """Start playing ``slot``'s last recorded hold test; returns the playback thread.
         Raises :class:`MachaGraspError` when there is no recording."""
         with self._state.lock:
@@ -71,10 +71,11 @@ class Playback:
             return self._thread
 
     def scrub(self, outcome: HoldOutcome, index: int) -> None:
-        """Show frame ``index`` of ``outcome`` and keep it (stops a running playback); under ``state.lock``."""
-        if outcome.result is not None and outcome.result.trajectory:
-            self._token += 1
-            self.show_frame(outcome.task.slot, outcome, index)
+        """Show frame ``index`` of ``outcome`` and keep it (stops a running playback)."""
+        with self._state.lock:
+            if outcome.result is not None and outcome.result.trajectory:
+                self._token += 1
+                self.show_frame(outcome.task.slot, outcome, index)
 
     def stop(self) -> None:
         """Stop a running playback and put the live view back; call under ``state.lock``."""

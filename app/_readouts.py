@@ -9,7 +9,6 @@ import viser.transforms as vtf
 
 from machagrasp.hand import HandModel
 
-from ._analysis import roles_markdown, summary_markdown, unsure_markdown
 from ._hand_drawing import NO_JOINT_COLOR, kal_color
 from ._models import ModelSlots
 from ._panels import Panels, set_value
@@ -97,13 +96,6 @@ class Readouts:
         slots = st.visible_slots()
         refines = [self._models.refines(s) for s in slots]
         self._panels.model.timing.content = timing_text(slots, refines, st.update_ms, recent)
-
-    def analysis(self) -> None:
-        """The hand-analysis panel's text for the current hand."""
-        a, hand = self._panels.analysis, self._state.hand
-        a.summary.content = summary_markdown(hand)
-        a.roles.content = roles_markdown(hand)
-        a.unsure.content = unsure_markdown(hand)
 
     def status(self, text: str) -> None:
         """The status line under the hand and object choices."""

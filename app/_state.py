@@ -1,8 +1,9 @@
 """What the viewer shows right now: the hand, the object, the wrist pose, the two drawn hands, the view options.
 
-One :class:`ViewState` is shared by every part of the viewer; its re-entrant ``lock`` guards every read and
-write of it and every scene update (viser's callbacks, the update worker, the hold-test and playback threads
-all take it).
+One :class:`ViewState` is shared by the viewer's controllers; its re-entrant ``lock`` guards every read and
+write of it and every scene update (viser's callbacks, the update worker, the hold-test, gallery and playback
+threads all take it). A controller with state of its own keeps it, and its own lock, to itself; such a lock
+is taken after this one, never before (see :mod:`app._viewer`).
 """
 
 from __future__ import annotations
@@ -13,7 +14,6 @@ from pathlib import Path
 
 import numpy as np
 
-from machagrasp.export import Grasp
 from machagrasp.hand import HandModel
 from machagrasp.objects import ObjectModel
 
@@ -68,20 +68,6 @@ class HandOrigin:
 
 
 @dataclass
-class Gallery:
-    """The grasp gallery of the current hand and object: hold-tested proposals, best first."""
-
-    grasps: list[Grasp] = field(default_factory=list)
-    selected: Grasp | None = None
-    """The grasp shown in the scene (``None``: the live view)."""
-    only_successes: bool = False
-
-    def shown(self) -> list[Grasp]:
-        """The rows listed: every grasp, or the passed ones only."""
-        return [g for g in self.grasps if g.success] if self.only_successes else list(self.grasps)
-
-
-@dataclass
 class ViewState:
     """The viewer's state; read and write it under ``lock``."""
 
@@ -98,7 +84,6 @@ class ViewState:
     origin: HandOrigin | None = None
     object_ref: str = ""
     """What ``load_object`` takes to load the object again (a demo name, a path, an id; an upload's file name)."""
-    gallery: Gallery = field(default_factory=Gallery)
     update_ms: float = float("nan")
     """The last wrist update: request -> main hand sent."""
     lock: threading.RLock = field(default_factory=threading.RLock)

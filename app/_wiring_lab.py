@@ -1,28 +1,42 @@
 """The callbacks of the panels a visiting lab uses: the zipped-hand upload, the hand analysis and its
-overrides, the grasp gallery (and its J / K keys), "Adapt to this hand" and the exports. Each widget event becomes a
-:class:`~app.GraspViewer` call; errors go through :func:`app._errors.guard` (status line + notification)."""
+overrides, the grasp gallery (and its J / K keys), "Adapt to this hand" and the exports. Each widget event
+becomes a call on the controller that owns the panel; errors go through :func:`app._errors.guard` (status line
++ notification)."""
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Literal
+from typing import Literal
 
 import viser
 
+from ._adapt_panel import HandAdaptation
 from ._analysis import overrides_config
 from ._errors import guard, status_reporter
+from ._exports import Exports
+from ._gallery_panel import GraspGallery
+from ._hand_object import HandObjectLoader
+from ._panels import Panels
 
-if TYPE_CHECKING:
-    from ._viewer import GraspViewer
 
-
-def wire_lab_callbacks(viewer: GraspViewer) -> None:
-    _wire_hand_upload(viewer)
-    _wire_analysis(viewer)
-    _wire_gallery(viewer)
-    _wire_adapt(viewer)
-    _wire_export(viewer)
+def wire_lab_callbacks(
+    panels: Panels,
+    gui: viser.GuiApi,
+    status: Callable[[str], None],
+    *,
+    loader: HandObjectLoader,
+    gallery: GraspGallery,
+    adaptation: HandAdaptation,
+    exports: Exports,
+) -> None:
+    """Connect the lab panels' widgets (and the gallery's hotkeys, on ``gui``) to their controllers; the hand
+    upload's errors go to ``status``, the other panels' to their own status lines."""
+    _wire_hand_upload(panels, loader, status)
+    _wire_analysis(panels, loader)
+    _wire_gallery(panels, gui, gallery)
+    _wire_adapt(panels, adaptation)
+    _wire_export(panels, exports)
 
 
 def _download(event: viser.GuiEvent, name: str, data: bytes) -> None:
@@ -31,38 +45,38 @@ def _download(event: viser.GuiEvent, name: str, data: bytes) -> None:
         event.client.send_file_download(name, data, save_immediately=True)
 
 
-def _wire_hand_upload(viewer: GraspViewer) -> None:
-    ho, status = viewer.panels.hand_object, viewer.readouts.status
+def _wire_hand_upload(panels: Panels, loader: HandObjectLoader, status: Callable[[str], None]) -> None:
+    ho = panels.hand_object
 
     @ho.upload_hand.on_upload
     @guard(status)
     def _(_: viser.GuiEvent) -> None:
         f = ho.upload_hand.value
         status(f"unpacking {f.name} ({len(f.content) / 1e6:.1f} MB) …")
-        viewer.load_hand_archive(f.content, f.name)
+        loader.load_hand_archive(f.content, f.name)
 
 
-def _wire_analysis(viewer: GraspViewer) -> None:
-    a = viewer.panels.analysis
+def _wire_analysis(panels: Panels, loader: HandObjectLoader) -> None:
+    a = panels.analysis
 
     report, guarded = status_reporter(a.status)
 
     @a.show.on_update
     def _(_: viser.GuiEvent) -> None:
-        viewer.show_analysis(bool(a.show.value))
+        loader.show_analysis(bool(a.show.value))
 
     @a.apply.on_click
     @guarded
     def _(_: viser.GuiEvent) -> None:
         report("reloading the hand with the overrides …")
-        hand = viewer.apply_overrides(overrides_config(a, viewer.hand.config))
+        hand = loader.apply_overrides(overrides_config(a, loader.hand.config))
         report(f"applied to **{hand.name}** (not saved)")
 
     @a.save.on_click
     @guarded
     def _(event: viser.GuiEvent) -> None:
-        viewer.apply_overrides(overrides_config(a, viewer.hand.config))
-        name, where = viewer.save_overrides()
+        loader.apply_overrides(overrides_config(a, loader.hand.config))
+        name, where = loader.save_overrides()
         if isinstance(where, Path):
             report(f"saved `{where}`")
         else:
@@ -70,78 +84,76 @@ def _wire_analysis(viewer: GraspViewer) -> None:
             report(f"`{name}` offered as a download (put it beside the URDF)")
 
 
-def _wire_gallery(viewer: GraspViewer) -> None:
-    g = viewer.panels.gallery
+def _wire_gallery(panels: Panels, gui: viser.GuiApi, gallery: GraspGallery) -> None:
+    g = panels.gallery
 
     guarded = status_reporter(g.status)[1]
 
     @g.fill.on_click
     @guarded
     def _(_: viser.GuiEvent) -> None:
-        viewer.fill_gallery(int(g.size.value))
+        gallery.fill(int(g.size.value))
 
     @g.cancel.on_click
     @guarded
     def _(_: viser.GuiEvent) -> None:
-        viewer.cancel_gallery()
+        gallery.cancel()
 
     @g.only_successes.on_update
     def _(_: viser.GuiEvent) -> None:
-        viewer.filter_gallery(bool(g.only_successes.value))
+        gallery.filter(bool(g.only_successes.value))
 
     @g.previous.on_click
     @guarded
     def _(_: viser.GuiEvent) -> None:
-        viewer.step_gallery(-1)
+        gallery.step(-1)
 
     @g.next.on_click
     @guarded
     def _(_: viser.GuiEvent) -> None:
-        viewer.step_gallery(+1)
+        gallery.step(+1)
 
     keys: tuple[tuple[str, Literal["J", "K"], int], ...] = (
         ("Next grasp", "J", +1),
         ("Previous grasp", "K", -1),
     )
     for label, key, delta in keys:
-        command = viewer.server.gui.add_command(
-            label, description="step through the grasp gallery", hotkey=key
-        )
+        command = gui.add_command(label, description="step through the grasp gallery", hotkey=key)
 
         @guarded
         def step(_: viser.CommandEvent, delta: int = delta) -> None:
-            viewer.step_gallery(delta)
+            gallery.step(delta)
 
         command.on_trigger(step)
 
 
-def _wire_adapt(viewer: GraspViewer) -> None:
+def _wire_adapt(panels: Panels, adaptation: HandAdaptation) -> None:
     """Start (refused while one runs: the error and a notification) and cancel an adaptation."""
-    a = viewer.panels.adapt
+    a = panels.adapt
 
     report, guarded = status_reporter(a.status)
 
     @a.start.on_click
     @guarded
     def _(_: viser.GuiEvent) -> None:
-        viewer.adapt_hand()
+        adaptation.start()
 
     @a.cancel.on_click
     @guarded
     def _(_: viser.GuiEvent) -> None:
-        if not viewer.cancel_adaptation():
+        if not adaptation.cancel():
             report("no adaptation is running")
 
 
-def _wire_export(viewer: GraspViewer) -> None:
-    x = viewer.panels.export
+def _wire_export(panels: Panels, exports: Exports) -> None:
+    x = panels.export
 
     report, guarded = status_reporter(x.status)
 
     for button, make in (
-        (x.json, viewer.export_json),
-        (x.mjcf, viewer.export_mjcf),
-        (x.gallery, viewer.export_gallery),
+        (x.json, exports.json),
+        (x.mjcf, exports.mjcf),
+        (x.gallery, exports.gallery),
     ):
 
         @button.on_click
@@ -154,5 +166,5 @@ def _wire_export(viewer: GraspViewer) -> None:
     @x.python.on_click
     @guarded
     def _(_: viser.GuiEvent) -> None:
-        viewer.export_snippet()
+        exports.snippet()
         report("the snippet rebuilds this grasp with the public API")

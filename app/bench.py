@@ -28,8 +28,8 @@ import msgspec
 import numpy as np
 import tyro
 
-from machagrasp._procs import peak_rss_mb
 from machagrasp.errors import ConfigError
+from machagrasp.procs import peak_rss_mb
 
 from ._config import ViewerConfig
 from ._predictor import Predictor, default_checkpoints

@@ -371,7 +371,7 @@ def test_gallery_fills_ranks_and_steps(tab: Page, viewer: GraspViewer) -> None:
     )  # type: ignore[union-attr]
     # Click the second row: its wrist pose and articulation are in the scene, and its verdict in the panel.
     tab.page.get_by_role("button", name=re.compile(r"(^|\s)2\. [✓✗]")).click()
-    wait_for(lambda: viewer.state.gallery.selected is grasps[1], what="row 2 shown")
+    wait_for(lambda: viewer.grasp_gallery.selected is grasps[1], what="row 2 shown")
     assert np.array_equal(viewer.q(), grasps[1].q) and np.array_equal(
         viewer.T_object_wrist, grasps[1].T_object_wrist
     )
@@ -380,10 +380,10 @@ def test_gallery_fills_ranks_and_steps(tab: Page, viewer: GraspViewer) -> None:
     assert np.allclose(gizmo.position, grasps[1].T_object_wrist[:3, 3])
     # Keys step through the list: J down, K up.
     tab.page.keyboard.press("j")
-    wait_for(lambda: viewer.state.gallery.selected is grasps[2], what="J: the next row")
+    wait_for(lambda: viewer.grasp_gallery.selected is grasps[2], what="J: the next row")
     tab.page.keyboard.press("k")
     tab.page.keyboard.press("k")
-    wait_for(lambda: viewer.state.gallery.selected is grasps[0], what="K K: the first row")
+    wait_for(lambda: viewer.grasp_gallery.selected is grasps[0], what="K K: the first row")
     # Only successes.
     tab.click_id(viewer.panels.gallery.only_successes._impl.uuid)
     wait_for(lambda: len(viewer.panels.gallery.rows) == sum(ok), what="only the successes listed")
@@ -394,7 +394,7 @@ def test_gallery_fills_ranks_and_steps(tab: Page, viewer: GraspViewer) -> None:
 
 @needs_browser
 def test_export_json_mjcf_gallery_and_python(tab: Page, viewer: GraspViewer, tmp_path: Path) -> None:
-    g = viewer.state.gallery.selected
+    g = viewer.grasp_gallery.selected
     assert g is not None and g.result is not None  # the gallery row shown by the previous test
     rec = json.loads(tab.download("Grasp as JSON"))
     assert (
