@@ -288,8 +288,7 @@ on tilted proposals with a recorded perturbed replay (what the v2 data sets use)
 
 def _synth_rate(args: BenchSynthArgs, spec: str, out: Path, extra: dict[str, Any]) -> dict[str, Any]:
     """Synthesise one hand's objects with one generator; its yield and stable grasps per CPU-hour."""
-    from .data import SynthConfig
-    from .data._synth import iter_synthesis, pending_shards, prepare
+    from .data import SynthConfig, pending_shards, prepare, run_shards
 
     cfg = SynthConfig(
         hands=(spec,),
@@ -300,12 +299,8 @@ def _synth_rate(args: BenchSynthArgs, spec: str, out: Path, extra: dict[str, Any
     )
     manifest = prepare(cfg, out)
     t = time.perf_counter()
-    stable = attempts = 0
-    cpu = 0.0
-    for res in iter_synthesis(out, manifest, pending_shards(out, manifest, None), args.workers):
-        stable += res["stable"]
-        attempts += res["attempts"]
-        cpu += res["cpu_seconds"]
+    s = run_shards(out, manifest, pending_shards(out, manifest, None), workers=args.workers, progress=False)
+    stable, attempts, cpu = s["stable"], s["attempts"], float(s["cpu_seconds"])
     return {
         "hand": manifest["hands"][0]["name"],
         "stable": stable,

@@ -41,7 +41,7 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
         "adapt_main",
         "synthesise, fine-tune, calibrate and evaluate a checkpoint for a new hand",
     ),
-    ("predict",): ("machagrasp.predict", "predict_main", "predict an articulation"),
+    ("predict",): ("machagrasp._predict_cli", "predict_main", "predict an articulation"),
     ("evaluate",): ("machagrasp.evaluation._cli", "evaluate_main", "success rates and timings"),
     ("bench", "hold"): ("machagrasp.bench", "bench_hold_main", "hold tests per second"),
     ("bench", "synth"): ("machagrasp.bench", "bench_synth_main", "stable grasps per CPU-hour"),

@@ -1,5 +1,5 @@
-"""Inference: ``MachaGrasp.from_checkpoint(path).predict(hand, object, T_object_wrist)``, and the
-``machagrasp predict`` command.
+"""Inference: ``MachaGrasp.from_checkpoint(path).predict(hand, object, T_object_wrist)`` (the command,
+``machagrasp predict``, is :mod:`machagrasp._predict_cli`).
 
 Per-hand results (morphology embedding ``m`` and eigengrasps ``E``) and per-object features ``f_obj`` are
 cached, so repeated predictions for new wrist poses run only the amplitude predictor.
@@ -8,22 +8,19 @@ cached, so repeated predictions for new wrist poses run only the amplitude predi
 from __future__ import annotations
 
 import hashlib
-import json
-import time
 from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Any
 
 import numpy as np
 import torch
-import tyro
 
 from .checkpoint import load_checkpoint
-from .errors import CheckpointError, ConfigError, ObjectError
-from .hand import HandModel, hand_batch, load_hand
+from .errors import ConfigError, ObjectError
+from .hand import HandModel, hand_batch
 from .model import MachaGraspNet, ModelConfig, MorphologyOutput, decode
-from .objects import ObjectModel, load_object
+from .objects import ObjectModel
 from .paths import static_assets
 
 REFINE_POINTS = 4096
@@ -284,123 +281,3 @@ def _remember(cache: OrderedDict, key: str, value: Any, limit: int) -> None:
     cache[key] = value
     if len(cache) > limit:
         cache.popitem(last=False)
-
-
-# -----------------------------------------------------------------------------------------------------
-# CLI
-# -----------------------------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class PredictArgs:
-    hand: str
-    """URDF path or bundled hand name."""
-    object: str
-    """Mesh file, demo object name (mug, bottle, box, torus, lshape) or object id (``procedural:box:3``,
-    ``mesh:<path>[@<scale>]``)."""
-    wrist: tuple[float, float, float, float, float, float, float] | None = None
-    """x y z qw qx qy qz: T_object_wrist (metres, wxyz). Default: --proposals 1."""
-    proposals: int | None = None
-    """Predict at N wrist poses from the proposal sampler instead."""
-    checkpoint: Path | None = None
-    """Default: the bundled KAL checkpoint for the hand."""
-    scale: float = 1.0
-    seed: int = 0
-    json: Annotated[bool, tyro.conf.arg(name="json")] = False
-    export: Path | None = None
-    """Hold-test every prediction and write them into this folder, best first: ``grasp.json`` and ``grasp.py``
-    (the best grasp as JSON and as a Python snippet), ``scene.xml`` (a MuJoCo scene with a keyframe per grasp)
-    and ``gallery.npz`` (all of them); see :mod:`machagrasp.export`."""
-    protocol: str = "strict"
-    """The hold test of ``--export``: ``strict``, ``paper`` or ``dro``."""
-
-
-def predict_main(argv: list[str]) -> int:
-    from .geometry import matrix_to_quat_wxyz, quat_wxyz_to_matrix
-
-    args = tyro.cli(PredictArgs, args=argv, prog="machagrasp predict")
-    hand = load_hand(args.hand)
-    obj = load_object(args.object, scale=args.scale)
-    ckpt = args.checkpoint or default_checkpoints(hand.name)[0]
-    if not Path(ckpt).is_file():
-        raise CheckpointError("no checkpoint", source=ckpt, fix="pass --checkpoint path/to/model.safetensors")
-    model = MachaGrasp.from_checkpoint(ckpt)
-    if args.wrist is not None:
-        T = np.eye(4)
-        T[:3, 3] = args.wrist[:3]
-        T[:3, :3] = quat_wxyz_to_matrix(np.array(args.wrist[3:]))
-        Ts = T[None]
-    else:
-        from .sim import HoldTester, propose_at_least
-
-        scene = HoldTester(hand, obj).scene
-        pts, nrm = obj.sample_surface(2048, 0)
-        # at least one pose, or a NoProposalError naming the likely cause (never an empty batch)
-        Ts = propose_at_least(
-            scene, pts, nrm, args.proposals or 1, np.random.default_rng(args.seed)
-        ).T_object_wrist
-    t0 = time.perf_counter()
-    pred = model.predict(hand, obj, Ts)
-    dt = time.perf_counter() - t0
-    rows = [
-        {
-            "q": pred.q[i].round(6).tolist(),
-            "amplitudes": pred.amplitudes[i].round(6).tolist(),
-            "T_object_wrist": {
-                "position": Ts[i][:3, 3].round(6).tolist(),
-                "quat_wxyz": matrix_to_quat_wxyz(Ts[i][:3, :3]).round(6).tolist(),
-            },
-        }
-        for i in range(len(Ts))
-    ]
-    out = {
-        "hand": hand.name,
-        "object": obj.object_id,
-        "checkpoint": str(ckpt),
-        "model": model.name,
-        "joint_names": list(pred.joint_names),
-        "seconds": round(dt, 5),
-        **rows[0],
-        "predictions": rows if len(rows) > 1 else None,
-    }
-    if args.export is not None:
-        out["export"] = _export_predictions(args, hand, obj, model.name, Path(ckpt), pred)
-    if args.json:
-        print(json.dumps(out))
-    else:
-        print(f"{hand.name} on {obj.name} with {model.name} ({ckpt}), {dt * 1000:.1f} ms")
-        for r in rows:
-            print(f"  wrist {r['T_object_wrist']}")
-            print("  " + "  ".join(f"{n}={v:+.3f}" for n, v in zip(pred.joint_names, r["q"])))
-        if "export" in out:
-            e = out["export"]
-            print(f"exported {e['grasps']} grasps ({e['successes']} hold, {args.protocol}) to {args.export}:")
-            print("  " + "  ".join(e["files"].values()))
-    return 0
-
-
-def _export_predictions(
-    args: PredictArgs, hand: HandModel, obj: ObjectModel, model_name: str, ckpt: Path, pred: Prediction
-) -> dict[str, Any]:
-    """``predict --export DIR``: hold-test each prediction, then write the grasps best first."""
-    from .export import Grasp, hold_margin, write_exports
-    from .sim import HoldTester
-
-    tester = HoldTester(hand, obj)
-    cfg = tester.config_for(args.protocol)  # an unknown protocol is a ConfigError here, before any test
-    grasps = []
-    for i in range(len(pred.q)):
-        result = tester.run(pred.T_object_wrist[i], pred.q[i], protocol=cfg.name)
-        grasps.append(
-            Grasp(
-                hand, obj, pred.T_object_wrist[i], pred.q[i], result, hold_margin(result, cfg),
-                amplitudes=pred.amplitudes[i], model=model_name, extra={"prediction": i},
-            )
-        )  # fmt: skip
-    object_ref = args.object if args.scale == 1.0 else obj.object_id
-    assert args.export is not None
-    files = write_exports(args.export, grasps, hand_ref=args.hand, object_ref=object_ref, checkpoint=ckpt)
-    return {
-        "grasps": len(grasps),
-        "successes": sum(g.success for g in grasps),
-        "protocol": args.protocol,
-        "files": {k: str(v) for k, v in files.items()},
-    }

@@ -24,6 +24,7 @@ from machagrasp.data import (
     list_shards,
     load_grasps,
     object_split,
+    prepare,
     project,
     read_manifest,
     read_shard,
@@ -31,7 +32,6 @@ from machagrasp.data import (
 )
 from machagrasp.data._objects import cached_object
 from machagrasp.data._replay_cli import replay
-from machagrasp.data._synth import prepare
 from machagrasp.errors import DataError, MachaGraspError, VersionDriftWarning
 from machagrasp.geometry import quat_wxyz_to_matrix
 from machagrasp.hand import load_hand
@@ -252,6 +252,23 @@ def test_resume_with_other_options_is_refused(data_dir, tmp_path, capsys):
         prepare(SynthConfig(hands=("barrett",), objects=f"procedural:{N_OBJECTS},7"), out)
     after = _shard_arrays(out)
     assert sorted(before) == sorted(after), "a refused resume must not touch the data set"
+
+
+def test_the_synth_command_parses_the_one_config_with_its_defaults(tmp_path):
+    """``machagrasp synth``'s options are :class:`SynthConfig`'s own fields and defaults; a manifest's
+    options read back as the same config, and an option this version does not know is refused."""
+    import tyro
+
+    from machagrasp.data._synth_cli import SynthArgs
+
+    args = tyro.cli(SynthArgs, args=["--out", str(tmp_path)])
+    assert args.data == SynthConfig() and args.workers == 2 and args.shard is None
+    cfg = tyro.cli(SynthArgs, args=["--out", str(tmp_path), "--points", "256", "--anchor-checks", "dro"]).data
+    assert cfg.n_points == 256 and cfg.anchor_checks == ("dro",) and cfg.anchor_extra == 16
+    assert SynthConfig.from_manifest({"config": cfg.to_json()}) == cfg
+    assert SynthConfig.from_manifest({"config": {"hands": ["barrett"]}}) == SynthConfig(hands=("barrett",))
+    with pytest.raises(DataError, match="not known"):
+        SynthConfig.from_manifest({"config": {"hands": ["barrett"], "future_option": 1}})
 
 
 def test_a_data_set_from_before_an_option_resumes_with_its_default(data_dir, tmp_path):

@@ -10,7 +10,7 @@ import csv
 import threading
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .._io import atomic_write_json
 from ..errors import TooFewGraspsError
@@ -18,14 +18,17 @@ from ._args import AdaptArgs
 from ._folder import AdaptFolder
 from ._progress import report_progress
 
+if TYPE_CHECKING:
+    from ..data import SynthConfig
+
 
 # ---------------------------------------------------------------------------------------------------
 # Synthesis
 # ---------------------------------------------------------------------------------------------------
-def synth_config(args: AdaptArgs, hand_spec: str, n_points: int):  # -> SynthConfig
+def synth_config(args: AdaptArgs, hand_spec: str, n_points: int) -> SynthConfig:
     """The few-shot synthesis of ``args``: one hand, the strict label, up to ``grasps_per_object`` stable
     grasps per object from the closing oracle (``preshapes`` pre-shapes per proposal)."""
-    from ..data._synth import SynthConfig
+    from ..data import SynthConfig
 
     return SynthConfig(
         hands=(hand_spec,),
@@ -41,45 +44,35 @@ def synth_config(args: AdaptArgs, hand_spec: str, n_points: int):  # -> SynthCon
     )
 
 
-def synthesis_pending(folder: AdaptFolder, cfg: Any) -> list[int]:
+def synthesis_pending(folder: AdaptFolder, cfg: SynthConfig) -> list[int]:
     """Create or check the data set's manifest; the shards still to synthesise."""
-    from ..data._synth import pending_shards, prepare
+    from ..data import pending_shards, prepare
 
     manifest = prepare(cfg, folder.data)
     return pending_shards(folder.data, manifest, None)
 
 
-def run_synthesis(args: AdaptArgs, folder: AdaptFolder, cfg: Any, desc: str) -> None:
+def run_synthesis(args: AdaptArgs, folder: AdaptFolder, cfg: SynthConfig, desc: str) -> None:
     """Synthesise the pending shards (``workers`` processes), one progress step per shard (on the bar and in
-    ``--progress-file``), then store the counts in the manifest as ``machagrasp synth`` does."""
-    from tqdm import tqdm
-
-    from ..data._schema import read_manifest, write_manifest
-    from ..data._synth import iter_synthesis, pending_shards, prepare, summarise
+    ``--progress-file``), with the counts stored in the manifest as ``machagrasp synth`` does."""
+    from ..data import pending_shards, prepare, run_shards
 
     manifest = prepare(cfg, folder.data)
     todo = pending_shards(folder.data, manifest, None)
-    total = manifest["n_shards"]
-    stable = attempts = 0
-    bar = tqdm(total=total, initial=total - len(todo), desc=desc, unit="shard", disable=not args.progress)
-    done = total - len(todo)  # counted here: a disabled bar counts nothing
-    report_progress(args.progress_file, "synthesis", done, total, "shard")
-    try:
-        for res in iter_synthesis(folder.data, manifest, todo, args.workers):
-            stable, attempts, done = stable + res["stable"], attempts + res["attempts"], done + 1
-            bar.set_postfix(stable=stable, yield_=f"{stable / max(attempts, 1):.0%}")
-            bar.update(1)
-            report_progress(args.progress_file, "synthesis", done, total, "shard")
-    finally:
-        bar.close()
-        manifest = read_manifest(folder.data)
-        manifest["counts"] = summarise(folder.data)
-        write_manifest(folder.data, manifest)
+    run_shards(
+        folder.data,
+        manifest,
+        todo,
+        workers=args.workers,
+        progress=args.progress,
+        desc=desc,
+        on_shard=lambda done, total: report_progress(args.progress_file, "synthesis", done, total, "shard"),
+    )
 
 
 def synthesis_counts(folder: AdaptFolder) -> dict[str, Any]:
     """Stable grasps, attempts and objects of the finished synthesis."""
-    from ..data._synth import summarise
+    from ..data import summarise
 
     s = summarise(folder.data)
     return {k: s[k] for k in ("objects", "stable", "attempts", "cpu_seconds", "stable_per_cpu_hour")}

@@ -8,18 +8,19 @@ the finished ones, so an interrupted synthesis loses at most the shards in fligh
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator, Sequence
-from dataclasses import MISSING, dataclass, fields
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
+import tyro
 
 from .._io import jsonable
 from .._versions import package_versions
 from ..errors import DataError
 from ..procs import map_unordered, single_thread_worker
-from ..sim import PROTOCOL_VERSIONS, Protocol
+from ..sim import PROTOCOL_VERSIONS
 from ._objects import cached_object, object_ids_for
 from ._schema import (
     CHOICE_KEYS,
@@ -38,9 +39,12 @@ from ._schema import (
 
 @dataclass(frozen=True)
 class SynthConfig:
-    hands: tuple[str, ...]
+    """What a data set is made of: its manifest stores these options, and a resumed synthesis must use the
+    same ones. ``machagrasp synth`` parses them (with :class:`~machagrasp.data.SynthRun`'s)."""
+
+    hands: tuple[str, ...] = ("allegro", "barrett", "shadowhand")
     """Bundled hand names or URDF paths."""
-    objects: str
+    objects: str = "procedural:100,0"
     """``procedural:N[,SEED]`` or a folder of meshes."""
     families: tuple[str, ...] | None = None
     """Procedural families to draw from (default: all)."""
@@ -49,17 +53,19 @@ class SynthConfig:
     max_stable_per_object: int | None = None
     """Stop proposing for a (hand, object) once this many stable grasps are found."""
     objects_per_shard: int = 4
-    n_points: int = 1024
+    n_points: Annotated[int, tyro.conf.arg(name="points")] = 1024
     """Points of each object's stored point cloud."""
-    protocol: Protocol = "strict"
+    protocol: Literal["strict"] = "strict"
+    """The label: always our strict test (the anchors' checks are for comparisons, never labels)."""
     robust: bool = False
     """Keep only grasps that also survive one perturbed replay (1 mm / 1 deg wrist, 0.01 rad joints)."""
     seed: int = 0
     scale: float = 1.0
-    """Scale applied to mesh files."""
+    """Scale applied to mesh files (e.g. 0.001 for millimetres)."""
     preshapes: int = 1
     """Pre-shapes closed and hold-tested per wrist proposal; the widest-margin stable one is kept
-    (:mod:`machagrasp.data._choice`). 1: the proposal's own pre-shape only (spread joints at mid-range)."""
+    (:func:`~machagrasp.data.best_of_preshapes`). 1: the proposal's own pre-shape only (spread joints at
+    mid-range)."""
     spread_share: float = 0.8
     """Drawn pre-shapes: spread and wrist joints uniform over this central share of their range."""
     flex_open: float = 0.5
@@ -69,10 +75,10 @@ class SynthConfig:
     replays: bool = False
     """Record one perturbed replay of every stable grasp (the ``robust`` column) without filtering on it
     (``robust`` filters)."""
-    anchor_checks: tuple[Protocol, ...] = ()
-    """Hold-test protocols (``paper``, ``dro``) the kept candidate should also pass: the plain winner if it
-    does, else the widest-margin other strict-stable candidate that does (the label is still strict;
-    :func:`~machagrasp.data._choice.best_with_anchor_checks`). Empty: the plain rule alone."""
+    anchor_checks: tuple[Literal["paper", "dro"], ...] = ()
+    """Hold-test protocols the kept candidate should also pass: the plain winner if it does, else the
+    widest-margin other strict-stable candidate that does (the label is still strict; the ``anchors`` column
+    records whether it does; :func:`~machagrasp.data.best_with_anchor_checks`). Empty: the plain rule."""
     anchor_extra: int = 16
     """With ``anchor_checks``: pre-shapes drawn (from a generator of their own) for a stable proposal none of
     whose ``preshapes`` passes them."""
@@ -82,6 +88,21 @@ class SynthConfig:
         d: dict[str, Any] = jsonable(self)
         d["families"] = d["families"] or None
         return d
+
+    @classmethod
+    def from_manifest(cls, manifest: dict[str, Any]) -> SynthConfig:
+        """The options a data set was made with; those added since its manifest was written take their
+        defaults, which keep the behaviour that made it."""
+        stored = manifest["config"]
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(stored) - known)
+        if unknown:
+            raise DataError(
+                f"the manifest's options {unknown} are not known to this machagrasp",
+                fix="use the machagrasp version that made the data set",
+            )
+        values: dict[str, Any] = {k: tuple(v) if isinstance(v, list) else v for k, v in stored.items()}
+        return cls(**values)
 
 
 def _hand_entry(spec: str) -> dict[str, Any]:
@@ -99,13 +120,6 @@ def _hand_entry(spec: str) -> dict[str, Any]:
     }
 
 
-def stored_config(manifest: dict[str, Any]) -> dict[str, Any]:
-    """The manifest's options, with the options added since it was written at their defaults (which keep
-    the behaviour that made it)."""
-    defaults = {f.name: f.default for f in fields(SynthConfig) if f.default is not MISSING}
-    return {**jsonable(defaults), **manifest["config"]}
-
-
 def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
     """Create or check the data set's manifest; returns it. A resumed run must use the same options."""
     unknown = [p for p in cfg.anchor_checks if p not in PROTOCOL_VERSIONS or p == cfg.protocol]
@@ -120,9 +134,9 @@ def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
     n_shards = (len(object_ids) + cfg.objects_per_shard - 1) // cfg.objects_per_shard
     if (out / "manifest.json").is_file():
         manifest = read_manifest(out)
-        if stored_config(manifest) != cfg.to_json() or [h["urdf_hash"] for h in manifest["hands"]] != [
-            h["urdf_hash"] for h in hands
-        ]:
+        if SynthConfig.from_manifest(manifest).to_json() != cfg.to_json() or [
+            h["urdf_hash"] for h in manifest["hands"]
+        ] != [h["urdf_hash"] for h in hands]:
             raise DataError(
                 "the folder holds a synthesis with other options or hands",
                 source=out,
@@ -232,7 +246,7 @@ def _synthesise_pair(
     pts: np.ndarray,
     nrm: np.ndarray,
     rng: np.random.Generator,
-    cfg: dict[str, Any],
+    cfg: SynthConfig,
     rows: dict[str, list],
     where: tuple[int, int],
     seed_key: Sequence[int],
@@ -245,36 +259,35 @@ def _synthesise_pair(
     from ..sim import ProposalConfig, propose_wrist_poses
     from ._choice import best_of_preshapes, best_with_anchor_checks, candidate_preshapes
 
-    hand, limit = tester.hand, cfg["max_stable_per_object"]
-    n_pre = cfg.get("preshapes", 1)
-    checks, n_extra = tuple(cfg.get("anchor_checks", ())), cfg.get("anchor_extra", 0)
-    draw = (cfg.get("spread_share", 0.8), cfg.get("flex_open", 0.5))
-    proposal_cfg = ProposalConfig(tilt_deg=cfg.get("tilt_deg", 0.0))
+    hand, limit = tester.hand, cfg.max_stable_per_object
+    draw = (cfg.spread_share, cfg.flex_open)
+    proposal_cfg = ProposalConfig(tilt_deg=cfg.tilt_deg)
     stable = tried = 0
-    while tried < cfg["proposals_per_object"]:
-        batch = min(8, cfg["proposals_per_object"] - tried)
+    while tried < cfg.proposals_per_object:
+        batch = min(8, cfg.proposals_per_object - tried)
         props = propose_wrist_poses(tester.scene, pts, nrm, batch, rng, proposal_cfg)
         if len(props.T_object_wrist) == 0:
             return
         for T, q_open in zip(props.T_object_wrist, props.q_open, strict=True):
             tried += 1
-            shapes = candidate_preshapes(hand, q_open, n_pre, rng, *draw)
-            if checks:
+            shapes = candidate_preshapes(hand, q_open, cfg.preshapes, rng, *draw)
+            if cfg.anchor_checks:
                 side = np.random.default_rng([*seed_key, tried, 1])  # leaves rng's stream as it was
 
                 def extra(q_open=q_open, side=side) -> np.ndarray:
-                    return candidate_preshapes(hand, q_open, n_extra + 1, side, *draw)[1:]
+                    return candidate_preshapes(hand, q_open, cfg.anchor_extra + 1, side, *draw)[1:]
 
-                found = best_with_anchor_checks(tester, T, shapes, checks, extra if n_extra else None)
+                more = extra if cfg.anchor_extra else None
+                found = best_with_anchor_checks(tester, T, shapes, cfg.anchor_checks, more)
             else:
                 found = best_of_preshapes(tester, T, shapes)
             g = found.grasp
             robust = -1
-            if g.hold.success and (cfg["robust"] or cfg.get("replays", False)):
+            if g.hold.success and (cfg.robust or cfg.replays):
                 Tp, qp = perturb(g.T_object_wrist, g.q, rng)
                 robust = int(tester.run(Tp, np.clip(qp, hand.lower, hand.upper)).success)
             stable += int(
-                _add_row(rows, g, robust, *where, found.margin, found.tried, cfg["robust"], found.anchors)
+                _add_row(rows, g, robust, *where, found.margin, found.tried, cfg.robust, found.anchors)
             )
             if limit and stable >= limit:
                 return
@@ -311,23 +324,23 @@ def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]
     """Synthesise one shard and write it; returns its counts."""
     from ..sim import HoldTester, SimConfig
 
-    cfg = manifest["config"]
+    cfg = SynthConfig.from_manifest(manifest)
     t_wall, t_cpu = time.perf_counter(), time.process_time()
     ids = shard_objects(manifest, index)
     hands = _load_hands(manifest)
-    sim_cfg = SimConfig(protocol=cfg["protocol"])
+    sim_cfg = SimConfig(protocol=cfg.protocol)
     rows: dict[str, list] = {k: [] for k in (*GRASP_KEYS, *CHOICE_KEYS)}
     points = []
     for oi, oid in enumerate(ids):
         obj = cached_object(oid)
-        pts, nrm = obj.sample_surface(max(cfg["n_points"], 2048), seed=0)
-        points.append(pts[: cfg["n_points"]].astype(np.float16))
+        pts, nrm = obj.sample_surface(max(cfg.n_points, 2048), seed=0)
+        points.append(pts[: cfg.n_points].astype(np.float16))
         for hi, hand in enumerate(hands):
-            key = [cfg["seed"], index, oi, hi]
+            key = [cfg.seed, index, oi, hi]
             tester = HoldTester(hand, obj, sim_cfg)
             _synthesise_pair(tester, pts, nrm, np.random.default_rng(key), cfg, rows, (hi, oi), key)
     seconds = [time.perf_counter() - t_wall, time.process_time() - t_cpu]
-    arrays = _shard_arrays(rows, ids, points, cfg["n_points"], seconds)
+    arrays = _shard_arrays(rows, ids, points, cfg.n_points, seconds)
     write_shard(out / "shards" / shard_name(index), arrays)
     return {
         "index": index,
@@ -376,6 +389,46 @@ def iter_synthesis(
         initializer=single_thread_worker if workers > 1 else None,
         maxtasksperchild=50,
     )
+
+
+def run_shards(
+    out: Path,
+    manifest: dict[str, Any],
+    todo: Sequence[int],
+    *,
+    workers: int,
+    progress: bool = True,
+    desc: str = "synth",
+    on_shard: Callable[[int, int], None] | None = None,
+) -> dict[str, Any]:
+    """Run the pending shards ``todo`` of the data set in ``out`` (``workers`` processes), with a progress
+    bar (shards, stable grasps, yield, rate and ETA) and ``on_shard(shards done, shards in all)`` before the
+    first and after each one. The manifest's counts are brought up to date at the end, also when interrupted;
+    returns them (:func:`summarise`)."""
+    from tqdm import tqdm
+
+    total = manifest["n_shards"]
+    done = total - len(pending_shards(out, manifest, None))
+    stable = attempts = 0
+    t0 = time.perf_counter()
+    bar = tqdm(total=len(todo), desc=desc, unit="shard", dynamic_ncols=True, disable=not progress)
+    if on_shard is not None:
+        on_shard(done, total)
+    try:
+        for res in iter_synthesis(out, manifest, todo, workers):
+            stable, attempts, done = stable + res["stable"], attempts + res["attempts"], done + 1
+            rate = stable / max(time.perf_counter() - t0, 1e-9)
+            bar.set_postfix(stable=stable, yield_=f"{stable / max(attempts, 1):.0%}", per_s=f"{rate:.1f}")
+            bar.update(1)
+            if on_shard is not None:
+                on_shard(done, total)
+    finally:
+        bar.close()
+        summary = summarise(out)
+        stored = read_manifest(out)
+        stored["counts"] = summary
+        write_manifest(out, stored)
+    return summary
 
 
 def summarise(out: Path) -> dict[str, Any]:

@@ -3,57 +3,28 @@
 from __future__ import annotations
 
 import json
-import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated
 
 import tyro
 
 from ..errors import DataError
-from ._schema import read_manifest, write_manifest
-from ._synth import SynthConfig, iter_synthesis, pending_shards, prepare, summarise
+from ._schema import read_manifest
+from ._synth import SynthConfig, pending_shards, prepare, run_shards, summarise
 
 
 @dataclass(frozen=True)
 class SynthArgs:
+    """``machagrasp synth``: synthesise grasps with the closing oracle into a sharded, resumable data set."""
+
     out: Path
-    """Data set folder (created; an existing one is resumed)."""
-    hands: tuple[str, ...] = ("allegro", "barrett", "shadowhand")
-    """Bundled hand names or URDF paths."""
-    objects: str = "procedural:100,0"
-    """``procedural:N[,SEED]`` or a folder of meshes."""
-    families: tuple[str, ...] | None = None
-    """Procedural families (default: all)."""
-    proposals_per_object: int = 16
-    max_stable_per_object: int | None = None
-    objects_per_shard: int = 4
-    points: int = 1024
+    """Data set folder (created; an existing one is resumed with the same options)."""
+    data: tyro.conf.OmitArgPrefixes[SynthConfig] = field(default_factory=SynthConfig)
+    """What the data set is made of (stored in its manifest)."""
     workers: int = 2
     shard: str | None = None
     """``I/N``: only shards with index % N == I (spread one synthesis over N machines or array jobs)."""
-    protocol: Literal["strict"] = "strict"
-    """The label: always our strict test (the anchors' checks are for comparisons, never labels)."""
-    robust: bool = False
-    """Keep only grasps that also survive one perturbed replay."""
-    seed: int = 0
-    scale: float = 1.0
-    """Scale for mesh files (e.g. 0.001 for millimetres)."""
-    preshapes: int = 1
-    """Pre-shapes tried per wrist proposal (the widest-margin stable one is kept); 1: the proposal's own."""
-    spread_share: float = 0.8
-    """Drawn pre-shapes: spread joints over this central share of their range."""
-    flex_open: float = 0.5
-    """Drawn pre-shapes: flex joints start up to this share of their range in from their opening limit."""
-    tilt_deg: float = 0.0
-    """Wrist proposals lean up to this far off the surface normal."""
-    replays: bool = False
-    """Record a perturbed replay of every stable grasp without filtering on it."""
-    anchor_checks: tuple[Literal["paper", "dro"], ...] = ()
-    """Keep a strict-stable candidate that also passes these hold tests: the plain winner if it does, else the
-    next widest margin that does (the label stays strict); the ``anchors`` column records whether it does."""
-    anchor_extra: int = 16
-    """With ``--anchor-checks``: more pre-shapes to draw for a stable proposal none of whose pass them."""
 
 
 def _parse_shard(text: str | None) -> tuple[int, int] | None:
@@ -69,30 +40,8 @@ def _parse_shard(text: str | None) -> tuple[int, int] | None:
 
 
 def synth_main(argv: list[str]) -> int:
-    from tqdm import tqdm
-
     args = tyro.cli(SynthArgs, args=argv, prog="machagrasp synth")
-    cfg = SynthConfig(
-        hands=args.hands,
-        objects=args.objects,
-        families=args.families,
-        proposals_per_object=args.proposals_per_object,
-        max_stable_per_object=args.max_stable_per_object,
-        objects_per_shard=args.objects_per_shard,
-        n_points=args.points,
-        protocol=args.protocol,
-        robust=args.robust,
-        seed=args.seed,
-        scale=args.scale,
-        preshapes=args.preshapes,
-        spread_share=args.spread_share,
-        flex_open=args.flex_open,
-        tilt_deg=args.tilt_deg,
-        replays=args.replays,
-        anchor_checks=args.anchor_checks,
-        anchor_extra=args.anchor_extra,
-    )
-    manifest = prepare(cfg, args.out)
+    manifest = prepare(args.data, args.out)
     todo = pending_shards(args.out, manifest, _parse_shard(args.shard))
     n_hands = len(manifest["hands"])
     done_before = manifest["n_shards"] - len(pending_shards(args.out, manifest, None))
@@ -100,30 +49,9 @@ def synth_main(argv: list[str]) -> int:
         f"synth: {len(manifest['object_ids'])} objects x {n_hands} hands in {manifest['n_shards']} shards "
         f"({done_before} done, {len(todo)} to run here) -> {args.out}"
     )
-    t0 = time.perf_counter()
-    stable = attempts = 0
-    bar = tqdm(total=len(todo), unit="shard", dynamic_ncols=True)
-    try:
-        for res in iter_synthesis(args.out, manifest, todo, args.workers):
-            stable += res["stable"]
-            attempts += res["attempts"]
-            rate = stable / max(time.perf_counter() - t0, 1e-9)
-            bar.set_postfix(stable=stable, yield_=f"{stable / max(attempts, 1):.0%}", per_s=f"{rate:.1f}")
-            bar.update(1)
-    finally:
-        bar.close()
-        summary = summarise(args.out)
-        manifest = read_manifest(args.out)
-        manifest["counts"] = summary
-        write_manifest(args.out, manifest)
-    print(
-        json.dumps(
-            {
-                k: summary[k]
-                for k in ("shards_done", "shards_total", "stable", "attempts", "stable_per_cpu_hour")
-            }
-        )
-    )
+    summary = run_shards(args.out, manifest, todo, workers=args.workers)
+    keys = ("shards_done", "shards_total", "stable", "attempts", "stable_per_cpu_hour")
+    print(json.dumps({k: summary[k] for k in keys}))
     return 0
 
 

@@ -27,7 +27,7 @@ Work is split into one unit per (hand, object): one :class:`~machagrasp.sim.Hold
 prediction per model and metric. Units run in ``--workers`` processes.
 
 Modules, in the order an evaluation runs: ``_args`` (the options), ``_plan`` (checkpoints, hands, data and
-the units), ``_workers`` (the unit pool), ``_unit`` (one unit's methods and hold tests), ``_baselines`` (PCA
+the units), ``_job`` (the job and its units), ``_workers`` (the unit pool), ``_unit`` (one unit's methods and hold tests), ``_baselines`` (PCA
 mean, nearest neighbour), ``_summary`` and ``_stats`` (rates and intervals), ``_report`` (Markdown),
 ``_plot`` (PNG), ``_run`` (the whole run) and ``_cli`` (the command).
 """

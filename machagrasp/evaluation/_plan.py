@@ -12,8 +12,8 @@ from .._io import even_subsample
 from ..errors import ConfigError
 from ._args import EvaluateArgs
 from ._baselines import HandBaselines
+from ._job import Unit
 from ._names import BASELINES, NN, PCA_MEAN
-from ._workers import Unit
 
 
 def resolve_hands(specs: tuple[str, ...], notes: list[str]) -> dict[str, Path]:

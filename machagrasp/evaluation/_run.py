@@ -9,10 +9,11 @@ from typing import Any
 from .._versions import package_versions
 from ..sim import PROTOCOL_VERSIONS, PROTOCOLS
 from ._args import EvaluateArgs
+from ._job import Job, Unit
 from ._names import BASELINES
 from ._plan import Plan, make_plan, make_units, parse_margins
 from ._summary import summarise
-from ._workers import Job, Unit, iter_units
+from ._workers import iter_units
 
 
 def _run_units(job: Job, units: list[Unit], args: EvaluateArgs) -> list[dict[str, Any]]:

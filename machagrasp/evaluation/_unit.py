@@ -17,8 +17,8 @@ import torch
 
 from ..errors import ConfigError
 from ._baselines import object_descriptor
+from ._job import Unit, Worker
 from ._names import ALONE, BUDGET, DECODED, MID, NN, OPEN, ORACLE, PCA_MEAN, STORED
-from ._workers import Unit, Worker
 
 Holds = dict[str, tuple[np.ndarray, list[str], float]]
 """protocol -> (success per grasp, reason per grasp, hold-test seconds)."""

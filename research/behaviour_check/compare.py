@@ -1,5 +1,6 @@
 """Compare two behaviour snapshots made by ``run.sh``: every hold-test field, every prediction, every
-evaluation figure (timings aside) and every regenerated shard, byte for byte.
+evaluation figure (timings aside) and every regenerated shard, array by array (all but the shard's own
+wall and CPU seconds, bit for bit).
 
     python research/behaviour_check/compare.py OUT_A OUT_B      # exit 1 and a list of differences
 """
@@ -9,6 +10,8 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
+
+import numpy as np
 
 TIMING = ("seconds", "created", "versions", "machine", "path", "source", "data", "test_data")
 
@@ -45,8 +48,20 @@ def main(a: Path, b: Path) -> int:
         _diff(_strip(json.loads((a / name).read_text())), _strip(json.loads((b / name).read_text())), name, out)
     shards = sorted({p.relative_to(a) for p in a.glob("synth_*/shards/*.npz")})
     for rel in shards:
-        if not (b / rel).exists() or (a / rel).read_bytes() != (b / rel).read_bytes():
-            out.append(f"{rel}: differs")
+        if not (b / rel).exists():
+            out.append(f"{rel}: missing in B")
+            continue
+        with np.load(a / rel) as x, np.load(b / rel) as y:
+            keys = (set(x.files) | set(y.files)) - {"seconds"}
+            bad = sorted(
+                k
+                for k in keys
+                if k not in x.files
+                or k not in y.files
+                or not np.array_equal(x[k], y[k], equal_nan=x[k].dtype.kind == "f")
+            )
+        if bad:
+            out.append(f"{rel}: {', '.join(bad)} differ")
     print("\n".join(out[:200]) or f"identical: {len(list(a.glob('*.json')))} JSON files, {len(shards)} shards")
     return 1 if out else 0
 

@@ -5,6 +5,8 @@
 #
 #   research/behaviour_check/run.sh CHECKOUT OUT      # e.g. a `git worktree` of the commit to compare with
 #   python research/behaviour_check/compare.py OUT_A OUT_B
+#
+# PARTS="snapshot eval synth" (the default) picks the parts to run.
 set -euo pipefail
 CHECKOUT=$(cd "$1" && pwd); OUT=$(mkdir -p "$2" && cd "$2" && pwd)
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -15,9 +17,12 @@ cd "$CHECKOUT"
 MG="$PY -m machagrasp.cli"
 C=static_assets/checkpoints; D=static_assets/data
 
-$PY "$HERE/snapshot.py" "$OUT/snapshot.json"
+PARTS=${PARTS:-snapshot eval synth}
+has() { [[ " $PARTS " == *" $1 "* ]]; }
 
-ev() { local name=$1; shift; $MG evaluate "$@" --workers 2 --no-progress --out "$OUT/eval_$name.json" > "$OUT/eval_$name.md"; echo "evaluate: $name"; }
+has snapshot && $PY "$HERE/snapshot.py" "$OUT/snapshot.json"
+
+ev() { has eval || return 0; local name=$1; shift; $MG evaluate "$@" --workers 2 --no-progress --out "$OUT/eval_$name.json" > "$OUT/eval_$name.md"; echo "evaluate: $name"; }
 ev reproduction --checkpoint $C/kal.safetensors --compare $C/mse.safetensors --hands shadowhand allegro barrett \
   --data $D/unseen_real $D/unseen_proc --train-data $D/train --proposals-per-object 0 --max-grasps-per-hand 20 \
   --margin-sweep 0 --protocol all
@@ -34,9 +39,11 @@ ev zeroshot --checkpoint $C/multihand_kal.safetensors --compare $C/kal.safetenso
   --data $D/unseen_real --train-data $D/train --proposals-per-object 4 --max-objects 2 --max-grasps-per-hand 0 \
   --baselines oracle mid
 
-# One or two shards of every data set, regenerated with the settings its manifest records.
-for spec in unseen_real:0 unseen_real:11 unseen_proc:0 fewshot_robotiq3f:0 train:0; do
-  name=${spec%%:*}; shard=${spec##*:}
+# One or two shards of every data set, regenerated with the settings its manifest records (two workers, as
+# `make data` runs them: the workers' one torch thread each).
+has synth || exit 0
+for spec in unseen_real:0,11 unseen_proc:0 fewshot_robotiq3f:0 train:0; do
+  name=${spec%%:*}; shards=${spec##*:}
   args=$($PY - "$D/$name/manifest.json" <<'EOF'
 import json, shlex, sys
 m = json.load(open(sys.argv[1])); c = m["config"]
@@ -54,6 +61,8 @@ EOF
 )
   n=${args##* }; args=${args% *}
   rm -rf "$OUT/synth_$name"
-  eval "$MG synth --out \"$OUT/synth_$name\" $args --shard $shard/$n --workers 1" > /dev/null 2>&1
-  echo "synth: $name shard $shard"
+  for shard in ${shards//,/ }; do
+    eval "$MG synth --out \"$OUT/synth_$name\" $args --shard $shard/$n --workers 2" > /dev/null 2>&1
+    echo "synth: $name shard $shard"
+  done
 done
