@@ -43,6 +43,7 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
     ),
     ("predict",): ("machagrasp._predict_cli", "predict_main", "predict an articulation"),
     ("evaluate",): ("machagrasp.evaluation._cli", "evaluate_main", "success rates and timings"),
+    ("card",): ("machagrasp.evaluation._cli", "card_main", "remake the model card's tables from the results"),
     ("bench", "hold"): ("machagrasp.bench", "bench_hold_main", "hold tests per second"),
     ("bench", "synth"): ("machagrasp.bench", "bench_synth_main", "stable grasps per CPU-hour"),
     ("bench", "proposals"): ("machagrasp.bench", "bench_proposals_main", "wrist proposals per second"),

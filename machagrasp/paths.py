@@ -20,11 +20,12 @@ def static_assets() -> Path:
 def shared_assets() -> Path | None:
     """Third-party test data (``../shared/assets`` beside the project, or ``MACHAGRASP_SHARED_ASSETS``).
 
-    Returns ``None`` when it is absent: tests, benchmarks and evaluation skip what needs it.
+    Returns ``None`` when it is absent or empty: tests, benchmarks and evaluation skip what needs it (an
+    empty ``MACHAGRASP_SHARED_ASSETS`` folder shows what a fresh clone without it does).
     """
     env = os.environ.get("MACHAGRASP_SHARED_ASSETS")
     path = Path(env) if env else PROJECT_ROOT.parent / "shared" / "assets"
-    return path if path.is_dir() else None
+    return path if path.is_dir() and any(path.iterdir()) else None
 
 
 def cache_dir() -> Path:

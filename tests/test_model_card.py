@@ -1,58 +1,66 @@
-"""The model card and the README carry the tables `tools/card_tables.py` makes from the shipped evaluation JSON
-(no figure is copied by hand), and every shipped report was made under the current version of each protocol
-it ran."""
+"""The model card and the README carry the tables ``machagrasp card`` makes from the shipped evaluation JSON
+(no figure is copied by hand), every shipped report names the protocol versions it ran, and each report's
+Markdown is its JSON rendered."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
+import shutil
 from pathlib import Path
 
 import pytest
 
+from machagrasp.cli import main
+from machagrasp.errors import ConfigError
 from machagrasp.evaluation import render_report
+from machagrasp.evaluation._card import MARKER, render_table, update_cards
 from machagrasp.sim import PROTOCOL_VERSIONS
 
 ROOT = Path(__file__).resolve().parents[1]
 EVAL = ROOT / "static_assets" / "checkpoints" / "eval"
+CARDS = [ROOT / "static_assets" / "checkpoints" / "MODEL_CARD.md", ROOT / "README.md"]
 
 
-def _tables():
-    spec = importlib.util.spec_from_file_location("card_tables", ROOT / "tools" / "card_tables.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+def test_the_card_and_readme_tables_are_made_from_the_shipped_results() -> None:
+    updates = update_cards(CARDS, EVAL, check=True)
+    assert [u.tables for u in updates] == [6, 1]
+    assert not any(u.changed for u in updates), [str(u.path) for u in updates if u.changed]
+    assert main(["card", "--check"]) == 0
 
 
-def _json(name: str) -> dict:
-    return json.loads((EVAL / f"{name}.json").read_text())
+def test_a_table_that_drifts_from_its_results_is_found_and_remade(tmp_path: Path) -> None:
+    card = tmp_path / "card.md"
+    table = render_table("anchors base_reproduction", EVAL)
+    card.write_text(f"intro\n<!-- table: anchors base_reproduction -->\n{table}\n<!-- /table -->\nend\n")
+    assert not update_cards([card], EVAL, check=True)[0].changed
+    figure = next(c for c in table.split(" | ") if c.endswith("]"))  # a cell such as "61.3 % [53–69]"
+    card.write_text(card.read_text().replace(figure, "99.9 % [99–100]", 1))
+    assert main(["card", "--check", "--files", str(card), "--results", str(EVAL)]) == 1
+    assert main(["card", "--files", str(card), "--results", str(EVAL)]) == 0
+    assert card.read_text() == f"intro\n<!-- table: anchors base_reproduction -->\n{table}\n<!-- /table -->\nend\n"
+    with pytest.raises(ConfigError, match="unknown card table"):
+        render_table("bogus base_reproduction", EVAL)
 
 
-def test_model_card_tables_are_made_from_the_shipped_results() -> None:
-    t = _tables()
-    card = (ROOT / "static_assets" / "checkpoints" / "MODEL_CARD.md").read_text()
-    for table in (
-        t.headline(_json("base_reproduction")),
-        t.headline(_json("base_proposals"), "proposal"),
-        t.anchors(_json("base_reproduction")),
-        t.anchors(_json("base_proposals"), "proposal"),
-        t.fewshot(_json("fewshot")),
-        t.seeds(_json("seeds")),
-    ):
-        assert table in card, table.splitlines()[2]
-
-
-def test_readme_anchors_table_is_made_from_the_shipped_results() -> None:
-    table = _tables().readme(_json("base_reproduction"), _json("fewshot"))
-    assert table in (ROOT / "README.md").read_text()
+def test_a_result_names_the_protocol_versions_it_ran_in_its_tables(tmp_path: Path) -> None:
+    """A result made before a protocol's version changed keeps its figures and says which version made them;
+    nothing forces it to be re-run."""
+    out = json.loads((EVAL / "base_reproduction.json").read_text())
+    out["protocol_versions"]["paper"] = 1
+    shutil.copytree(EVAL, tmp_path / "eval")
+    (tmp_path / "eval" / "base_reproduction.json").write_text(json.dumps(out))
+    table = render_table("anchors base_reproduction", tmp_path / "eval")
+    assert "| paper/1 |" in table and f"| strict/{PROTOCOL_VERSIONS['strict']} |" in table
 
 
 @pytest.mark.parametrize("path", sorted(EVAL.glob("*.json")), ids=lambda p: p.stem)
-def test_every_report_ran_the_current_protocol_versions(path: Path) -> None:
+def test_every_report_names_the_protocol_versions_it_ran(path: Path) -> None:
     out = json.loads(path.read_text())
     for protocol in out["protocols"]:
-        assert out["protocol_versions"][protocol] == PROTOCOL_VERSIONS[protocol], (path.name, protocol)
+        version = out["protocol_versions"][protocol]
+        assert 1 <= version <= PROTOCOL_VERSIONS[protocol], (path.name, protocol)
+        rows = [r for r in out["results"] if r["protocol"] == protocol]
+        assert rows and {r.get("protocol_version", version) for r in rows} == {version}, (path.name, protocol)
 
 
 @pytest.mark.parametrize(
@@ -61,3 +69,9 @@ def test_every_report_ran_the_current_protocol_versions(path: Path) -> None:
 def test_every_shipped_report_is_its_json_rendered(path: Path) -> None:
     """The markdown beside each result is ``render_report`` of that JSON: re-rendering changes nothing."""
     assert path.with_suffix(".md").read_text() == render_report(json.loads(path.read_text()))
+
+
+def test_every_card_table_names_a_shipped_result() -> None:
+    for card in CARDS:
+        for m in MARKER.finditer(card.read_text()):
+            assert (EVAL / f"{m['spec'].split()[1]}.json").is_file(), m["spec"]

@@ -69,8 +69,7 @@ def _check_sizes(args: AdaptArgs) -> None:
 def _check_objects(args: AdaptArgs) -> tuple[list[str], list[str]]:
     """(few-shot object ids, held-out object ids): the few-shot ones must give training and validation
     objects, and the held-out ones must be new."""
-    from ..data import object_split
-    from ..data import object_ids_for
+    from ..data import object_ids_for, object_split
 
     ids = object_ids_for(args.objects, args.families)
     held_out = object_ids_for(args.eval_objects, args.eval_families or args.families)

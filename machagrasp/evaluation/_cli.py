@@ -5,11 +5,14 @@ from __future__ import annotations
 
 import json
 import sys
+from dataclasses import dataclass
+from pathlib import Path
 
 import tyro
 
 from .._io import atomic_write_json, atomic_write_text, jsonable
 from ..errors import ConfigError
+from ..paths import PROJECT_ROOT
 from ._args import EvaluateArgs
 from ._plot import render_plot
 from ._report import render_report
@@ -41,3 +44,31 @@ def evaluate_main(argv: list[str]) -> int:
     if written:  # with --json, stdout holds the JSON alone
         print("wrote " + ", ".join(map(str, written)), file=sys.stderr if args.json else sys.stdout)
     return 0
+
+
+@dataclass(frozen=True)
+class CardArgs:
+    """``machagrasp card``: remake the model card's and the README's tables from the shipped results."""
+
+    files: tuple[Path, ...] = (
+        PROJECT_ROOT / "static_assets" / "checkpoints" / "MODEL_CARD.md",
+        PROJECT_ROOT / "README.md",
+    )
+    """Markdown files whose ``<!-- table: ... -->`` blocks are remade."""
+    results: Path = PROJECT_ROOT / "static_assets" / "checkpoints" / "eval"
+    """The folder of ``machagrasp evaluate`` results the tables name."""
+    check: bool = False
+    """Change nothing; exit 1 if a table differs from its results."""
+
+
+def card_main(argv: list[str]) -> int:
+    """The ``machagrasp card`` command."""
+    from ._card import update_cards
+
+    args = tyro.cli(CardArgs, args=argv, prog="machagrasp card")
+    stale = 0
+    for u in update_cards(list(args.files), args.results, check=args.check):
+        state = ("differs" if args.check else "rewritten") if u.changed else "up to date"
+        print(f"{u.path}: {u.tables} tables, {state}")
+        stale += u.changed
+    return 1 if args.check and stale else 0

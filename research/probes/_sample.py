@@ -1,4 +1,4 @@
-"""What both issue-10 probes sample: ``per_hand`` stored grasps of one hand, spread evenly over the set
+"""What the probes sample: ``per_hand`` stored grasps of one hand, spread evenly over the set
 (:func:`machagrasp._io.even_subsample`, as ``evaluate`` and ``calibrate`` pick theirs), grouped by object."""
 
 from collections.abc import Iterator

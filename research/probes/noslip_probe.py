@@ -1,8 +1,8 @@
-"""Issue 10 probe: the anchors' checks with MuJoCo's noslip solver off and at several iteration counts, on
-stored strict grasps (paper 3 and dro 2 run it at 10). One-off; results in the note and docs/design.md.
+"""Probe: the anchors' checks with MuJoCo's noslip solver off and at several iteration counts, on
+stored strict grasps (paper 3 and dro 2 run it at 10). One-off; its figures are in README.md.
 
-python tools/probes/noslip_probe.py DATA PER_HAND PROTOCOL ITERS[,ITERS...] [HAND,HAND...]
-e.g. python tools/probes/noslip_probe.py static_assets/data/unseen_real 80 paper 0,5,10,20
+python research/probes/noslip_probe.py DATA PER_HAND PROTOCOL ITERS[,ITERS...] [HAND,HAND...]
+e.g. python research/probes/noslip_probe.py static_assets/data/unseen_real 80 paper 0,5,10,20
 """
 
 import sys
@@ -13,7 +13,7 @@ from _sample import per_object
 
 from machagrasp.data import load_grasps
 from machagrasp.hand import load_hand
-from machagrasp.sim import HoldTester, SimConfig
+from machagrasp.sim import DroConfig, HoldTester, PaperConfig, SimConfig
 
 g = load_grasps(sys.argv[1])
 per_hand, protocol = int(sys.argv[2]), sys.argv[3]
@@ -21,7 +21,9 @@ iterations = [int(k) for k in sys.argv[4].split(",")]
 hands = sys.argv[5].split(",") if len(sys.argv) > 5 else ["shadowhand", "allegro", "barrett", "robotiq3f"]
 for hname in hands:
     hand = load_hand(hname)
-    configs = {k: SimConfig(anchor_noslip_iterations=k) for k in iterations}
+    configs = {
+        k: SimConfig(paper=PaperConfig(noslip_iterations=k), dro=DroConfig(noslip_iterations=k)) for k in iterations
+    }
     passed: dict[int, list[bool]] = {k: [] for k in iterations}
     seconds = dict.fromkeys(iterations, 0.0)
     reasons: dict[int, dict[str, int]] = {k: {} for k in iterations}

@@ -1,5 +1,5 @@
-"""Issue 10 probe: how the paper check's verdict on stored strict grasps depends on its duration, and where
-gravity points relative to the palm in the failures. One-off; results in the note."""
+"""Probe: how the paper check's verdict on stored strict grasps depends on its duration, and where
+gravity points relative to the palm in the failures. One-off; its figures are in README.md."""
 
 import sys
 
@@ -8,7 +8,7 @@ from _sample import per_object
 
 from machagrasp.data import load_grasps
 from machagrasp.hand import load_hand
-from machagrasp.sim import HoldTester, SimConfig
+from machagrasp.sim import HoldTester, PaperConfig, SimConfig
 
 g = load_grasps(sys.argv[1])
 per_hand = int(sys.argv[2])
@@ -17,7 +17,7 @@ for hname in ["shadowhand", "allegro", "barrett"]:
     res = {s: [] for s in (24, 200)}
     cos = []
     for obj, idx in per_object(g, hname, per_hand):
-        testers = {s: HoldTester(hand, obj, SimConfig(paper_steps=s)) for s in res}
+        testers = {s: HoldTester(hand, obj, SimConfig(paper=PaperConfig(steps=s))) for s in res}
         for j in idx:
             T, q = g.T_object_wrist[j], g.q[j, : hand.dof]
             for s, t in testers.items():

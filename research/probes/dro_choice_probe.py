@@ -1,9 +1,8 @@
-"""Issue 10 probe: could the data engine store DRO-robust labels? At the wrist poses of stored unseen_real
+"""Probe: could the data engine store DRO-robust labels? At the wrist poses of stored unseen_real
 grasps, close K pre-shapes (the data engine's draw), and count the poses where the stored grasp passes dro 2,
-where some strict-stable candidate does, and how many strict-stable candidates there are. One-off; results in
-the note. Not a change to any data set.
+where some strict-stable candidate does, and how many strict-stable candidates there are. One-off; its figures are in README.md. Not a change to any data set.
 
-python tools/probes/dro_choice_probe.py PER_HAND K HAND[,HAND...]
+python research/probes/dro_choice_probe.py PER_HAND K HAND[,HAND...]
 """
 
 import sys
@@ -12,10 +11,9 @@ import numpy as np
 from _sample import per_object
 
 from machagrasp.data import load_grasps
-from machagrasp.data._choice import candidate_preshapes
+from machagrasp.data import candidate_preshapes
 from machagrasp.hand import load_hand
-from machagrasp.sim import HoldTester, close_hand
-from machagrasp.sim._proposals import open_preshape
+from machagrasp.sim import HoldTester, close_hand, open_preshape
 
 g = load_grasps("static_assets/data/unseen_real")
 per_hand, k = int(sys.argv[1]), int(sys.argv[2])

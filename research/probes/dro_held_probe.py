@@ -1,8 +1,8 @@
-"""Issue 10 probe: is the free closing all that fails stored strict grasps under DRO's check (dro 2)? Runs each
+"""Probe: is the free closing all that fails stored strict grasps under DRO's check (dro 2)? Runs each
 grasp as dro 2 and again with the object held still while the hand closes (as strict 2 does), released at once
-for DRO's pushes and verdict. One-off; results in the note.
+for DRO's pushes and verdict. One-off; its figures are in README.md.
 
-python tools/probes/dro_held_probe.py PER_HAND HAND[,HAND...]   (on static_assets/data/unseen_real)
+python research/probes/dro_held_probe.py PER_HAND HAND[,HAND...]   (on static_assets/data/unseen_real)
 """
 
 import sys

@@ -1,20 +1,32 @@
-"""Markdown tables for the model card from `machagrasp evaluate` JSON results (so no figure is copied by hand).
+"""The model card's and the README's tables, made from the shipped ``machagrasp evaluate`` results, so that
+no figure is copied by hand: ``machagrasp card`` rewrites every table between a ``<!-- table: KIND ARGS -->``
+line and a ``<!-- /table -->`` line from the JSON it names; ``--check`` only reports what would change.
 
-python tools/card_tables.py headline static_assets/checkpoints/eval/base_reproduction.json [proposal]
-python tools/card_tables.py anchors static_assets/checkpoints/eval/base_reproduction.json
-python tools/card_tables.py anchors static_assets/checkpoints/eval/base_proposals.json proposal
-python tools/card_tables.py fewshot static_assets/checkpoints/eval/fewshot.json
-python tools/card_tables.py readme static_assets/checkpoints/eval/base_reproduction.json \
-    static_assets/checkpoints/eval/fewshot.json
-python tools/card_tables.py seeds static_assets/checkpoints/eval/seeds.json
+Kinds (ARGS are result names in the evaluation folder, then options):
+
+* ``headline RESULT [proposal]``: the network + decode against the best cheap start + decode, per hand;
+* ``anchors RESULT [proposal]``: method x protocol x hand beside the published figures;
+* ``fewshot RESULT``: the few-shot hand under every protocol;
+* ``readme RESULT FEWSHOT``: the README's compact anchors table;
+* ``seeds RESULT``: KAL against MSE over seeds (mean ± std).
+
+Every protocol is named with the version the result ran (``strict/2``), so a result made before a protocol's
+version changed still says what it measured.
 """
 
 from __future__ import annotations
 
 import json
-import sys
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+import numpy as np
+
+from ..errors import ConfigError
+from ._names import protocol_tag
 
 DECODED_BASELINES = ("mid+decode", "open+decode", "pca_mean+decode", "nn+decode")
 PUBLISHED = {  # MachaGrasp paper, Table I (their Isaac Gym check, 28 unseen objects, predicted wrist poses)
@@ -110,7 +122,10 @@ def anchors(out: dict[str, Any], metric: str = "reproduction") -> str:
             avg = [r["rate"] for r in rs if r]
             mean = f"{100 * sum(avg) / len(avg):.1f} %" if len(avg) == len(hands) else "–"
             time = _seconds(rs) if m != "stored" else "–"
-            lines.append(f"| {m} (ours) | {p} | " + " | ".join(cell(r) for r in rs) + f" | {mean} | {time} |")
+            tag = protocol_tag(out, p)
+            lines.append(
+                f"| {m} (ours) | {tag} | " + " | ".join(cell(r) for r in rs) + f" | {mean} | {time} |"
+            )
     for name, by in PUBLISHED.items():
         lines.append(
             f"| {name} | theirs | "
@@ -135,7 +150,9 @@ def fewshot(out: dict[str, Any]) -> str:
     label["oracle"] = "closing oracle"
     label["stored"] = "stored"
     lines = [
-        "| method | " + " | ".join(out["protocols"]) + " | time per successful grasp (strict) |",
+        "| method | "
+        + " | ".join(protocol_tag(out, p) for p in out["protocols"])
+        + " | time per successful grasp (strict) |",
         "|---|" + "---|" * len(out["protocols"]) + "---|",
     ]
     for m, text in label.items():
@@ -177,7 +194,7 @@ def readme(out: dict[str, Any], few: dict[str, Any]) -> str:
         mean = f"{100 * sum(avg) / len(avg):.1f} %" if len(avg) == len(hands) else "–"
         fcell = trio([rows(few, "reproduction", p)[fhand].get(fm) for p in protocols])
         lines.append(
-            f"| {text} | {' / '.join(protocols)} | "
+            f"| {text} | {' · '.join(protocol_tag(out, p) for p in protocols)} | "
             + " | ".join(trio(rs) for rs in per)
             + f" | {mean} | {fcell} |"
         )
@@ -194,8 +211,6 @@ def readme(out: dict[str, Any], few: dict[str, Any]) -> str:
 
 def mean_std(xs: list[float], k: float = 100.0) -> str:
     """``mean ± std`` (sample std) of ``xs`` scaled by ``k``."""
-    import numpy as np
-
     return f"{k * np.mean(xs):.1f} ± {k * np.std(xs, ddof=1):.1f}" if len(xs) > 1 else "–"
 
 
@@ -219,16 +234,59 @@ def seeds(out: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-if __name__ == "__main__":
-    kind, path = sys.argv[1], Path(sys.argv[2])
-    data = json.loads(path.read_text())
-    if kind == "headline":
-        print(headline(data, sys.argv[3] if len(sys.argv) > 3 else "reproduction"))
-    elif kind == "anchors":
-        print(anchors(data, sys.argv[3] if len(sys.argv) > 3 else "reproduction"))
-    elif kind == "fewshot":
-        print(fewshot(data))
-    elif kind == "readme":
-        print(readme(data, json.loads(Path(sys.argv[3]).read_text())))
-    else:
-        print(seeds(data))
+Table = Callable[..., str]
+TABLES: dict[str, Table] = {
+    "headline": headline,
+    "anchors": anchors,
+    "fewshot": fewshot,
+    "readme": readme,
+    "seeds": seeds,
+}
+MARKER = re.compile(r"^<!-- table: (?P<spec>[^>]+?) -->\n(?P<body>.*?)^<!-- /table -->$", re.M | re.S)
+
+
+def render_table(spec: str, results: Path) -> str:
+    """The table ``spec`` (``KIND ARGS``, see the module) made from the results in the folder ``results``."""
+    kind, *args = spec.split()
+    if kind not in TABLES:
+        raise ConfigError(f"unknown card table {kind!r}", fix=f"use one of {', '.join(TABLES)}")
+    loaded: list[Any] = []
+    for a in args:
+        path = results / f"{a}.json"
+        loaded.append(json.loads(path.read_text()) if path.is_file() else a)
+    if not args or isinstance(loaded[0], str):
+        raise ConfigError(
+            f"card table {spec!r} names no result in {results}", fix="name a result JSON's stem"
+        )
+    return TABLES[kind](*loaded)
+
+
+def render_tables(text: str, results: Path) -> str:
+    """``text`` with every marked table remade from ``results``."""
+
+    def remake(m: re.Match[str]) -> str:
+        return f"<!-- table: {m['spec']} -->\n{render_table(m['spec'], results)}\n<!-- /table -->"
+
+    return MARKER.sub(remake, text)
+
+
+@dataclass(frozen=True)
+class CardUpdate:
+    path: Path
+    tables: int
+    """Marked tables in the file."""
+    changed: bool
+
+
+def update_cards(paths: list[Path], results: Path, *, check: bool = False) -> list[CardUpdate]:
+    """Remake the marked tables of each file from ``results`` (with ``check``, write nothing)."""
+    from .._io import atomic_write_text
+
+    out = []
+    for path in paths:
+        text = path.read_text()
+        new = render_tables(text, results)
+        if new != text and not check:
+            atomic_write_text(path, new)
+        out.append(CardUpdate(path, len(MARKER.findall(text)), new != text))
+    return out

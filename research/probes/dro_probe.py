@@ -1,5 +1,5 @@
-"""Issue 10 probe: what DRO's closing (dro 2: 25 % open -> 15 % closed, free object, no gravity) does to stored strict
-grasps: how far the object travels while the hand closes, split by the verdict. One-off; results in the note."""
+"""Probe: what DRO's closing (dro 2: 25 % open -> 15 % closed, free object, no gravity) does to stored strict
+grasps: how far the object travels while the hand closes, split by the verdict. One-off; its figures are in README.md."""
 
 import sys
 
