@@ -45,7 +45,9 @@ def main(a: Path, b: Path) -> int:
         if not (a / name).exists() or not (b / name).exists():
             out.append(f"{name}: missing on one side")
             continue
-        _diff(_strip(json.loads((a / name).read_text())), _strip(json.loads((b / name).read_text())), name, out)
+        _diff(
+            _strip(json.loads((a / name).read_text())), _strip(json.loads((b / name).read_text())), name, out
+        )
     shards = sorted({p.relative_to(a) for p in a.glob("synth_*/shards/*.npz")})
     for rel in shards:
         if not (b / rel).exists():
@@ -62,7 +64,9 @@ def main(a: Path, b: Path) -> int:
             )
         if bad:
             out.append(f"{rel}: {', '.join(bad)} differ")
-    print("\n".join(out[:200]) or f"identical: {len(list(a.glob('*.json')))} JSON files, {len(shards)} shards")
+    print(
+        "\n".join(out[:200]) or f"identical: {len(list(a.glob('*.json')))} JSON files, {len(shards)} shards"
+    )
     return 1 if out else 0
 
 

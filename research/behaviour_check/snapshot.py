@@ -17,13 +17,12 @@ from pathlib import Path
 
 import numpy as np
 
+import machagrasp
 from machagrasp.data import load_grasps
 from machagrasp.hand import load_hand
 from machagrasp.objects import object_from_id
 from machagrasp.predict import MachaGrasp
 from machagrasp.sim import PROTOCOLS, HoldTester, oracle_grasp, propose_wrist_poses
-
-import machagrasp
 
 ROOT = Path(machagrasp.__file__).resolve().parents[1]
 """The checkout whose package runs (``PYTHONPATH`` picks it); its shipped data and checkpoints are used."""
@@ -77,7 +76,13 @@ def hold_tests(per_hand: int) -> dict:
                     testers[oid] = HoldTester(hand, object_from_id(oid))
                 T, q = g.T_object_wrist[i], g.q[i, : hand.dof]
                 for p in PROTOCOLS:
-                    rows.append({"hand": entry["name"], "grasp": int(i), **_result(testers[oid].run(T, q, protocol=p))})
+                    rows.append(
+                        {
+                            "hand": entry["name"],
+                            "grasp": int(i),
+                            **_result(testers[oid].run(T, q, protocol=p)),
+                        }
+                    )
         out[data.name] = rows
         print(f"hold tests: {data.name} {len(rows)}", flush=True)
     return out
@@ -98,7 +103,9 @@ def predictions(per_hand: int) -> dict:
                 sel = idx[g.object_index[idx] == o]
                 obj = object_from_id(str(g.object_ids[o]))
                 pred = model.predict(hand, obj, g.T_object_wrist[sel])
-                rows.append({"hand": entry["name"], "grasps": sel.tolist(), "q": np.round(pred.q, 6).tolist()})
+                rows.append(
+                    {"hand": entry["name"], "grasps": sel.tolist(), "q": np.round(pred.q, 6).tolist()}
+                )
         out[ckpt.stem] = rows
         print(f"predictions: {ckpt.stem}", flush=True)
     return out

@@ -10,8 +10,7 @@ import sys
 import numpy as np
 from _sample import per_object
 
-from machagrasp.data import load_grasps
-from machagrasp.data import candidate_preshapes
+from machagrasp.data import candidate_preshapes, load_grasps
 from machagrasp.hand import load_hand
 from machagrasp.sim import HoldTester, close_hand, open_preshape
 

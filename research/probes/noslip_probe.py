@@ -22,7 +22,8 @@ hands = sys.argv[5].split(",") if len(sys.argv) > 5 else ["shadowhand", "allegro
 for hname in hands:
     hand = load_hand(hname)
     configs = {
-        k: SimConfig(paper=PaperConfig(noslip_iterations=k), dro=DroConfig(noslip_iterations=k)) for k in iterations
+        k: SimConfig(paper=PaperConfig(noslip_iterations=k), dro=DroConfig(noslip_iterations=k))
+        for k in iterations
     }
     passed: dict[int, list[bool]] = {k: [] for k in iterations}
     seconds = dict.fromkeys(iterations, 0.0)
