@@ -29,26 +29,114 @@ lint: $(VENV)/.installed
 
 .PHONY: install lock demo test lint
 
-# --- Reproducing the shipped data sets, checkpoints and model card (hours on 2 CPU cores) ------------------
+# --- Reproducing the shipped data sets, checkpoints, reports and model card (hours on 2 CPU cores) ----------
+# `make data`, then `make train`, then `make eval`, then `make card`. Every step resumes: re-run it after an
+# interruption and finished work is kept (synthesis shards, training epochs, finished runs).
 TRAIN_FAMILIES := box cylinder sphere ellipsoid superquadric convex_hull torus mug lshape
 MG := $(VENV)/bin/machagrasp
 DATA := static_assets/data
 CKPT := static_assets/checkpoints
+EVAL := $(CKPT)/eval
+RUNS := runs
 
-# The v2 sets: strict 2 labels, best of 4 pre-shapes per proposal, proposals tilted up to 20 deg, a recorded
-# perturbed replay (MODEL_CARD.md, "Data"). Resumable: re-run after an interruption.
-V2 := --preshapes 4 --tilt-deg 20 --replays --workers 2
+# The sets: strict labels, best of 4 pre-shapes per proposal, proposals tilted up to 20 deg, a recorded perturbed
+# replay (MODEL_CARD.md, "Data").
+SETS := --preshapes 4 --tilt-deg 20 --replays --workers 2
 # The two unseen test sets also keep, of each proposal's strict-stable candidates, one that passes the anchors'
-# hold tests where one exists (issue 10; the training sets predate it).
-TESTSETS := $(V2) --anchor-checks paper dro
+# hold tests where one exists (the training sets are made without).
+TESTSETS := $(SETS) --anchor-checks paper dro
 data: $(VENV)/.installed
 	$(MG) synth --out $(DATA)/unseen_real --hands shadowhand allegro barrett robotiq3f \
 	  --objects ../shared/assets/objects/contactdb --proposals-per-object 12 --max-stable-per-object 8 --objects-per-shard 1 $(TESTSETS)
 	$(MG) synth --out $(DATA)/unseen_proc --hands shadowhand allegro barrett robotiq3f --objects procedural:36,99 \
 	  --families capsule tshape bottle box mug torus --proposals-per-object 12 --max-stable-per-object 8 --objects-per-shard 2 $(TESTSETS)
 	$(MG) synth --out $(DATA)/fewshot_robotiq3f --hands robotiq3f --objects procedural:100,1 \
-	  --families $(TRAIN_FAMILIES) --proposals-per-object 14 --max-stable-per-object 10 --objects-per-shard 5 $(V2)
+	  --families $(TRAIN_FAMILIES) --proposals-per-object 14 --max-stable-per-object 10 --objects-per-shard 5 $(SETS)
 	$(MG) synth --out $(DATA)/train --hands shadowhand allegro barrett --objects procedural:1050,0 \
-	  --families $(TRAIN_FAMILIES) --proposals-per-object 24 --max-stable-per-object 20 --objects-per-shard 5 $(V2)
+	  --families $(TRAIN_FAMILIES) --proposals-per-object 24 --max-stable-per-object 20 --objects-per-shard 5 $(SETS)
 
-.PHONY: data
+# The checkpoints: KAL and MSE over three seeds on the train set (seed 0 ships), each calibrated; the shipped pair
+# fine-tuned on robotiq3f and calibrated; the multi-hand KAL (the three hands + procedural hands) for zero-shot
+# use, and the same without allegro for the held-out-twin report. A run is done when its summary.json exists
+# (an interrupted one resumes from its last epoch). `make -j2 train` runs two trainings at once.
+SEEDS := 0 1 2
+TRAIN_ARGS := --preset cpu --epochs 30 --local-points 128 --threads 1
+CALIBRATE := --max-grasps-per-hand 300 --margins 0 0.05
+RUNS_V2 := $(foreach s,$(SEEDS),$(RUNS)/v2/kal_s$(s)/CALIBRATED $(RUNS)/v2/mse_s$(s)/CALIBRATED)
+train: $(RUNS_V2) $(CKPT)/robotiq3f_kal.safetensors $(CKPT)/robotiq3f_mse.safetensors $(CKPT)/multihand_kal.safetensors \
+	  $(RUNS)/mh/kal_noallegro/CALIBRATED
+	cp $(RUNS)/v2/kal_s0/best.safetensors $(CKPT)/kal.safetensors
+	cp $(RUNS)/v2/mse_s0/best.safetensors $(CKPT)/mse.safetensors
+
+loss = $(firstword $(subst _s, ,$(1)))
+seed = $(lastword $(subst _s, ,$(1)))
+$(RUNS)/v2/%/summary.json: | $(VENV)/.installed
+	$(MG) train --data $(DATA)/train --loss $(call loss,$*) --seed $(call seed,$*) $(TRAIN_ARGS) --out $(RUNS)/v2/$* \
+	  --name $(shell echo $(call loss,$*) | tr a-z A-Z)
+$(RUNS)/v2/%/CALIBRATED: $(RUNS)/v2/%/summary.json
+	$(MG) calibrate --checkpoint $(RUNS)/v2/$*/best.safetensors --data $(DATA)/train $(CALIBRATE)
+	touch $@
+
+# The shipped few-shot pair: the seed-0 runs fine-tuned on the robotiq3f set.
+$(CKPT)/robotiq3f_%.safetensors: $(RUNS)/v2/%_s0/CALIBRATED
+	$(MG) finetune --checkpoint $(RUNS)/v2/$*_s0/best.safetensors --hand robotiq3f --data $(DATA)/fewshot_robotiq3f \
+	  --out $(RUNS)/v2/ft_$* --threads 1 --name "$(shell echo $* | tr a-z A-Z) few-shot robotiq3f"
+	cp $(RUNS)/v2/ft_$*/best.safetensors $@
+	$(MG) calibrate --checkpoint $@ --data $(DATA)/fewshot_robotiq3f --max-grasps-per-hand 100 --margins 0 0.05
+
+# Multi-hand: 60 procedural hands (no jaws), a small synthesis on them, and KAL on them with the three hands
+# (only hands with at least 20 stable grasps: fewer may leave none in the 8:1:1 object split).
+MH := $(RUNS)/mh
+MH_HANDS = shadowhand allegro barrett $$($(MG) stats $(MH)/data | awk '/stable \// && $$2 >= 20 {print $$1}')
+MH_TRAIN := --loss kal --preset cpu --epochs 20 --local-points 128 --seed 0 --threads 2
+$(MH)/data/DONE: | $(VENV)/.installed
+	$(MG) hand generate $(MH)/hands 60 --seed 7 > /dev/null
+	$(MG) synth --out $(MH)/data --hands $(MH)/hands/*.urdf --objects procedural:30,5 --proposals-per-object 6 \
+	  --max-stable-per-object 3 --objects-per-shard 2 --preshapes 1 --workers 2
+	touch $@
+$(CKPT)/multihand_kal.safetensors: $(MH)/data/DONE
+	$(MG) train --data $(DATA)/train $(MH)/data --hands $(MH_HANDS) $(MH_TRAIN) --out $(MH)/kal --name "KAL multi-hand"
+	$(MG) calibrate --checkpoint $(MH)/kal/best.safetensors --data $(DATA)/train --max-grasps-per-hand 150 --margins 0 --threads 2
+	cp $(MH)/kal/best.safetensors $@
+$(MH)/kal_noallegro/CALIBRATED: $(MH)/data/DONE
+	$(MG) train --data $(DATA)/train $(MH)/data --hands $(filter-out allegro,$(MH_HANDS)) $(MH_TRAIN) \
+	  --out $(MH)/kal_noallegro --name "KAL multi-hand, no allegro"
+	$(MG) calibrate --checkpoint $(MH)/kal_noallegro/best.safetensors --data $(DATA)/train --hands shadowhand barrett \
+	  --max-grasps-per-hand 150 --margins 0 --threads 2
+	touch $@
+
+# The reports in static_assets/checkpoints/eval (JSON, Markdown and plot), from the shipped checkpoints.
+EV := --workers 2 --no-progress
+BASE := --checkpoint $(CKPT)/kal.safetensors --compare $(CKPT)/mse.safetensors --hands shadowhand allegro barrett
+UNSEEN := --data $(DATA)/unseen_real $(DATA)/unseen_proc
+report = --out $(EVAL)/$(1).json --report $(EVAL)/$(1).md
+eval: $(VENV)/.installed
+	$(MG) evaluate $(BASE) $(UNSEEN) --train-data $(DATA)/train --proposals-per-object 0 --max-grasps-per-hand 150 \
+	  --margin-sweep 0 --protocol all $(EV) $(call report,base_reproduction) --plot $(EVAL)/base_reproduction.png
+	$(MG) evaluate --checkpoint $(CKPT)/robotiq3f_kal.safetensors --compare $(CKPT)/robotiq3f_mse.safetensors \
+	  $(CKPT)/kal.safetensors --hands robotiq3f $(UNSEEN) --train-data $(DATA)/fewshot_robotiq3f --train-split all \
+	  --proposals-per-object 0 --max-grasps-per-hand 300 --margin-sweep 0 --protocol all $(EV) $(call report,fewshot) \
+	  --plot $(EVAL)/fewshot.png
+	$(MG) evaluate $(BASE) $(UNSEEN) --train-data $(DATA)/train --proposals-per-object 20 --max-objects 20 \
+	  --max-grasps-per-hand 0 --protocol all $(EV) $(call report,base_proposals) --plot $(EVAL)/base_proposals.png
+	$(MG) evaluate --checkpoint $(CKPT)/kal.safetensors --compare $(CKPT)/mse.safetensors --hands shared \
+	  --data $(DATA)/unseen_real --train-data $(DATA)/train --proposals-per-object 20 --max-objects 4 \
+	  --max-grasps-per-hand 0 --baselines oracle mid $(EV) $(call report,zeroshot) --plot $(EVAL)/zeroshot.png
+	$(MG) evaluate $(BASE) $(foreach s,1 2,$(RUNS)/v2/kal_s$(s)/best.safetensors $(RUNS)/v2/mse_s$(s)/best.safetensors) \
+	  $(UNSEEN) --train-data $(DATA)/train --max-grasps-per-hand 100 --proposals-per-object 10 --max-objects 10 \
+	  --baselines $(EV) $(call report,seeds)
+	$(MG) evaluate --checkpoint $(CKPT)/multihand_kal.safetensors --compare $(CKPT)/kal.safetensors --hands shared \
+	  --data $(DATA)/unseen_real --train-data $(DATA)/train --proposals-per-object 20 --max-objects 4 \
+	  --max-grasps-per-hand 0 --baselines oracle mid $(EV) $(call report,zeroshot_multihand)
+	$(MG) hand generate $(MH)/fresh 12 --seed 8 > /dev/null
+	$(MG) evaluate --checkpoint $(MH)/kal_noallegro/best.safetensors --compare $(CKPT)/multihand_kal.safetensors \
+	  --hands allegro shared:allegro $(MH)/fresh/*.urdf --data $(DATA)/unseen_real --train-data $(DATA)/train \
+	  --proposals-per-object 20 --max-objects 4 --max-grasps-per-hand 0 --baselines oracle mid $(EV) \
+	  $(call report,zeroshot_heldout)
+
+# The model card's and README's tables, from the reports (`machagrasp card --check` only compares).
+card: $(VENV)/.installed
+	$(MG) card
+
+.PHONY: data train eval card
+.SECONDARY:  # keep every run's files: they are what a rerun resumes from

@@ -16,7 +16,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
-from machagrasp.errors import ConfigError, PathNotAllowedError
+from machagrasp.errors import ConfigError, ObjectLoadError, PathNotAllowedError
 from machagrasp.hand import (
     HandModel,
     bundled_hands,
@@ -128,11 +128,27 @@ class PathPolicy:
             if isinstance(parsed, MeshId):
                 if "/" not in parsed.path and parsed.path in list_demo_objects():
                     return text
-                self.file(str(resolve_object_mesh_path(parsed.path, self.root)), "the mesh")
+                self.file(str(self._mesh_id_path(parsed.path)), "the mesh")
             return text
         if "/" not in text and text in list_demo_objects():
             return text
         return str(self.file(text, "the mesh"))
+
+    def _mesh_id_path(self, path: str) -> Path:
+        """The file a ``mesh:`` id's path names. A ``$SHARED/`` path while the shared test data is absent
+        names nothing: on loopback without ``root`` that is the loader's own error, otherwise it is refused as
+        outside the folder (a confined viewer never reads it, whether or not the data is there)."""
+        try:
+            return resolve_object_mesh_path(path, self.root)
+        except ObjectLoadError:
+            if self.root is None:
+                if self.enabled:
+                    raise
+                self.file(path, "the mesh")  # paths are off: that refusal
+            raise PathNotAllowedError(
+                f"the mesh {path!r} is outside the folder the viewer may read",
+                fix=f"give a path inside {self.root} (--allow-paths)",
+            ) from None
 
 
 def _is_bundled(hand: HandModel) -> bool:

@@ -283,7 +283,7 @@ class BenchSynthArgs:
 
 GENERATORS: dict[str, dict[str, Any]] = {"oracle": {}, "best_of_n": {"replays": True}}
 """The generators ``bench synth`` measures: the single-pre-shape closing oracle, and best-of-N pre-shapes
-on tilted proposals with a recorded perturbed replay (what the v2 data sets use)."""
+on tilted proposals with a recorded perturbed replay (what the shipped data sets use)."""
 
 
 def _synth_rate(args: BenchSynthArgs, spec: str, out: Path, extra: dict[str, Any]) -> dict[str, Any]:
@@ -511,6 +511,12 @@ def _latencies(
         "target_throughput": 2000,
         "from_mesh_ms": round(tm * 1000, 2),
         "target_from_mesh_ms": 50.0,
+        "meets": {
+            "latency": lat90 * 1000 <= 3.0,
+            "network_only_latency": lat_net * 1000 <= 2.0,
+            "throughput": args.batch / tb >= 2000,
+            "from_mesh": tm * 1000 <= 50.0,
+        },
         "_latency_s": lat,
     }
 
@@ -595,6 +601,7 @@ def bench_predict_main(argv: list[str]) -> int:
     args = tyro.cli(BenchPredictArgs, args=argv, prog="machagrasp bench predict")
     r = bench_predict(args)
     o, mo = r["oracle"], r["model_on_proposals"]
+    missed = [k for k, ok in r["meets"].items() if not ok]
     lines = [
         f"bench predict: {r['model']} ({r['model_source']}), {r['hand']}, mesh {r['mesh']}",
         f"  torch threads {r['torch_threads']} (inter-op {r['torch_interop_threads']})",
@@ -616,6 +623,7 @@ def bench_predict_main(argv: list[str]) -> int:
         f"  model on the same poses: {mo['successes']}/{o['proposals']} stable, "
         f"{mo['seconds_per_success'] or '∞'} s per success; oracle / model time per success: "
         f"{r['oracle_over_model_time_per_success'] or '-'}",
+        f"  targets: {'all met' if not missed else 'NOT met: ' + ', '.join(missed)}",
     ]
     _emit(r, args.json, lines)
     return 0

@@ -21,6 +21,7 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
         "show a hand's joints, tokens, KAL weights",
     ),
     ("hand", "list"): ("machagrasp.hand._cli", "list_main", "list the bundled hands"),
+    ("hand", "generate"): ("machagrasp.hand._cli", "generate_main", "write procedural hands as URDF files"),
     ("synth",): ("machagrasp.data._synth_cli", "synth_main", "synthesise grasps with the closing oracle"),
     ("holdtest",): ("machagrasp.data._replay_cli", "holdtest_main", "replay stored grasps in the hold test"),
     ("stats",): ("machagrasp.data._synth_cli", "stats_main", "counts and yields of a data set"),

@@ -90,14 +90,20 @@ def test_bench_predict(capsys):
     assert r["torch_threads"] == 1 and r["torch_interop_threads"] >= 1
     assert "untrained" in r["model_source"] or "checkpoint" in r["model_source"]
     assert r["oracle"]["proposals"] == 2
-    # the issue's targets: the decode <= 3 ms at batch 1, the network alone <= 2 ms
-    assert r["target_latency_ms"] == 3.0 and r["target_network_only_latency_ms"] == 2.0
+    # each target's verdict is the measured figure against it
+    meets = r["meets"]
+    assert meets["latency"] == (r["latency_batch1_p90_ms"] <= r["target_latency_ms"])
+    assert meets["network_only_latency"] == (
+        r["network_only_latency_batch1_ms"] <= r["target_network_only_latency_ms"]
+    )
+    assert meets["throughput"] == (r["throughput_grasps_per_second"] >= r["target_throughput"] - 0.05)
+    assert meets["from_mesh"] == (r["from_mesh_ms"] <= r["target_from_mesh_ms"] + 0.005)
     assert main(["bench", "predict", "--repeats", "3", "--batch", "8", "--oracle-proposals", "2"]) == 0
     text = capsys.readouterr().out
-    assert "p90 (target <= 3 ms)" in text and "batch 1 (target <= 2 ms)" in text
+    assert "p90 (target <= 3 ms)" in text and "batch 1 (target <= 2 ms)" in text and "targets: " in text
 
 
 def test_bench_predict_with_fewer_poses_than_the_sixteen_it_cycles(capsys):
-    """--batch under 16 used to run out of poses in the batch-1 latency over the proposals."""
+    """With --batch under 16, the batch-1 latency over the proposals cycles over the poses there are."""
     r = _run_json(capsys, "predict", "--repeats", "20", "--batch", "4", "--oracle-proposals", "2")
     assert r["latency_batch1_ms"] > 0 and r["throughput_grasps_per_second"] > 0

@@ -41,6 +41,8 @@ def _bad_inputs(tmp: Path) -> dict[tuple[str, ...], list[str]]:
         ("bench", "proposals"): ["--hand", "no_such_hand"],
         ("bench", "predict"): ["--hand", "no_such_hand"],
         ("bench", "hands"): ["--n", "0"],
+        ("hand", "generate"): [str(tmp / "hands"), "0"],
+        ("card",): ["--files", f"{MISSING}.md"],
     }
 
 

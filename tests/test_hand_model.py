@@ -183,9 +183,9 @@ CLOSES_UP = {
     "more:panda_gripper": -1,
 }
 REDUNDANT_SINCE_THE_CHECK = {"bundled:shadowhand": {"LFJ3", "LFJ2", "LFJ1"}}
-"""Config entries the automatic analysis no longer needs: the mid-range rule gets the Shadow Hand's little
-finger wrong (its cupped tip reaches past the grasp centre at mid-range), and since issue 11 the curl check
-overrules it. The entries in static_assets/hands/shadowhand/shadowhand.hand.toml can go."""
+"""Config entries the automatic analysis does not need: the mid-range rule gets the Shadow Hand's little
+finger wrong (its cupped tip reaches past the grasp centre at mid-range), and the curl check overrules it.
+The entries in static_assets/hands/shadowhand/shadowhand.hand.toml can go."""
 
 
 @pytest.mark.parametrize("spec", sorted(CLOSES_UP))
@@ -308,7 +308,7 @@ def test_hand_identity_ignores_visuals_and_formatting_but_not_physics() -> None:
     assert identity(moved) != base
 
 
-# --- a tree the LCA rule got wrong (issue 11): fingers on a small mount fixed to the palm -------------
+# --- a tree a plain lowest-common-ancestor rule gets wrong: fingers on a small mount fixed to the palm --
 THUMB_MOUNT = FIXTURES / "thumb_mount_hand.urdf"
 FINGERS = ("index", "middle", "ring", "pinky")
 

@@ -37,7 +37,10 @@ def test_a_table_that_drifts_from_its_results_is_found_and_remade(tmp_path: Path
     card.write_text(card.read_text().replace(figure, "99.9 % [99–100]", 1))
     assert main(["card", "--check", "--files", str(card), "--results", str(EVAL)]) == 1
     assert main(["card", "--files", str(card), "--results", str(EVAL)]) == 0
-    assert card.read_text() == f"intro\n<!-- table: anchors base_reproduction -->\n{table}\n<!-- /table -->\nend\n"
+    assert (
+        card.read_text()
+        == f"intro\n<!-- table: anchors base_reproduction -->\n{table}\n<!-- /table -->\nend\n"
+    )
     with pytest.raises(ConfigError, match="unknown card table"):
         render_table("bogus base_reproduction", EVAL)
 

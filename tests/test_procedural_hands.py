@@ -6,6 +6,7 @@ from __future__ import annotations
 import hashlib
 import re
 from collections import Counter
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -112,7 +113,8 @@ def test_synthesis_yields_stable_grasps_on_procedural_hands():
 
 
 def test_thumb_mount_hand_synthesises():
-    """The tree of issue 11 (1 valid proposal out of 288 before): proposals come easily and grasps hold."""
+    """Fingers on a small mount fixed to the palm (a tree whose palm a plain lowest-common-ancestor rule gets
+    wrong, leaving almost no valid proposal): proposals come easily and grasps hold."""
     from machagrasp.objects import object_from_id
     from machagrasp.sim import HoldTester, oracle_grasp, propose_wrist_poses
 
@@ -124,3 +126,16 @@ def test_thumb_mount_hand_synthesises():
     assert len(props.T_object_wrist) == 8 and props.attempts <= 80
     stable = [oracle_grasp(tester, T, q).hold.success for T, q in zip(props.T_object_wrist, props.q_open)]
     assert sum(stable) >= 2, stable
+
+
+def test_hand_generate_writes_loadable_hands_deterministically(tmp_path, capsys):
+    from machagrasp.cli import main
+    from machagrasp.hand import load_hand
+
+    assert main(["hand", "generate", str(tmp_path / "a"), "3", "--seed", "4"]) == 0
+    paths = capsys.readouterr().out.split()
+    assert len(paths) == 3 and all(load_hand(p).dof >= 1 for p in paths)
+    assert main(["hand", "generate", str(tmp_path / "b"), "3", "--seed", "4"]) == 0
+    for p in paths:
+        assert (tmp_path / "b" / Path(p).name).read_text() == Path(p).read_text()
+    assert not any("jaw" in Path(p).name for p in paths)

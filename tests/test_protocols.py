@@ -213,15 +213,12 @@ def test_bad_joint_vector_is_a_typed_error() -> None:
         _tester("bundled:allegro").run(np.eye(4), np.zeros(3))
 
 
-def test_stored_strict_successes_pass_the_anchors_checks() -> None:
-    """On a fixed sample of the shipped unseen_real set (16 stored strict-2 grasps per hand, spread evenly as
-    ``evaluate`` picks them), the authors' check (paper 3) and DRO's (dro 2) each pass at least 90 %. The set
-    keeps, of each proposal's strict-stable candidates, one that passes both where one exists (``synth
-    --anchor-checks paper dro``), so this checks that the stored grasps replay under the anchors' checks as
-    they were labelled (the same physics in a fresh scene); the manifest-wide share is in ``machagrasp stats``
-    (959 / 992) and on all 992 ``holdtest`` gives paper 98.7 %, dro 97.4 %. Before the anchor checks the same
-    test set (the same proposals) passed 94.7 % and 79.8 %: DRO's free object is pushed away by the first
-    finger to arrive (MODEL_CARD.md, "Beside the anchors")."""
+def test_stored_strict_successes_pass_the_anchors_checks(shared_dir) -> None:
+    """On a fixed sample of the shipped unseen_real set (16 stored grasps per hand, spread evenly as
+    ``evaluate`` picks them), the authors' check (paper) and DRO's (dro) each pass at least 90 %. The set keeps,
+    of each proposal's strict-stable candidates, one that passes both where one exists (``synth --anchor-checks
+    paper dro``), so this checks that the stored grasps replay under the anchors' checks as they were labelled
+    (the same physics in a fresh scene). The set's objects are the shared ContactDB scans."""
     grasps = load_grasps("static_assets/data/unseen_real")
     passed = {"paper": 0, "dro": 0}
     n = 0

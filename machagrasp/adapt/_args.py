@@ -35,9 +35,8 @@ class AdaptArgs:
     The defaults are sized for 5 minutes on 2 CPU cores for a hand of up to 16 DoF: 100 procedural objects x
     up to 10 stable grasps (20 wrist proposals each) from the single-pre-shape oracle (``--preshapes 1``: the
     proposal's own pre-shape, spread joints at mid-range; the best-of-N generator costs about N times as
-    much), 40 fine-tuning epochs, 60 calibration grasps, and 10 held-out objects x 8 wrist proposals.
-    Measured: 92 (robotiq_3finger), 137 (robotiq3f) and 142 (allegro, 16 DoF) CPU-seconds in all, the
-    synthesis and the evaluation on both cores; the wall time grows with whatever else shares them.
+    much), 40 fine-tuning epochs, 60 calibration grasps, and 10 held-out objects x 8 wrist proposals. The
+    synthesis and the evaluation use both cores; the wall time grows with whatever else shares them.
 
     A rerun with the same options resumes: finished stages are skipped, a half-done synthesis keeps its
     shards, a half-done fine-tuning continues from its last epoch.
@@ -89,8 +88,8 @@ class AdaptArgs:
     workers: int = 2
     """Processes for the synthesis and the held-out evaluation."""
     threads: int = 1
-    """Torch threads of the fine-tuning (1: on 2 cores shared with the synthesis or other jobs, 2 threads
-    made an epoch 3-6x slower)."""
+    """Torch threads of the fine-tuning (1: the cores are shared with the synthesis's workers or other jobs,
+    and oversubscribed torch threads slow an epoch down severalfold)."""
     json: Annotated[bool, tyro.conf.arg(name="json")] = False
     """Print the run's summary as one JSON object instead of the tables."""
     progress: bool = True

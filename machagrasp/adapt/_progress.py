@@ -32,9 +32,8 @@ STAGE_WEIGHTS: dict[str, float] = {
     "calibration": 0.07,
     "evaluation": 0.23,
 }
-"""Each stage's share of a run's wall time, so that a fraction read as "share of the time" gives a fair ETA:
-measured on 2 cores for the Quick and default sizes (e.g. robotiq_3finger 106 / 63 / 15 / 37 s, a Quick
-robotiq3f run 23 / 13 / 4 / 16 s)."""
+"""Each stage's share of a run's wall time on 2 cores (Quick and default sizes alike), so that a fraction
+read as "share of the time" gives a fair ETA."""
 
 
 def progress_record(stage: str, done: int, total: int, unit: str) -> dict[str, Any]:

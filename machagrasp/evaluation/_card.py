@@ -7,7 +7,7 @@ Kinds (ARGS are result names in the evaluation folder, then options):
 * ``headline RESULT [proposal]``: the network + decode against the best cheap start + decode, per hand;
 * ``anchors RESULT [proposal]``: method x protocol x hand beside the published figures;
 * ``fewshot RESULT``: the few-shot hand under every protocol;
-* ``readme RESULT FEWSHOT``: the README's compact anchors table;
+* ``summary RESULT FEWSHOT``: the README's few-line table of the strict reproduction;
 * ``seeds RESULT``: KAL against MSE over seeds (mean ± std).
 
 Every protocol is named with the version the result ran (``strict/2``), so a result made before a protocol's
@@ -164,48 +164,32 @@ def fewshot(out: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def readme(out: dict[str, Any], few: dict[str, Any]) -> str:
-    """The README's compact anchors table: strict / paper / dro in one cell per hand, the few-shot hand in its
-    own column, the average over the three base hands under ``paper`` (the protocol of the published rows),
-    then the published rows."""
-    first = out["methods"][0]
-    hands = list(out["per_hand"])
+def summary(out: dict[str, Any], few: dict[str, Any]) -> str:
+    """The README's few-line table: reproduction under strict for the first checkpoint + decode, the best
+    cheap start + the same decode, the network alone and the closing oracle, per base hand and for the
+    few-shot hand."""
+    first, ffirst = out["methods"][0], few["methods"][0]
     (fhand,) = few["per_hand"]
-    ffirst = few["methods"][0]
-    protocols = out["protocols"]
-    theirs = "paper"  # the protocol that stands for the published rows' check
+    tag = protocol_tag(out, "strict")
+    hands = list(out["per_hand"])
+    by = {h: rows(out, "reproduction")[h] for h in hands}
+    by[fhand] = rows(few, "reproduction")[fhand]
 
-    def trio(rs: list[dict[str, Any] | None]) -> str:
-        return " / ".join("–" if r is None else f"{100 * r['rate']:.1f}" for r in rs) + " %"
+    def best(h: str) -> dict[str, Any] | None:
+        base = [by[h][m] for m in DECODED_BASELINES if m in by[h]]
+        return max(base, key=lambda r: r["rate"]) if base else None
 
     lines = [
-        f"| method | protocol | {' | '.join(hands)} | average ({theirs}) | {fhand} (few-shot) |",
-        "|---|---|" + "---|" * len(hands) + "---|---|",
+        f"| reproduction, {tag} | " + " | ".join(hands) + f" | {fhand} (few-shot) |",
+        "|---|" + "---|" * (len(hands) + 1),
     ]
-    ours = {
-        first: (f"{first} + decode (ours)", ffirst),
-        f"{first} alone": (f"{first} alone (ours)", f"{ffirst} alone"),
-        "mid+decode": ("constant mid + decode (ours)", "mid+decode"),
-        "stored": ("stored strict grasps (ours)", "stored"),
-    }
-    for m, (text, fm) in ours.items():
-        per = [[rows(out, "reproduction", p)[h].get(m) for p in protocols] for h in hands]
-        avg = [r["rate"] for h in hands if (r := rows(out, "reproduction", theirs)[h].get(m))]
-        mean = f"{100 * sum(avg) / len(avg):.1f} %" if len(avg) == len(hands) else "–"
-        fcell = trio([rows(few, "reproduction", p)[fhand].get(fm) for p in protocols])
-        lines.append(
-            f"| {text} | {' · '.join(protocol_tag(out, p) for p in protocols)} | "
-            + " | ".join(trio(rs) for rs in per)
-            + f" | {mean} | {fcell} |"
-        )
-    for name, by in PUBLISHED.items():
-        short = name.replace(", paper", ", theirs").replace(", in the paper's Table I", " (paper's Table I)")
-        extra = f"{PUBLISHED_FEWSHOT:.1f} %" if name == "MachaGrasp (KAL), paper" else "–"
-        lines.append(
-            f"| {short} | their check | "
-            + " | ".join(f"{by[h]:.1f} %" if h in by else "–" for h in hands)
-            + f" | {PUBLISHED_AVERAGE[name]:.1f} % | {extra} |"
-        )
+    for label, pick in (
+        (f"{first} network + decode", lambda h: by[h].get(first if h != fhand else ffirst)),
+        ("best cheap start + the same decode", best),
+        (f"{first} network alone", lambda h: by[h].get((first if h != fhand else ffirst) + " alone")),
+        ("closing oracle", lambda h: by[h].get("oracle")),
+    ):
+        lines.append(f"| {label} | " + " | ".join(cell(pick(h)) for h in [*hands, fhand]) + " |")
     return "\n".join(lines)
 
 
@@ -239,7 +223,7 @@ TABLES: dict[str, Table] = {
     "headline": headline,
     "anchors": anchors,
     "fewshot": fewshot,
-    "readme": readme,
+    "summary": summary,
     "seeds": seeds,
 }
 MARKER = re.compile(r"^<!-- table: (?P<spec>[^>]+?) -->\n(?P<body>.*?)^<!-- /table -->$", re.M | re.S)
@@ -284,6 +268,8 @@ def update_cards(paths: list[Path], results: Path, *, check: bool = False) -> li
 
     out = []
     for path in paths:
+        if not path.is_file():
+            raise ConfigError(f"no file {path}", fix="name a Markdown file with <!-- table: ... --> blocks")
         text = path.read_text()
         new = render_tables(text, results)
         if new != text and not check:

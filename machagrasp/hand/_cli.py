@@ -1,4 +1,4 @@
-"""``machagrasp hand inspect HAND [--json]`` and ``machagrasp hand list``."""
+"""``machagrasp hand inspect HAND [--json]``, ``machagrasp hand list`` and ``machagrasp hand generate OUT N``."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ import numpy as np
 import tyro
 
 from .._io import jsonable
+from ..errors import ConfigError
 from ._bundled import bundled_hands
 from ._model import HandModel, load_hand
 
@@ -143,4 +144,42 @@ def list_main(argv: list[str]) -> int:
     for name, path in hands.items():
         hand = load_hand(path)
         print(f"{name:<12} {hand.dof:>3} DoF  {len(hand.fingertips)} fingers  {path}")
+    return 0
+
+
+@dataclass(frozen=True)
+class GenerateArgs:
+    """``machagrasp hand generate OUT N``: write N procedural hands (``machagrasp.hand.procedural``) as URDF
+    files, each checked to load, and print their paths."""
+
+    out: tyro.conf.Positional[Path]
+    """Folder for the URDF files (created)."""
+    n: tyro.conf.Positional[int]
+    """How many hands."""
+    seed: int = 7
+    """Hand ``i`` is ``generate_hand(seed * 1_000_000 + i)``, so a seed names one sequence of hands."""
+    jaws: bool = False
+    """Keep parallel-jaw grippers (skipped by default)."""
+
+
+def generate_main(argv: list[str]) -> int:
+    from ._model import load_hand_from_string
+    from .procedural import generate_hand
+
+    args = tyro.cli(GenerateArgs, args=argv, prog="machagrasp hand generate")
+    if args.n < 1:
+        raise ConfigError(f"asked for {args.n} hands", fix="give N >= 1")
+    args.out.mkdir(parents=True, exist_ok=True)
+    written = 0
+    i = 0
+    while written < args.n:
+        ph = generate_hand(args.seed * 1_000_000 + i)
+        i += 1
+        if ph.layout == "jaw" and not args.jaws:
+            continue
+        load_hand_from_string(ph.urdf, source=f"{ph.name}.urdf")  # loads, or raises a typed error
+        path = args.out / f"{ph.name}.urdf"
+        path.write_text(ph.urdf)
+        print(path)
+        written += 1
     return 0

@@ -52,8 +52,8 @@ def find_palm(
     """The palm of a hand with fingertips ``tips``; ``link_poses``: link name -> (4, 4) pose (wrist frame) at
     the mid-range pose.
 
-    Without geometry anywhere in the LCA's rigid body, the first link with geometry above the LCA (the
-    rule before rigid bodies were considered) stands for the palm.
+    Without geometry anywhere in the LCA's rigid body, the first link with geometry above the LCA stands for
+    the palm.
     """
     lca = lowest_common_ancestor(tree, tips)
     body = tree.rigid_body(lca)

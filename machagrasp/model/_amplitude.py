@@ -46,8 +46,8 @@ class AmplitudeConfig:
     """The wrist translation enters the tokens as ``t / translation_scale`` (units of 10 cm), so that it is
     not drowned by the object feature in the token's LayerNorm (objects are 3-20 cm, t is ~0.1 m)."""
     activation: Literal["relu", "gelu"] = "relu"
-    """Activation of the feed-forward blocks and heads. ReLU: exact GELU (erf) costs ~15x more per element
-    on the CPUs here, which matters against the 2 ms per-grasp budget."""
+    """Activation of the feed-forward blocks and heads. ReLU: exact GELU (erf) costs an order of magnitude
+    more per element on a CPU, which matters against the per-grasp latency budget."""
     local_points: int = 0
     """Object points seen in the wrist frame (:mod:`machagrasp.model._local`); 0 = none (the paper's model)."""
     local_dim: int = 64

@@ -91,7 +91,9 @@ def _from_dict(cls: type[C], data: Any, where: str) -> C:
     hints = typing.get_type_hints(cls)
     names = {f.name for f in dataclasses.fields(cls)}
     unknown, missing = set(data) - names, names - set(data)
-    missing -= set(getattr(cls, "NEW_FIELDS", ()))  # added later; their defaults keep old models as they were
+    missing -= set(
+        getattr(cls, "NEW_FIELDS", ())
+    )  # a checkpoint may lack these; their defaults are the model it was
     if unknown or missing:
         raise ConfigError(
             f"{where} does not match {cls.__name__}: "

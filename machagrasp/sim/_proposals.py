@@ -29,8 +29,8 @@ class ProposalConfig:
     spread_range: float = 0.0
     """Spread/wrist joints of the pre-shape are drawn uniformly from this central share of their range.
     The default 0 holds them at mid-range: a deterministic pre-shape keeps the closed articulation a
-    function of (hand, object, wrist pose), which is what the model sees. With 0.5, a model trained on the
-    oracle's grasps reached only 0.20 rad mean joint error (the mean pose: 0.23) and 7-13 % reproduction."""
+    function of (hand, object, wrist pose), which is what the model sees (a drawn one makes part of each
+    label unpredictable from them; the data engine draws its extra pre-shapes itself)."""
     clearance: float = 0.0
     """m: a proposal is rejected if the open pre-shape comes closer than this to the object."""
     tilt_deg: float = 0.0
