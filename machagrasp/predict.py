@@ -71,12 +71,16 @@ class DecodeMode:
     """m: ...and opens while one lies deeper than this."""
     max_close: float = 0.4
     """Fraction of its range a finger may close past its start (the closing budget)."""
+    per_joint: bool = False
+    """Refinement only: decide each flex joint on its own, so distal joints keep curling after a proximal
+    link touches (the curl decode, :attr:`~machagrasp.refine.RefineConfig.per_joint`)."""
 
     @property
     def label(self) -> str:
         if self.refine:
             budget = "" if self.max_close == 0.4 else f", budget {self.max_close:g}"
-            return f"refine {self.min_depth * 1000:g}-{self.tolerance * 1000:g} mm{budget}"
+            kind = "curl" if self.per_joint else "refine"
+            return f"{kind} {self.min_depth * 1000:g}-{self.tolerance * 1000:g} mm{budget}"
         return f"margin {self.margin:g}"
 
 
@@ -99,7 +103,7 @@ class MachaGrasp:
             h: DecodeMode(**v) for h, v in (meta.get("decode_per_hand") or {}).items()
         }
         """URDF hash -> the decode mode calibrated for that hand; other hands use the attributes above."""
-        self._refiners: dict[tuple[str, float, float, float], Any] = {}
+        self._refiners: dict[tuple[str, float, float, float, bool], Any] = {}
         self._hands: OrderedDict[str, tuple[MorphologyOutput, torch.Tensor, torch.Tensor]] = OrderedDict()
         self._objects: OrderedDict[str, torch.Tensor] = OrderedDict()
         self._clouds: OrderedDict[str, Any] = OrderedDict()
@@ -238,9 +242,14 @@ class MachaGrasp:
     def _refiner(self, hand: HandModel, mode: DecodeMode):  # -> ContactRefiner
         from .refine import ContactRefiner, RefineConfig
 
-        key = (hand.urdf_hash, mode.min_depth, mode.tolerance, mode.max_close)
+        key = (hand.urdf_hash, mode.min_depth, mode.tolerance, mode.max_close, mode.per_joint)
         if key not in self._refiners:
-            cfg = RefineConfig(min_depth=mode.min_depth, tolerance=mode.tolerance, max_close=mode.max_close)
+            cfg = RefineConfig(
+                min_depth=mode.min_depth,
+                tolerance=mode.tolerance,
+                max_close=mode.max_close,
+                per_joint=mode.per_joint,
+            )
             self._refiners[key] = ContactRefiner(hand, cfg)
         return self._refiners[key]
 

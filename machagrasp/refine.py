@@ -49,6 +49,10 @@ class RefineConfig:
     """Also close fingers that do not touch the object (else only open penetrating ones)."""
     max_close: float = 0.4
     """Fraction of the range a finger may close past the prediction."""
+    per_joint: bool = False
+    """Decide every flex joint on its own (the curl decode): a joint stops when a link it moves touches, so
+    a finger whose proximal link meets the object keeps curling its distal joints, as GraspIt!'s closing
+    does. False: a finger's flex joints move together and stop at its first touch."""
 
 
 CHUNK = 128
@@ -440,6 +444,8 @@ class ContactRefiner:
             for d in dofs:
                 if hand.closing_direction[d] != 0:
                     self.finger_dofs[f, d] = 1.0
+        self.link_moved_by = _moved_by(hand, [hand.links[r[0]].name for r in rows])
+        """(L, D) 1 where a flex DoF moves a tested link (the joints on its path from the palm)."""
         self._span = (hand.upper - hand.lower) * hand.closing_direction
         self._lower, self._upper = np.asarray(hand.lower, np.float64), np.asarray(hand.upper, np.float64)
         self._thresholds = sorted({th for th in (self.cfg.tolerance, self.cfg.min_depth) if th >= 0})
@@ -460,43 +466,51 @@ class ContactRefiner:
         return np.maximum(self._raw_depth(q, _inverse(T), object_cloud(points), everything, None), 0.0)
 
     def _decided_depth(
-        self, q: np.ndarray, root: np.ndarray, cloud: ObjectCloud, fingers: np.ndarray
+        self, q: np.ndarray, root: np.ndarray, cloud: ObjectCloud, groups: np.ndarray, per_link: bool = False
     ) -> np.ndarray:
-        """(B, n_fingers) depths for ``fingers`` (B, n_fingers) bool (0 elsewhere) that the refinement's
-        decisions (against ``tolerance`` and ``min_depth``) read as float64 depths: tested in float32,
-        and again in float64 where that lies within ``cloud.eps`` of a threshold. Exact between the
-        thresholds; below the lower one any value below it, above the upper one any value above it."""
+        """(B, G) depths for ``groups`` (B, G) bool (0 elsewhere; a group is a finger, or a tested link with
+        ``per_link``) that the refinement's decisions (against ``tolerance`` and ``min_depth``) read as
+        float64 depths: tested in float32, and again in float64 where that lies within ``cloud.eps`` of a
+        threshold. Exact between the thresholds; below the lower one any value below it, above the upper one
+        any value above it."""
         query = _Query(min(self._thresholds, default=0.0), max(self._thresholds, default=0.0) + cloud.eps)
-        raw = self._raw_depth(q, root, cloud, fingers, query)
-        near = np.zeros_like(fingers)
+        raw = self._raw_depth(q, root, cloud, groups, query, per_link)
+        near = np.zeros_like(groups)
         for threshold in self._thresholds:
             near |= np.abs(raw - threshold) <= cloud.eps
-        near &= fingers
+        near &= groups
         if near.any():
-            raw = np.where(near, self._raw_depth(q, root, cloud, near, None), raw)
+            raw = np.where(near, self._raw_depth(q, root, cloud, near, None, per_link), raw)
         return np.maximum(raw, 0.0)
 
     def _raw_depth(
-        self, q: np.ndarray, root: np.ndarray, cloud: ObjectCloud, fingers: np.ndarray, query: _Query | None
+        self,
+        q: np.ndarray,
+        root: np.ndarray,
+        cloud: ObjectCloud,
+        groups: np.ndarray,
+        query: _Query | None,
+        per_link: bool = False,
     ) -> np.ndarray:
-        """(B, D) q, (B, 4, 4) object-to-wrist transforms, the cloud, (B, n_fingers) bool fingers to test
-        -> (B, n_fingers) deepest signed depth of a point in a finger's links (-inf where no point is near,
-        and for fingers not tested): in float32 for ``query`` (see :class:`_Query`), exact in float64 for
-        ``None``."""
-        n_f = len(self.finger_dofs)
-        out = np.full(fingers.shape, -np.inf)
-        rows = np.flatnonzero(fingers.any(axis=1))
+        """(B, D) q, (B, 4, 4) object-to-wrist transforms, the cloud, (B, G) bool groups to test (fingers, or
+        tested links with ``per_link``) -> (B, G) deepest signed depth of a point in a group's links (-inf
+        where no point is near, and for groups not tested): in float32 for ``query`` (see :class:`_Query`),
+        exact in float64 for ``None``."""
+        n_g = groups.shape[1]
+        link_group = np.arange(len(self.link_finger)) if per_link else self.link_finger
+        out = np.full(groups.shape, -np.inf)
+        rows = np.flatnonzero(groups.any(axis=1))
         if self._chain is None or len(rows) == 0:
             return out
         W = self._chain.inverse_poses(q[rows], root[rows])  # (B', n_frames, 4, 4) object -> frames
-        b, lk = np.nonzero(fingers[rows][:, self.link_finger])
+        b, lk = np.nonzero(groups[rows][:, link_group])
         M = self._prim_link[lk] @ W[b, self._chain.frame_of[lk]]  # (Mi, 3, 4): p -> R^T (p - t)
-        group = b * n_f + self.link_finger[lk]
+        group = b * n_g + link_group[lk]
         if query is None:
-            per = _deepest(M, lk, group, len(rows) * n_f, cloud.exact, self._exact, _Query())
+            per = _deepest(M, lk, group, len(rows) * n_g, cloud.exact, self._exact, _Query())
         else:
-            per = _deepest(M.astype(np.float32), lk, group, len(rows) * n_f, cloud.fast, self._fast, query)
-        out[rows] = per.reshape(len(rows), n_f)
+            per = _deepest(M.astype(np.float32), lk, group, len(rows) * n_g, cloud.fast, self._fast, query)
+        out[rows] = per.reshape(len(rows), n_g)
         return out
 
     # ------------------------------------------------------------------------------------------------
@@ -511,11 +525,9 @@ class ContactRefiner:
         if len(q) == 0 or _n_points(points) == 0 or self._chain is None or not self.finger_dofs.any():
             return q.copy()
         cloud = object_cloud(points)
+        run = self._curl if self.cfg.per_joint else self._refine
         return np.concatenate(
-            [
-                self._refine(q[i : i + CHUNK], _inverse(T[i : i + CHUNK]), cloud)
-                for i in range(0, len(q), CHUNK)
-            ]
+            [run(q[i : i + CHUNK], _inverse(T[i : i + CHUNK]), cloud) for i in range(0, len(q), CHUNK)]
         )
 
     def _refine(self, q0: np.ndarray, root: np.ndarray, cloud: ObjectCloud) -> np.ndarray:
@@ -546,9 +558,42 @@ class ContactRefiner:
         q = np.where((q - limit) * np.sign(self._span) > 0, limit, q)
         return np.clip(q, self.hand.lower, self.hand.upper)
 
+    def _curl(self, q0: np.ndarray, root: np.ndarray, cloud: ObjectCloud) -> np.ndarray:
+        """:meth:`_refine` with every flex joint decided on its own: a joint's depth is the deepest of the
+        links it moves, so a joint stops (or opens) when one of them touches (or cuts in) while the joints
+        distal to a touching link, which do not move it, keep closing."""
+        cfg, moved_by = self.cfg, self.link_moved_by
+        flex = moved_by.any(axis=0)  # (D,) flex joints that move a tested link
+        B, L = len(q0), len(moved_by)
+        q = q0.copy()
+        step = np.full((B, self.hand.dof), cfg.step)
+        last = np.zeros((B, self.hand.dof))
+        budget = np.where(flex, cfg.max_close, 0.0) * np.ones((B, 1))
+        link_depth = self._decided_depth(q, root, cloud, np.ones((B, L), dtype=bool), per_link=True)
+        amount = np.zeros((B, self.hand.dof))
+        for it in range(cfg.max_iters):
+            if it:  # only links moved by a joint that just moved can change depth
+                changed = ((amount != 0).astype(np.float64) @ moved_by.T) > 0  # (B, L)
+                link_depth = np.where(
+                    changed, self._decided_depth(q, root, cloud, changed, per_link=True), link_depth
+                )
+            depth = np.max(np.where(moved_by[None], link_depth[:, :, None], 0.0), axis=1)  # (B, D)
+            move = np.where(flex, self._moves(depth, budget), 0.0)
+            if not move.any():
+                break
+            turned = (move != 0) & (last != 0) & (move != last)
+            step = np.where(turned, step / 2, step)
+            amount = move * step
+            budget = budget - np.maximum(amount, 0.0)
+            q = np.maximum(np.minimum(q + amount * self._span, self._upper), self._lower)
+            last = np.where(move != 0, move, last)
+        limit = q0 + cfg.max_close * np.abs(self._span) * np.sign(self._span)
+        q = np.where((q - limit) * np.sign(self._span) > 0, limit, q)
+        return np.clip(q, self.hand.lower, self.hand.upper)
+
     def _moves(self, depth: np.ndarray, budget: np.ndarray) -> np.ndarray:
-        """(B, n_f) depths and closing budgets -> (B, n_f) moves: -1 open (too deep), +1 close (not touching,
-        budget left), 0 stay."""
+        """Depths and closing budgets (per finger, or per joint) -> moves: -1 open (too deep), +1 close (not
+        touching, budget left), 0 stay."""
         cfg = self.cfg
         move = np.where(depth > cfg.tolerance, -1.0, 0.0)
         if cfg.close:
@@ -569,6 +614,23 @@ def _inverse(T: np.ndarray) -> np.ndarray:
     out[:, :3, 3] = -(Rt @ T[:, :3, 3:])[..., 0]
     out[:, 3, 3] = 1.0
     return out
+
+
+def _moved_by(hand: HandModel, links: list[str]) -> np.ndarray:
+    """(L, D) 1 where a flex DoF moves ``links[l]``: the movable joints on its path from the palm (a mimic
+    follower counts as its leader's DoF)."""
+    parent = {j.child: j for j in hand.joints}
+    row = {name: r for r, name in enumerate(hand.movable_names)}
+    palm = set(hand.palm_links) | {hand.palm_link}
+    out = np.zeros((len(links), hand.dof))
+    for i, link in enumerate(links):
+        node = link
+        while node not in palm and node in parent:
+            j = parent[node]
+            if j.name in row:
+                out[i] += np.abs(hand.mimic_A[row[j.name]]) > 0
+            node = j.parent
+    return ((out > 0) & (hand.closing_direction != 0)).astype(np.float64)
 
 
 def _tested_links(hand: HandModel) -> list[tuple[int, int, Primitive]]:

@@ -89,6 +89,66 @@ class ReferenceRefiner:
         index = self.link_finger[None].expand(B, -1)
         return out.scatter_reduce(1, index, per_link.view(B, L), reduce="amax")
 
+    def link_depth(self, q: torch.Tensor, pw: torch.Tensor) -> torch.Tensor:
+        """(B, D) q, (B, N, 3) points in the wrist frames -> (B, L) deepest penetration (m) per tested link."""
+        B, L = q.shape[0], len(self.code)
+        T = self.kin.link_poses(q)[:, self.link_index] @ self.T_link_prim
+        R, t = T[..., :3, :3], T[..., :3, 3]
+        near = torch.cdist(t, pw) < self.radius[None, :, None] + 1e-6
+        b, lk, n = near.nonzero(as_tuple=True)
+        local = torch.einsum("kji,kj->ki", R[b, lk], pw[b, n] - t[b, lk])
+        d = torch.stack([self._inside(c, s, local) for c, s in zip(self.code, self.size)], 1)
+        d = d.gather(1, lk[:, None])[:, 0].clamp_min(0.0)
+        return (
+            torch.zeros(B * L, dtype=torch.float64).scatter_reduce(0, b * L + lk, d, reduce="amax").view(B, L)
+        )
+
+    def moved_by(self) -> torch.Tensor:
+        """(L, D) 1 where a flex DoF moves a tested link, found by turning each DoF (finite differences)."""
+        q = torch.as_tensor(self.hand.mid_q, dtype=torch.float64)[None]
+        base = self.kin.link_poses(q)[0, self.link_index]
+        out = torch.zeros(len(self.code), self.hand.dof, dtype=torch.float64)
+        for d in np.flatnonzero(self.hand.closing_direction != 0):
+            dq = q.clone()
+            dq[0, d] += 1e-3
+            moved = (self.kin.link_poses(dq)[0, self.link_index] - base).abs().amax(dim=(-1, -2)) > 1e-9
+            out[moved, d] = 1.0
+        return out
+
+    @torch.no_grad()
+    def curl(self, q: np.ndarray, T_object_wrist: np.ndarray, points: np.ndarray) -> np.ndarray:
+        """The per-joint refinement: each flex joint decides on the deepest of the links it moves."""
+        cfg = self.cfg
+        qt = torch.as_tensor(q, dtype=torch.float64).clone()
+        q0 = qt.clone()
+        T = torch.as_tensor(T_object_wrist, dtype=torch.float64)
+        P = torch.as_tensor(points, dtype=torch.float64)
+        pw = torch.einsum("bji,bnj->bni", T[:, :3, :3], P[None] - T[:, None, :3, 3])
+        moved_by = self.moved_by()
+        flex = moved_by.any(dim=0)
+        B, D = qt.shape
+        step = torch.full((B, D), cfg.step, dtype=torch.float64)
+        last = torch.zeros(B, D, dtype=torch.float64)
+        budget = torch.where(flex, cfg.max_close, 0.0).expand(B, D).clone()
+        for _ in range(cfg.max_iters):
+            link = self.link_depth(qt, pw)  # every link, every iteration
+            depth = (link[:, :, None] * moved_by[None]).amax(dim=1)
+            move = torch.zeros(B, D, dtype=torch.float64)
+            move[depth > cfg.tolerance] = -1.0
+            move[(depth <= cfg.min_depth) & (budget > 1e-6)] = 1.0
+            move[:, ~flex] = 0.0
+            if not move.any():
+                break
+            turned = (move != 0) & (last != 0) & (move != last)
+            step = torch.where(turned, step / 2, step)
+            amount = move * step
+            budget = budget - amount.clamp_min(0.0)
+            qt = torch.maximum(torch.minimum(qt + amount * self.span, self.upper), self.lower)
+            last = torch.where(move != 0, move, last)
+        limit = q0 + cfg.max_close * self.span.abs() * torch.sign(self.span)
+        qt = torch.where((qt - limit) * torch.sign(self.span) > 0, limit, qt)
+        return np.clip(qt.numpy(), self.hand.lower, self.hand.upper)
+
     @staticmethod
     def _inside(code: int, size: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
         """(K, 3) points in a primitive's frame -> (K,) signed depth inside it."""
@@ -225,6 +285,35 @@ def test_fast_refinement_equals_the_reference_for_other_configs(hand_name):
     for cfg in (RefineConfig(), RefineConfig(max_close=1.0, min_depth=0.0005), RefineConfig(close=False)):
         fast = ContactRefiner(hand, cfg).refine(q, Tb, pts)
         np.testing.assert_allclose(fast, ReferenceRefiner(hand, cfg).refine(q, Tb, pts), rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("hand_name", HANDS)
+@pytest.mark.parametrize("batch", [1, 24])
+def test_curl_decode_equals_the_per_joint_reference(hand_name, batch):
+    """The curl decode (every flex joint decided on the links it moves) returns the plain per-joint
+    algorithm's q, whose link-to-joint map comes from turning each joint rather than walking the tree."""
+    hand, pts, T, q_open = _scene(hand_name, *OBJECTS[hand_name][0])
+    q, Tb = _grasps(hand, T, q_open, batch, seed=batch + 3)
+    cfg = RefineConfig(min_depth=0.001, tolerance=0.003, max_close=1.0, per_joint=True)
+    fast = ContactRefiner(hand, cfg).refine(q, Tb, pts)
+    np.testing.assert_allclose(fast, ReferenceRefiner(hand, cfg).curl(q, Tb, pts), rtol=0, atol=1e-9)
+    finger_cfg = RefineConfig(min_depth=0.001, tolerance=0.003, max_close=1.0)
+    finger = ContactRefiner(hand, finger_cfg).refine(q, Tb, pts)
+    assert np.abs(fast - q).max() > 0.01 and (batch == 1 or np.abs(fast - finger).max() > 1e-3)
+
+
+@pytest.mark.parametrize("hand_name", HANDS)
+def test_which_joints_move_a_link_matches_turning_each_joint(hand_name):
+    """The curl decode's link-to-joint map (a walk up the tree, mimic followers as their leader) is the set
+    of flex joints whose turn moves the link; every proximal finger link is moved by fewer joints than the
+    fingertip, so a proximal touch leaves distal joints free."""
+    hand = load_hand(hand_name)
+    moved = ContactRefiner(hand).link_moved_by
+    np.testing.assert_array_equal(moved, ReferenceRefiner(hand, RefineConfig()).moved_by().numpy())
+    for f in range(len(hand.fingertips)):
+        rows = moved[ContactRefiner(hand).link_finger == f]
+        if len(rows) > 1:
+            assert rows.sum(axis=1).min() < rows.sum(axis=1).max()
 
 
 def test_a_depth_next_to_a_threshold_is_decided_in_float64():
