@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-TIMING = ("seconds", "created", "versions", "machine", "path", "source", "data", "test_data")
+TIMING = ("seconds", "created", "versions", "machine", "path", "source", "data", "test_data", "command")
 
 
 def _strip(x, key: str = ""):
