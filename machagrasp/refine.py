@@ -531,19 +531,50 @@ class ContactRefiner:
         )
 
     def _refine(self, q0: np.ndarray, root: np.ndarray, cloud: ObjectCloud) -> np.ndarray:
-        """(B, D) q, (B, 4, 4) object-to-wrist transforms, the cloud -> refined (B, D) q."""
-        cfg, F = self.cfg, self.finger_dofs
-        B, n_f = len(q0), len(F)
+        """(B, D) q, (B, 4, 4) object-to-wrist transforms, the cloud -> refined (B, D) q: each finger's flex
+        joints move together, on the finger's deepest link."""
+        eye = np.eye(len(self.finger_dofs))
+        return self._walk(q0, root, cloud, self.finger_dofs, self.finger_dofs, eye, per_link=False)
+
+    def _curl(self, q0: np.ndarray, root: np.ndarray, cloud: ObjectCloud) -> np.ndarray:
+        """:meth:`_refine` with every flex joint decided on its own: a joint's depth is the deepest of the
+        links it moves, so a joint stops (or opens) when one of them touches (or cuts in) while the joints
+        distal to a touching link, which do not move it, keep closing."""
+        moved_by = self.link_moved_by
+        joints = np.diag(moved_by.any(axis=0).astype(np.float64))
+        return self._walk(q0, root, cloud, joints, moved_by, moved_by, per_link=True)
+
+    def _walk(
+        self,
+        q0: np.ndarray,
+        root: np.ndarray,
+        cloud: ObjectCloud,
+        unit_dofs: np.ndarray,
+        group_dofs: np.ndarray,
+        group_units: np.ndarray,
+        *,
+        per_link: bool,
+    ) -> np.ndarray:
+        """The bisection onto the surface over decision units (fingers, or joints).
+
+        Args:
+            unit_dofs: (U, D) the joints each unit moves (with their closing signs' spans).
+            group_dofs: (G, D) the joints whose move changes a depth group's depth (fingers, or links).
+            group_units: (G, U) the groups whose depth decides each unit (the deepest of them).
+        """
+        cfg = self.cfg
+        B, U = len(q0), len(unit_dofs)
         q = q0.copy()
-        step = np.full((B, n_f), cfg.step)
-        last = np.zeros((B, n_f))  # last move per finger: +1 closed, -1 opened, 0 none
-        budget = np.full((B, n_f), cfg.max_close)  # closing allowed past the prediction
-        depth = self._decided_depth(q, root, cloud, np.ones((B, n_f), dtype=bool))
-        amount = np.zeros((B, n_f))
+        step = np.full((B, U), cfg.step)
+        last = np.zeros((B, U))  # last move per unit: +1 closed, -1 opened, 0 none
+        budget = np.where(unit_dofs.any(axis=1), cfg.max_close, 0.0) * np.ones((B, 1))  # closing left
+        groups = self._decided_depth(q, root, cloud, np.ones((B, len(group_dofs)), dtype=bool), per_link)
+        amount = np.zeros((B, U))
         for it in range(cfg.max_iters):
-            if it:  # only fingers whose joints just moved can change depth
-                changed = ((amount @ F) != 0).astype(np.float64) @ F.T > 0  # (B, n_f)
-                depth = np.where(changed, self._decided_depth(q, root, cloud, changed), depth)
+            if it:  # only groups whose joints just moved can change depth
+                changed = ((amount @ unit_dofs) != 0).astype(np.float64) @ group_dofs.T > 0  # (B, G)
+                groups = np.where(changed, self._decided_depth(q, root, cloud, changed, per_link), groups)
+            depth = np.max(np.where(group_units[None] > 0, groups[:, :, None], 0.0), axis=1)  # (B, U)
             move = self._moves(depth, budget)
             if not move.any():
                 break
@@ -551,42 +582,9 @@ class ContactRefiner:
             step = np.where(turned, step / 2, step)
             amount = move * step
             budget = budget - np.maximum(amount, 0.0)
-            q = np.maximum(np.minimum(q + (amount @ F) * self._span, self._upper), self._lower)
+            q = np.maximum(np.minimum(q + (amount @ unit_dofs) * self._span, self._upper), self._lower)
             last = np.where(move != 0, move, last)
-        # never close past the prediction by more than max_close (also for fingers that turned)
-        limit = q0 + cfg.max_close * np.abs(self._span) * np.sign(self._span)
-        q = np.where((q - limit) * np.sign(self._span) > 0, limit, q)
-        return np.clip(q, self.hand.lower, self.hand.upper)
-
-    def _curl(self, q0: np.ndarray, root: np.ndarray, cloud: ObjectCloud) -> np.ndarray:
-        """:meth:`_refine` with every flex joint decided on its own: a joint's depth is the deepest of the
-        links it moves, so a joint stops (or opens) when one of them touches (or cuts in) while the joints
-        distal to a touching link, which do not move it, keep closing."""
-        cfg, moved_by = self.cfg, self.link_moved_by
-        flex = moved_by.any(axis=0)  # (D,) flex joints that move a tested link
-        B, L = len(q0), len(moved_by)
-        q = q0.copy()
-        step = np.full((B, self.hand.dof), cfg.step)
-        last = np.zeros((B, self.hand.dof))
-        budget = np.where(flex, cfg.max_close, 0.0) * np.ones((B, 1))
-        link_depth = self._decided_depth(q, root, cloud, np.ones((B, L), dtype=bool), per_link=True)
-        amount = np.zeros((B, self.hand.dof))
-        for it in range(cfg.max_iters):
-            if it:  # only links moved by a joint that just moved can change depth
-                changed = ((amount != 0).astype(np.float64) @ moved_by.T) > 0  # (B, L)
-                link_depth = np.where(
-                    changed, self._decided_depth(q, root, cloud, changed, per_link=True), link_depth
-                )
-            depth = np.max(np.where(moved_by[None], link_depth[:, :, None], 0.0), axis=1)  # (B, D)
-            move = np.where(flex, self._moves(depth, budget), 0.0)
-            if not move.any():
-                break
-            turned = (move != 0) & (last != 0) & (move != last)
-            step = np.where(turned, step / 2, step)
-            amount = move * step
-            budget = budget - np.maximum(amount, 0.0)
-            q = np.maximum(np.minimum(q + amount * self._span, self._upper), self._lower)
-            last = np.where(move != 0, move, last)
+        # never close past the prediction by more than max_close (also for units that turned)
         limit = q0 + cfg.max_close * np.abs(self._span) * np.sign(self._span)
         q = np.where((q - limit) * np.sign(self._span) > 0, limit, q)
         return np.clip(q, self.hand.lower, self.hand.upper)
