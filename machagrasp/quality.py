@@ -1,0 +1,89 @@
+"""Analytic grasp quality: the Ferrari–Canny ε of the grasp wrench space, from contact points and normals.
+
+Each contact can push with a unit normal force inside its friction cone, linearised by ``n_edges`` edges
+``f_j = n + μ (cos θ_j t₁ + sin θ_j t₂)``, and (a soft finger, as MuJoCo's ``condim`` 4 contacts) twist about
+its normal by up to ``γ`` times that force. Every such force and torque ``(f, p × f + τ)`` is a wrench; the
+torques are divided by the object's radius ``ρ`` so that both halves are in newtons. The grasp wrench space is
+the convex hull of the contacts' primitive wrenches (the L∞ sum of unit normal forces, Ferrari and Canny's
+"Q∞"), and ε is the radius of the largest ball about the origin inside it: > 0 exactly when the grasp is in
+force closure (any external wrench can be resisted), 0 otherwise.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import ConvexHull, QhullError
+
+__all__ = ["contact_wrenches", "ferrari_canny"]
+
+
+def _tangents(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(C, 3) unit normals -> two (C, 3) unit tangents, orthogonal to each other and to the normal."""
+    helper = np.where(np.abs(n[:, :1]) < 0.9, np.array([[1.0, 0.0, 0.0]]), np.array([[0.0, 1.0, 0.0]]))
+    t1 = np.cross(n, helper)
+    t1 /= np.linalg.norm(t1, axis=1, keepdims=True)
+    return t1, np.cross(n, t1)
+
+
+def contact_wrenches(
+    points: np.ndarray,
+    normals: np.ndarray,
+    *,
+    friction: float = 1.0,
+    torsion: float = 0.0,
+    radius: float = 1.0,
+    n_edges: int = 8,
+) -> np.ndarray:
+    """The primitive wrenches of contacts.
+
+    Args:
+        points: (C, 3) contact points in the object frame (origin: the object's centre), metres.
+        normals: (C, 3) contact normals pointing *into* the object (the direction a finger pushes).
+        friction: Coulomb coefficient μ of the friction cone.
+        torsion: γ (m): a soft finger resists a twist about its normal up to γ times its normal force.
+        radius: ρ (m): torques are divided by it (the object's largest distance from its centre).
+        n_edges: edges of the linearised friction cone.
+
+    Returns (C * (n_edges + 2 * (torsion > 0)), 6) wrenches ``(f, τ / ρ)``.
+    """
+    p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    n = np.asarray(normals, dtype=np.float64).reshape(-1, 3)
+    n = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+    t1, t2 = _tangents(n)
+    theta = 2 * np.pi * np.arange(n_edges) / n_edges
+    f = n[:, None] + friction * (
+        np.cos(theta)[None, :, None] * t1[:, None] + np.sin(theta)[None, :, None] * t2[:, None]
+    )
+    f = f.reshape(-1, 3)  # (C * n_edges, 3)
+    tau = np.cross(np.repeat(p, n_edges, axis=0), f)
+    w = [np.concatenate([f, tau / radius], axis=1)]
+    if torsion > 0:
+        for sign in (1.0, -1.0):
+            w.append(np.concatenate([n, (np.cross(p, n) + sign * torsion * n) / radius], axis=1))
+    return np.concatenate(w)
+
+
+def ferrari_canny(
+    points: np.ndarray,
+    normals: np.ndarray,
+    *,
+    friction: float = 1.0,
+    torsion: float = 0.0,
+    radius: float | None = None,
+    n_edges: int = 8,
+) -> float:
+    """Ferrari–Canny ε (N, for unit normal forces) of contacts ``points`` (C, 3) with inward ``normals``
+    (C, 3): the distance from the origin to the nearest facet of the grasp wrench space's hull, 0 when the
+    origin is not strictly inside it (no force closure; fewer than two contacts never are). ``radius``
+    defaults to the contacts' largest distance from the origin. See :func:`contact_wrenches`."""
+    p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    if len(p) < 2:
+        return 0.0
+    rho = float(radius) if radius is not None else max(float(np.linalg.norm(p, axis=1).max()), 1e-6)
+    w = contact_wrenches(p, normals, friction=friction, torsion=torsion, radius=rho, n_edges=n_edges)
+    try:
+        hull = ConvexHull(w)
+    except (QhullError, ValueError):  # degenerate: the wrenches span fewer than 6 dimensions
+        return 0.0
+    offsets = -hull.equations[:, -1]  # facet planes a·x + b <= 0 inside, |a| = 1: distance = -b
+    return max(0.0, float(offsets.min()))

@@ -1,0 +1,60 @@
+"""The Ferrari–Canny ε on textbook cases: opposed soft fingers on a box are in force closure, one finger or
+two frictionless ones are not, three fingers around a circle hold, and ε grows with friction and is
+invariant to turning the whole grasp."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from machagrasp.quality import contact_wrenches, ferrari_canny
+
+
+def _opposed(a: float = 0.03) -> tuple[np.ndarray, np.ndarray]:
+    """Two fingers pressing a box's opposite faces along x (normals point into the box)."""
+    return np.array([[a, 0, 0], [-a, 0, 0]]), np.array([[-1.0, 0, 0], [1.0, 0, 0]])
+
+
+def test_two_opposed_frictional_soft_fingers_on_a_box_are_in_force_closure() -> None:
+    p, n = _opposed()
+    assert ferrari_canny(p, n, friction=1.0, torsion=0.02) > 0.05
+
+
+def test_one_finger_is_not_and_neither_are_frictionless_or_hard_opposed_fingers() -> None:
+    p, n = _opposed()
+    assert ferrari_canny(p[:1], n[:1], friction=1.0, torsion=0.02) == 0.0
+    assert ferrari_canny(p, n, friction=0.0, torsion=0.02) == 0.0  # no tangential resistance
+    # hard point contacts on one line cannot resist a twist about that line
+    assert ferrari_canny(p, n, friction=1.0, torsion=0.0) == 0.0
+    # two fingers pushing the same way from the same side: never closure
+    assert ferrari_canny(p, np.array([[-1.0, 0, 0], [-1.0, 0, 0]]), friction=1.0, torsion=0.02) == 0.0
+
+
+def test_three_fingers_around_a_cylinder_hold_and_epsilon_follows_friction() -> None:
+    ang = 2 * np.pi * np.arange(3) / 3
+    p = 0.04 * np.stack([np.cos(ang), np.sin(ang), np.zeros(3)], axis=1)
+    n = -p / 0.04
+    eps = [ferrari_canny(p, n, friction=mu, torsion=0.01) for mu in (0.3, 0.6, 1.0)]
+    assert 0 < eps[0] < eps[1] < eps[2]
+
+
+def test_epsilon_is_invariant_to_a_rotation_of_the_whole_grasp() -> None:
+    rng = np.random.default_rng(0)
+    ang = 2 * np.pi * np.arange(4) / 4 + 0.3
+    p = 0.05 * np.stack([np.cos(ang), np.sin(ang), 0.3 * np.cos(2 * ang)], axis=1)
+    n = -p / np.linalg.norm(p, axis=1, keepdims=True)
+    R = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+    R *= np.sign(np.linalg.det(R))
+    e0 = ferrari_canny(p, n, friction=0.8, torsion=0.01, n_edges=16)
+    e1 = ferrari_canny(p @ R.T, n @ R.T, friction=0.8, torsion=0.01, n_edges=16)
+    assert e0 > 0 and e1 == pytest.approx(e0, rel=0.03)  # the linearised cones turn with their tangents
+
+
+def test_wrenches_are_unit_normal_forces_inside_the_cone() -> None:
+    p, n = _opposed()
+    w = contact_wrenches(p, n, friction=0.5, torsion=0.02, radius=0.03, n_edges=6)
+    assert w.shape == (2 * 6 + 4, 6)
+    f = w[:12, :3]
+    normal = np.repeat(n, 6, axis=0)
+    assert np.allclose(np.sum(f * normal, axis=1), 1.0)
+    assert np.allclose(np.linalg.norm(f - normal, axis=1), 0.5)
