@@ -11,10 +11,16 @@ force closure (any external wrench can be resisted), 0 otherwise.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
-__all__ = ["contact_wrenches", "ferrari_canny"]
+if TYPE_CHECKING:
+    from .hand import HandModel
+
+__all__ = ["AnalyticQuality", "analytic_quality", "contact_wrenches", "ferrari_canny"]
 
 
 def _tangents(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -87,3 +93,65 @@ def ferrari_canny(
         return 0.0
     offsets = -hull.equations[:, -1]  # facet planes a·x + b <= 0 inside, |a| = 1: distance = -b
     return max(0.0, float(offsets.min()))
+
+
+@dataclass(frozen=True)
+class AnalyticQuality:
+    """Physics-free qualities of B grasps of one hand and object (:func:`analytic_quality`)."""
+
+    epsilon: np.ndarray
+    """(B,) Ferrari–Canny ε of the touching links' contacts."""
+    contacts: np.ndarray
+    """(B,) int: links touching the object (within the reach)."""
+    fingers: np.ndarray
+    """(B,) int: fingers with a touching link."""
+    penetration: np.ndarray
+    """(B,) m: the deepest an object point lies inside a link (0 when none does)."""
+
+    def heuristic(self, penetration_limit: float = 0.005) -> np.ndarray:
+        """(B,) a contact-count score: fingers touching, then links touching, zero past the penetration limit
+        (the hold test fails a grasp that cuts in deeper)."""
+        score = self.fingers + self.contacts / 100.0
+        return np.where(self.penetration > penetration_limit, 0.0, score)
+
+
+def analytic_quality(
+    hand: HandModel,
+    q: np.ndarray,
+    T_object_wrist: np.ndarray,
+    points: np.ndarray,
+    normals: np.ndarray,
+    *,
+    friction: float = 1.0,
+    torsion: float = 0.02,
+    reach: float = 0.003,
+) -> AnalyticQuality:
+    """ε and the contact counts of grasps (q (B, D), T_object_wrist (B, 4, 4)) on an object given by its
+    surface ``points`` and outward ``normals`` (N, 3, object frame). A link touches where an object point
+    lies inside its collision primitive or within ``reach`` of it; the contact's normal is the surface's,
+    reversed. ``friction`` and ``torsion`` default to the strict hold test's (MuJoCo's sliding and
+    torsional coefficients)."""
+    from .refine import ContactRefiner
+
+    c = ContactRefiner(hand).contacts(q, T_object_wrist, points, normals, reach)
+    rho = max(float(np.linalg.norm(np.asarray(points), axis=1).max()), 1e-6)
+    touching = c.touching
+    eps = np.array(
+        [
+            ferrari_canny(
+                c.point[b][touching[b]],
+                -c.normal[b][touching[b]],
+                friction=friction,
+                torsion=torsion,
+                radius=rho,
+            )
+            for b in range(len(touching))
+        ]
+    )
+    fingers = np.array([len(np.unique(c.link_finger[t])) for t in touching], dtype=np.int64)
+    pen = (
+        np.where(touching, np.maximum(c.depth, 0.0), 0.0).max(axis=1)
+        if touching.size
+        else np.zeros(len(touching))
+    )
+    return AnalyticQuality(eps, touching.sum(axis=1), fingers, pen)

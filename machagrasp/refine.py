@@ -465,6 +465,44 @@ class ContactRefiner:
             return np.zeros(everything.shape)
         return np.maximum(self._raw_depth(q, _inverse(T), object_cloud(points), everything, None), 0.0)
 
+    def contacts(
+        self,
+        q: np.ndarray,
+        T_object_wrist: np.ndarray,
+        points: np.ndarray,
+        normals: np.ndarray,
+        reach: float = 0.003,
+    ) -> Contacts:
+        """Where the links of grasps touch the object: for each grasp and tested link, the object point
+        deepest in (or, within ``reach`` m, nearest to) the link's primitive, with its surface normal.
+
+        Args:
+            q: (B, D) articulations; T_object_wrist: (B, 4, 4) wrist poses.
+            points, normals: (N, 3) object surface points and outward unit normals (object frame).
+        """
+        q = np.atleast_2d(np.asarray(q, dtype=np.float64))
+        T = np.asarray(T_object_wrist, dtype=np.float64).reshape(-1, 4, 4)
+        P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        N = np.asarray(normals, dtype=np.float64).reshape(-1, 3)
+        B, L = len(q), len(self.link_finger)
+        if self._chain is None or B == 0 or len(P) == 0:
+            return Contacts(
+                np.full((B, L), -np.inf), np.zeros((B, L, 3)), np.zeros((B, L, 3)), self.link_finger
+            )
+        W = self._chain.inverse_poses(q, _inverse(T))  # (B, n_frames, 4, 4) object -> frames
+        M = self._prim_link[None] @ W[:, self._chain.frame_of]  # (B, L, 3, 4): object -> primitive frames
+        best = np.zeros((B, L), dtype=np.int64)
+        d = np.zeros((B, L))
+        for i in range(0, B, 16):  # bounds the (b, L, 3, N) working set
+            Mi = M[i : i + 16]
+            local = np.einsum("blij,nj->blin", Mi[..., :3], P) + Mi[..., 3][..., None]  # (b, L, 3, N)
+            depth = np.stack(
+                [self._exact.inside_depth(np.full(len(Mi), k), local[:, k]) for k in range(L)], axis=1
+            )  # (b, L, N) signed depth inside each primitive
+            best[i : i + 16] = depth.argmax(axis=2)
+            d[i : i + 16] = np.take_along_axis(depth, best[i : i + 16, :, None], axis=2)[..., 0]
+        return Contacts(np.where(d >= -reach, d, -np.inf), P[best], N[best], self.link_finger)
+
     def _decided_depth(
         self, q: np.ndarray, root: np.ndarray, cloud: ObjectCloud, groups: np.ndarray, per_link: bool = False
     ) -> np.ndarray:
@@ -597,6 +635,26 @@ class ContactRefiner:
         if cfg.close:
             move = np.where((depth <= cfg.min_depth) & (budget > 1e-6), 1.0, move)
         return move
+
+
+@dataclass(frozen=True)
+class Contacts:
+    """Per grasp and tested link of :meth:`ContactRefiner.contacts`: the contact, if the link touches."""
+
+    depth: np.ndarray
+    """(B, L) m the contact point lies inside the link's primitive (negative: outside, by at most the reach;
+    -inf: no contact)."""
+    point: np.ndarray
+    """(B, L, 3) the contact point (object frame)."""
+    normal: np.ndarray
+    """(B, L, 3) the object's outward surface normal there."""
+    link_finger: np.ndarray
+    """(L,) the finger of each tested link."""
+
+    @property
+    def touching(self) -> np.ndarray:
+        """(B, L) bool: the link touches (within the reach)."""
+        return np.isfinite(self.depth)
 
 
 def _n_points(points: np.ndarray | ObjectCloud) -> int:

@@ -58,3 +58,26 @@ def test_wrenches_are_unit_normal_forces_inside_the_cone() -> None:
     normal = np.repeat(n, 6, axis=0)
     assert np.allclose(np.sum(f * normal, axis=1), 1.0)
     assert np.allclose(np.linalg.norm(f - normal, axis=1), 0.5)
+
+
+def test_analytic_quality_of_oracle_grasps_tells_holds_from_drops() -> None:
+    """On closing-oracle grasps of a box, ε is 0 wherever fewer than two fingers touch, and the grasps that
+    hold have the larger ε on average."""
+    from machagrasp.hand import load_hand
+    from machagrasp.objects import procedural
+    from machagrasp.quality import analytic_quality
+    from machagrasp.sim import HoldTester, oracle_grasp, propose_wrist_poses
+
+    hand, obj = load_hand("allegro"), procedural.generate("box", 3)
+    tester = HoldTester(hand, obj)
+    pts, nrm = obj.sample_surface(2048, 0)
+    props = propose_wrist_poses(tester.scene, pts, nrm, 12, np.random.default_rng(0))
+    grasps = [oracle_grasp(tester, T, q) for T, q in zip(props.T_object_wrist, props.q_open, strict=True)]
+    T = np.stack([g.T_object_wrist for g in grasps])
+    q = np.stack([g.q for g in grasps])
+    a = analytic_quality(hand, q, T, pts, nrm)
+    ok = np.array([g.hold.success for g in grasps])
+    assert a.epsilon.shape == (len(grasps),) and (a.epsilon >= 0).all()
+    assert (a.epsilon[a.fingers < 2] == 0).all()
+    assert ok.any() and (~ok).any() and a.epsilon[ok].mean() > a.epsilon[~ok].mean()
+    assert (a.heuristic() >= 0).all() and (a.contacts >= a.fingers).all()

@@ -517,3 +517,22 @@ def test_predict_refines_with_the_cached_cloud(allegro_on_sphere):
     assert model._clouds[obj.object_id] is cloud
     np.testing.assert_array_equal(model.contact_refine(hand, obj, T, q_net), expected)
     assert len(model._clouds) == 1
+
+
+@pytest.mark.parametrize("hand_name", ["allegro", "shadowhand"])
+def test_contacts_agree_with_the_refinements_depth(hand_name):
+    """Each finger's deepest contact is the refinement's depth of that finger; a contact's point is an
+    object point, with its own normal, and lies within the reach of the link."""
+    hand, pts, T, q_open = _scene(hand_name, *OBJECTS[hand_name][0])
+    q, Tb = _grasps(hand, T, q_open, 12, seed=5)
+    normals = pts / np.linalg.norm(pts, axis=1, keepdims=True)  # any unit vectors: they are only carried
+    ref = ContactRefiner(hand)
+    c = ref.contacts(q, Tb, pts, normals, reach=0.003)
+    per_finger = np.zeros((len(q), len(hand.fingertips)))
+    np.maximum.at(per_finger, (slice(None), c.link_finger), np.where(c.touching, np.maximum(c.depth, 0), 0))
+    np.testing.assert_allclose(per_finger, ref.depth(q, Tb, pts), rtol=0, atol=1e-12)
+    assert c.touching.any() and (~c.touching).any()
+    hit = np.argwhere(c.touching)
+    idx = [int(np.argmin(np.linalg.norm(pts - c.point[b, k], axis=1))) for b, k in hit]
+    assert np.allclose(pts[idx], c.point[c.touching]) and np.allclose(normals[idx], c.normal[c.touching])
+    assert (c.depth[c.touching] >= -0.003).all()
