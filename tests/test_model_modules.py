@@ -659,3 +659,72 @@ def test_conditioned_token_projection_matches_reference() -> None:
     c64 = torch.randn(2, 20, dtype=torch.float64)
     proj64 = proj.double()
     assert torch.allclose(proj64(e64, c64), proj64.reference(e64, c64), atol=1e-10)
+
+
+def _hyp_config(h: int) -> mm.ModelConfig:
+    cfg = tiny_config()
+    return dataclasses.replace(cfg, amplitude=dataclasses.replace(cfg.amplitude, n_hypotheses=h))
+
+
+def test_hypotheses_are_masked_per_hand_and_the_first_is_the_single_answer() -> None:
+    torch.manual_seed(0)
+    net = mm.MachaGraspNet(_hyp_config(4)).eval()
+    inputs = _net_inputs([random_hand(7, 3, seed=8), random_hand(12, 10, seed=9)], 40)
+    with torch.no_grad():
+        morph = net.encode_hand(*inputs[:6])
+        f_obj = net.encode_object(inputs[6])
+        a = net.predict_hypotheses(morph, f_obj, inputs[7], inputs[8])
+        first = net.predict_amplitudes(morph, f_obj, inputs[7], inputs[8])
+    assert a.shape == (2, 4, 9) and net.n_hypotheses == 4
+    assert torch.equal(a[:, 0], first)
+    assert bool((a[0, :, 3:] == 0).all()) and bool((a[0, :, :3] != 0).all())
+    assert not torch.allclose(a[:, 0], a[:, 1])  # distinct heads propose distinct amplitudes
+
+
+def test_one_hypothesis_keeps_the_single_output_parameters() -> None:
+    """A one-hypothesis network has exactly the parameter names and shapes of the paper's model, so every
+    checkpoint made before hypotheses loads unchanged."""
+    one = mm.MachaGraspNet(_hyp_config(1)).state_dict()
+    many = mm.MachaGraspNet(_hyp_config(3)).state_dict()
+    head = "amplitude_predictor.heads"
+    assert one[f"{head}.w2"].shape == (9, 8) and one[f"{head}.b2"].shape == (9,)
+    assert many[f"{head}.w2"].shape == (9, 8, 3) and many[f"{head}.b2"].shape == (9, 3)
+    assert set(one) == set(many)
+
+
+def test_winner_takes_all_is_zero_when_one_hypothesis_matches_the_label() -> None:
+    q_true = torch.tensor([[0.3, -0.2, 0.0, 0.0]])
+    mask = torch.tensor([[True, True, False, False]])
+    hyps = torch.stack([q_true[0] + 0.5, q_true[0], q_true[0] - 0.3])[None].requires_grad_(True)  # (1, 3, 4)
+    hyps.data[0, :, 2:] = 7.0  # padding changes nothing
+    w = torch.ones(1, 4)
+    errors = mm.articulation_errors(hyps, q_true, w, mask)
+    assert errors.shape == (1, 3) and float(errors[0, 1].detach()) == 0.0
+    loss = mm.winner_takes_all(errors, relax=0.0)
+    assert float(loss) == 0.0
+    loss.backward()
+    assert hyps.grad is not None and float(hyps.grad.abs().sum()) == 0.0  # the winner is already exact
+    wrong = mm.winner_takes_all(mm.articulation_errors(hyps.detach() + 0.1, q_true, w, mask), relax=0.0)
+    assert float(wrong) == pytest.approx(0.01)  # the best is 0.1 off on both DoF
+    relaxed = mm.winner_takes_all(errors.detach(), relax=0.5)
+    assert float(relaxed) == pytest.approx(0.5 * float(errors.mean()))
+    # with one hypothesis it is KAL itself
+    assert torch.allclose(
+        mm.articulation_errors(hyps[:, :1], q_true, w, mask).mean(), mm.kal_loss(hyps[:, 0], q_true, w, mask)
+    )
+    with pytest.raises(ConfigError, match="relax"):
+        mm.winner_takes_all(errors, relax=1.5)
+
+
+def test_wta_moves_only_the_winner_toward_the_label() -> None:
+    """One gradient step of pure winner-takes-all moves the nearest hypothesis toward the label and leaves
+    the others where they are; relaxed, the others move a little too."""
+    q_true = torch.tensor([[1.0, 1.0]])
+    mask = torch.ones(1, 2, dtype=torch.bool)
+    w = torch.ones(1, 2)
+    for relax, others_move in ((0.0, False), (0.2, True)):
+        hyps = torch.tensor([[[0.8, 0.9], [-1.0, 0.0], [3.0, 3.0]]], requires_grad=True)
+        mm.winner_takes_all(mm.articulation_errors(hyps, q_true, w, mask), relax).backward()
+        g = hyps.grad[0]
+        assert float(g[0].abs().sum()) > 0 and bool((g[0] < 0).all())  # the winner moves up, toward 1
+        assert (float(g[1:].abs().sum()) > 0) == others_move

@@ -32,9 +32,11 @@ from ._autoencoder import chamfer_distance as chamfer_distance
 from ._checks import dof_mask_from_dof as dof_mask_from_dof
 from ._embodiment_transformer import EmbodimentTransformer as EmbodimentTransformer
 from ._embodiment_transformer import EmbodimentTransformerConfig as EmbodimentTransformerConfig
+from ._losses import articulation_errors as articulation_errors
 from ._losses import eigengrasp_loss as eigengrasp_loss
 from ._losses import kal_loss as kal_loss
 from ._losses import mse_loss as mse_loss
+from ._losses import winner_takes_all as winner_takes_all
 from ._machagrasp import GraspPrediction as GraspPrediction
 from ._machagrasp import MachaGraspNet as MachaGraspNet
 from ._model_config import ModelConfig as ModelConfig

@@ -56,14 +56,18 @@ class AmplitudeConfig:
     """Which ``local_points`` of the object's cloud: the ``first`` ones (a uniform sample of the whole surface)
     or the ``nearest`` to the wrist (the patch of surface the hand faces, in detail)."""
 
-    NEW_FIELDS: ClassVar[tuple[str, ...]] = ("local_points", "local_dim", "local_select")
+    n_hypotheses: int = 1
+    """Articulations proposed per wrist pose: each amplitude head gives this many amplitudes, one per
+    hypothesis (trained winner-takes-all, so that together they cover the labels' modes)."""
+
+    NEW_FIELDS: ClassVar[tuple[str, ...]] = ("local_points", "local_dim", "local_select", "n_hypotheses")
     """Fields added after the first checkpoints; a checkpoint without them loads with the defaults, which
     leave the model as it was."""
 
     def __post_init__(self) -> None:
         if self.activation not in ("relu", "gelu"):
             raise ConfigError(f"AmplitudeConfig.activation must be relu or gelu, got {self.activation!r}")
-        if min(self.d_model, self.n_layers, self.n_heads, self.d_ff, self.head_hidden) < 1:
+        if min(self.d_model, self.n_layers, self.n_heads, self.d_ff, self.head_hidden, self.n_hypotheses) < 1:
             raise ConfigError(f"AmplitudeConfig sizes must be >= 1, got {self}")
         if self.d_model % self.n_heads:
             raise ConfigError(f"d_model={self.d_model} is not divisible by n_heads={self.n_heads}")
@@ -154,7 +158,9 @@ class AmplitudePredictor(nn.Module):
         self.encoder = nn.TransformerEncoder(
             layer, cfg.n_layers, norm=nn.LayerNorm(cfg.d_model), enable_nested_tensor=False
         )
-        self.heads = PerTokenMLP(cfg.d_model, cfg.head_hidden, n_eigengrasps, cfg.activation)
+        self.heads = PerTokenMLP(
+            cfg.d_model, cfg.head_hidden, n_eigengrasps, cfg.activation, cfg.n_hypotheses
+        )
         # Standardisation of the object feature (training-set statistics; saved in the state dict).
         self.obj_mean: Tensor
         self.obj_std: Tensor
@@ -181,7 +187,21 @@ class AmplitudePredictor(nn.Module):
         R: Tensor,
         points: Tensor | None = None,
     ) -> Tensor:
-        """Predict amplitudes.
+        """The first hypothesis's amplitudes ``a (B, K)`` (the only one for ``n_hypotheses = 1``); see
+        :meth:`hypotheses`."""
+        return self.hypotheses(E, m, dof_mask, f_obj, t, R, points)[:, 0]
+
+    def hypotheses(
+        self,
+        E: Tensor,
+        m: Tensor,
+        dof_mask: Tensor,
+        f_obj: Tensor,
+        t: Tensor,
+        R: Tensor,
+        points: Tensor | None = None,
+    ) -> Tensor:
+        """Predict every hypothesis's amplitudes.
 
         Args:
             E: ``(B, K, D_max)`` eigengrasps (zero beyond dof).
@@ -194,7 +214,8 @@ class AmplitudePredictor(nn.Module):
                 when ``cfg.local_points > 0``, which uses ``local_points`` of them (``cfg.local_select``).
 
         Each input may instead have batch size 1 and is then shared by the whole batch (a cached hand or
-        object with many wrist poses). Returns ``a (B, K)``, exactly zero for ``k >= dof``.
+        object with many wrist poses). Returns ``a (B, H, K)`` (H = ``cfg.n_hypotheses``), exactly zero for
+        ``k >= dof``.
         """
         K, D = self.n_eigengrasps, self.d_max
         check_tensor("E", E, (None, K, D), spec=f"(B, {K}, {D})", kind="float")
@@ -226,7 +247,9 @@ class AmplitudePredictor(nn.Module):
         # Eigengrasps k >= dof are padding keys; keep all keys for a (degenerate) dof = 0 row to avoid NaN.
         key_pad = ~k_mask & k_mask.any(dim=-1, keepdim=True)
         z = self.encoder(x, src_key_padding_mask=key_pad if bool(key_pad.any()) else None)  # (B, K, d)
-        return self.heads(z).masked_fill(~k_mask, 0.0)  # (B, K)
+        a = self.heads(z)  # (B, K) or (B, K, H)
+        a = a[:, None] if a.dim() == 2 else a.transpose(1, 2)  # (B, H, K)
+        return a.masked_fill(~k_mask[:, None], 0.0)
 
 
 def decode(a: Tensor, E: Tensor) -> Tensor:

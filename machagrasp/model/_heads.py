@@ -41,18 +41,23 @@ class MultiHeadMLP(nn.Module):
 
 
 class PerTokenMLP(nn.Module):
-    """``n_tokens`` independent MLPs ``in_dim → hidden → 1``; head ``k`` reads token ``k`` only.
+    """``n_tokens`` independent MLPs ``in_dim → hidden → n_out``; head ``k`` reads token ``k`` only.
 
-    ``x (B, n_tokens, in_dim)`` → ``(B, n_tokens)``. ``activation`` is ``"relu"`` or ``"gelu"``.
+    ``x (B, n_tokens, in_dim)`` → ``(B, n_tokens)`` for ``n_out = 1``, else ``(B, n_tokens, n_out)``.
+    ``activation`` is ``"relu"`` or ``"gelu"``.
     """
 
-    def __init__(self, in_dim: int, hidden: int, n_tokens: int, activation: str = "gelu") -> None:
+    def __init__(
+        self, in_dim: int, hidden: int, n_tokens: int, activation: str = "gelu", n_out: int = 1
+    ) -> None:
         super().__init__()
         self.act = F.relu if activation == "relu" else F.gelu
+        self.n_out = n_out
         self.w1 = nn.Parameter(torch.empty(n_tokens, in_dim, hidden))
         self.b1 = nn.Parameter(torch.empty(n_tokens, hidden))
-        self.w2 = nn.Parameter(torch.empty(n_tokens, hidden))
-        self.b2 = nn.Parameter(torch.empty(n_tokens))
+        out = () if n_out == 1 else (n_out,)  # one output keeps the single-output parameter shapes
+        self.w2 = nn.Parameter(torch.empty(n_tokens, hidden, *out))
+        self.b2 = nn.Parameter(torch.empty(n_tokens, *out))
         _uniform_(self.w1, in_dim)
         _uniform_(self.b1, in_dim)
         _uniform_(self.w2, hidden)
@@ -60,4 +65,6 @@ class PerTokenMLP(nn.Module):
 
     def forward(self, x: Tensor) -> Tensor:
         h = self.act(torch.einsum("bki,kih->bkh", x, self.w1) + self.b1)  # (B, K, hidden)
-        return (h * self.w2).sum(-1) + self.b2  # (B, K)
+        if self.n_out == 1:
+            return (h * self.w2).sum(-1) + self.b2  # (B, K)
+        return torch.einsum("bkh,kho->bko", h, self.w2) + self.b2  # (B, K, n_out)

@@ -68,3 +68,36 @@ def mse_loss(q_pred: Tensor, q_true: Tensor, dof_mask: Tensor) -> Tensor:
     """Per-sample mean squared joint error over valid DoF, averaged over the batch (KAL with w = 1)."""
     check_tensor("q_pred", q_pred, (None, None), spec="(B, D)", kind="float")
     return kal_loss(q_pred, q_true, torch.ones_like(q_pred), dof_mask)
+
+
+def articulation_errors(q_pred: Tensor, q_true: Tensor, weights: Tensor, dof_mask: Tensor) -> Tensor:
+    """Per sample and hypothesis, KAL's ``(1/d) Σ_{j<d} w_j (q_j − q*_j)²`` (``weights`` of ones: MSE).
+
+    Args:
+        q_pred: ``(B, H, D)`` H hypotheses per sample.
+        q_true: ``(B, D)``; weights: ``(B, D)``; dof_mask: ``(B, D)`` bool, True at valid DoF.
+
+    Returns ``(B, H)``.
+    """
+    check_tensor("q_pred", q_pred, (None, None, None), spec="(B, H, D)", kind="float")
+    B, _, D = q_pred.shape
+    for name, x in (("q_true", q_true), ("weights", weights)):
+        check_tensor(name, x, (B, D), spec="(B, D)", kind="float")
+    check_tensor("dof_mask", dof_mask, (B, D), spec="(B, D)", kind="bool")
+    dof = dof_mask.sum(dim=-1)  # (B,)
+    if bool((dof < 1).any()):
+        raise ConfigError("articulation_errors: every sample needs dof >= 1")
+    mask = dof_mask[:, None, :]
+    sq = _masked(q_pred - q_true[:, None], mask) ** 2  # (B, H, D)
+    return (_masked(weights[:, None], mask) * sq).sum(dim=-1) / dof[:, None].to(sq.dtype)
+
+
+def winner_takes_all(errors: Tensor, relax: float = 0.0) -> Tensor:
+    """The multiple-hypothesis loss of per-hypothesis errors ``(B, H)``: each sample's best hypothesis,
+    ``(1 - relax) min_h + relax mean_h``, averaged over the batch. ``relax > 0`` keeps every hypothesis
+    learning (none is left behind, never the winner); 0 is pure winner-takes-all."""
+    check_tensor("errors", errors, (None, None), spec="(B, H)", kind="float")
+    if not 0.0 <= relax <= 1.0:
+        raise ConfigError(f"relax must be in [0, 1], got {relax}")
+    best = errors.min(dim=1).values
+    return ((1.0 - relax) * best + relax * errors.mean(dim=1)).mean()

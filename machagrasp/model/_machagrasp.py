@@ -79,6 +79,19 @@ class MachaGraspNet(nn.Module):
         out: Tensor = self.amplitude_predictor(morph.E, morph.m, morph.dof_mask, f_obj, t, R, points)
         return out
 
+    def predict_hypotheses(
+        self, morph: MorphologyOutput, f_obj: Tensor, t: Tensor, R: Tensor, points: Tensor | None = None
+    ) -> Tensor:
+        """:meth:`predict_amplitudes` for every hypothesis: ``a (B, H, K)`` (H = ``amplitude.n_hypotheses``)."""
+        out: Tensor = self.amplitude_predictor.hypotheses(
+            morph.E, morph.m, morph.dof_mask, f_obj, t, R, points
+        )
+        return out
+
+    @property
+    def n_hypotheses(self) -> int:
+        return self.cfg.amplitude.n_hypotheses
+
     @property
     def uses_local_points(self) -> bool:
         """Whether :meth:`predict_amplitudes` needs the object's points (``amplitude.local_points > 0``)."""

@@ -41,6 +41,9 @@ class RunOptions:
     freeze_morphology: bool = False
     """Keep the morphology encoder fixed (fine-tuning ablation)."""
     log_every: int = 20
+    wta_relax: float = 0.05
+    """For a network with several hypotheses: the share of the articulation loss spread over all of them
+    (the rest is the best one's), so that none stops learning."""
 
 
 @dataclass(frozen=True)
@@ -67,13 +70,19 @@ class TrainConfig(RunOptions):
     """Object points the amplitude predictor sees in the wrist frame (0: none, the paper's model)."""
     local_select: Literal["first", "nearest"] = "first"
     """Which of the cloud's points: a uniform sample (``first``) or the ``nearest`` to the wrist."""
+    hypotheses: int = 1
+    """Articulations the amplitude predictor proposes per wrist pose, trained winner-takes-all (1: one, the
+    paper's model)."""
 
 
 def preset_config(
-    name: str, local_points: int = 0, local_select: Literal["first", "nearest"] = "first"
+    name: str,
+    local_points: int = 0,
+    local_select: Literal["first", "nearest"] = "first",
+    hypotheses: int = 1,
 ) -> ModelConfig:
     """The model configuration of a ``--preset``, optionally seeing ``local_points`` object points in the
-    wrist frame (chosen by ``local_select``)."""
+    wrist frame (chosen by ``local_select``) and proposing ``hypotheses`` articulations per wrist pose."""
     if name == "cpu":
         cfg = ModelConfig.cpu()
     elif name == "paper":
@@ -85,4 +94,6 @@ def preset_config(
     if local_points:
         amp = replace(cfg.amplitude, local_points=local_points, local_select=local_select)
         cfg = replace(cfg, amplitude=amp)
+    if hypotheses != 1:
+        cfg = replace(cfg, amplitude=replace(cfg.amplitude, n_hypotheses=hypotheses))
     return cfg

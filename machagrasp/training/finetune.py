@@ -21,6 +21,7 @@ from .train import train
 
 SET_FROM_CHECKPOINT = (
     "hands",
+    "hypotheses",
     "init_checkpoint",
     "local_points",
     "local_select",

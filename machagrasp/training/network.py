@@ -29,7 +29,8 @@ def build_network(cfg: TrainConfig) -> tuple[MachaGraspNet, dict[str, Any]]:
     if cfg.init_checkpoint:
         net, meta = load_checkpoint(cfg.init_checkpoint)
     else:
-        net, meta = MachaGraspNet(preset_config(cfg.preset, cfg.local_points, cfg.local_select)), {}
+        model_cfg = preset_config(cfg.preset, cfg.local_points, cfg.local_select, cfg.hypotheses)
+        net, meta = MachaGraspNet(model_cfg), {}
         ae_path = cfg.pretrained_objects or static_assets() / "checkpoints" / DEFAULT_AE
         if Path(ae_path).is_file():
             net.object_encoder.load_state_dict(load_autoencoder(Path(ae_path), net.cfg).state_dict())

@@ -110,7 +110,7 @@ def _trainer(
     )
     if not cfg.init_checkpoint:
         normalise_object_features(net, feats, train_set)
-    step = TrainStep(net, cfg.loss)
+    step = TrainStep(net, cfg.loss, cfg.wta_relax)
     model: nn.Module = step
     if world > 1:
         model = nn.parallel.DistributedDataParallel(step, find_unused_parameters=cfg.freeze_morphology)
