@@ -701,13 +701,13 @@ def test_winner_takes_all_is_zero_when_one_hypothesis_matches_the_label() -> Non
     errors = mm.articulation_errors(hyps, q_true, w, mask)
     assert errors.shape == (1, 3) and float(errors[0, 1].detach()) == 0.0
     loss = mm.winner_takes_all(errors, relax=0.0)
-    assert float(loss) == 0.0
+    assert float(loss.detach()) == 0.0
     loss.backward()
     assert hyps.grad is not None and float(hyps.grad.abs().sum()) == 0.0  # the winner is already exact
     wrong = mm.winner_takes_all(mm.articulation_errors(hyps.detach() + 0.1, q_true, w, mask), relax=0.0)
     assert float(wrong) == pytest.approx(0.01)  # the best is 0.1 off on both DoF
     relaxed = mm.winner_takes_all(errors.detach(), relax=0.5)
-    assert float(relaxed) == pytest.approx(0.5 * float(errors.mean()))
+    assert float(relaxed) == pytest.approx(0.5 * float(errors.detach().mean()))
     # with one hypothesis it is KAL itself
     assert torch.allclose(
         mm.articulation_errors(hyps[:, :1], q_true, w, mask).mean(), mm.kal_loss(hyps[:, 0], q_true, w, mask)
