@@ -38,6 +38,17 @@ class Prediction:
     """(B, 4, 4) the wrist poses predicted for."""
 
 
+@dataclass(frozen=True)
+class Hypotheses:
+    q: np.ndarray
+    """(B, H, D) each hypothesis's articulation (decoded, within the joint limits)."""
+    amplitudes: np.ndarray
+    """(B, H, K) their eigengrasp amplitudes."""
+    joint_names: tuple[str, ...]
+    T_object_wrist: np.ndarray
+    """(B, 4, 4) the wrist poses."""
+
+
 def checkpoints_dir() -> Path:
     return static_assets() / "checkpoints"
 
@@ -218,16 +229,38 @@ class MachaGrasp:
         a = a * morph.eigengrasp_mask.float()
         return self._finish(hand, decode(a, morph.E), self.decode_mode(hand).margin)
 
+    @property
+    def n_hypotheses(self) -> int:
+        """Articulations the network proposes per wrist pose (1 for the paper's model)."""
+        return self.net.n_hypotheses
+
+    @torch.no_grad()
+    def hypotheses(
+        self, hand: HandModel, obj: ObjectModel | np.ndarray, T_object_wrist: np.ndarray
+    ) -> Hypotheses:
+        """Every hypothesis's articulation at wrist poses ``T_object_wrist`` (4, 4) or (B, 4, 4), each through
+        the hand's calibrated decode (as :meth:`predict` decodes its one)."""
+        T = _poses(T_object_wrist)
+        morph, _, _ = self.encode_hand(hand)
+        f_obj = self.encode_object(obj)
+        t = torch.from_numpy(T[:, :3, 3]).float()
+        R = torch.from_numpy(T[:, :3, :3]).float()
+        a = self.net.predict_hypotheses(morph, f_obj, t, R, self._points_for(obj))  # (B, H, K)
+        B, H, K = a.shape
+        mode = self.decode_mode(hand)
+        q = self._finish(hand, decode(a.reshape(B * H, K), morph.E), mode.margin)
+        T_rep = np.repeat(T, H, axis=0)
+        if mode.refine:
+            q = self._refiner(hand, mode).refine(q, T_rep, self._refine_cloud(obj))
+        return Hypotheses(q.reshape(B, H, -1), a.numpy().copy(), hand.dof_names, T)
+
     @torch.no_grad()
     def predict(
         self, hand: HandModel, obj: ObjectModel | np.ndarray, T_object_wrist: np.ndarray
     ) -> Prediction:
-        """Articulations for wrist poses ``T_object_wrist`` (4, 4) or (B, 4, 4) in the object frame."""
-        T = np.asarray(T_object_wrist, dtype=np.float64)
-        if T.shape == (4, 4):
-            T = T[None]
-        if T.ndim != 3 or T.shape[1:] != (4, 4) or not np.all(np.isfinite(T)):
-            raise ConfigError(f"T_object_wrist must be finite (4, 4) or (B, 4, 4), got {T.shape}")
+        """Articulations for wrist poses ``T_object_wrist`` (4, 4) or (B, 4, 4) in the object frame (a network
+        with several hypotheses: the first's)."""
+        T = _poses(T_object_wrist)
         morph, _, _ = self.encode_hand(hand)
         f_obj = self.encode_object(obj)
         t = torch.from_numpy(T[:, :3, 3]).float()
@@ -283,6 +316,16 @@ class MachaGrasp:
         T = np.asarray(T_object_wrist, dtype=np.float64).reshape(-1, 4, 4)
         q = np.asarray(q, dtype=np.float64).reshape(len(T), -1)
         return self._refiner(hand, mode).refine(q, T, self._refine_cloud(obj))
+
+
+def _poses(T_object_wrist: np.ndarray) -> np.ndarray:
+    """(B, 4, 4) float64 wrist poses from (4, 4) or (B, 4, 4); anything else is a ConfigError."""
+    T = np.asarray(T_object_wrist, dtype=np.float64)
+    if T.shape == (4, 4):
+        T = T[None]
+    if T.ndim != 3 or T.shape[1:] != (4, 4) or not np.all(np.isfinite(T)):
+        raise ConfigError(f"T_object_wrist must be finite (4, 4) or (B, 4, 4), got {T.shape}")
+    return T
 
 
 def _remember(cache: OrderedDict, key: str, value: Any, limit: int) -> None:

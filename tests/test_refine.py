@@ -536,3 +536,31 @@ def test_contacts_agree_with_the_refinements_depth(hand_name):
     idx = [int(np.argmin(np.linalg.norm(pts - c.point[b, k], axis=1))) for b, k in hit]
     assert np.allclose(pts[idx], c.point[c.touching]) and np.allclose(normals[idx], c.normal[c.touching])
     assert (c.depth[c.touching] >= -0.003).all()
+
+
+@pytest.mark.parametrize("n_hyp", [1, 3])
+def test_hypotheses_are_each_decoded_as_predict_decodes_the_first(allegro_on_sphere, n_hyp):
+    """MachaGrasp.hypotheses decodes every hypothesis with the calibrated decode; the first is predict's q,
+    and each one is what the decode makes of that hypothesis's amplitudes."""
+    import dataclasses
+
+    from machagrasp.model import ModelConfig
+    from machagrasp.predict import DecodeMode, MachaGrasp
+
+    hand, obj, props = allegro_on_sphere
+    T = props.T_object_wrist[:4]
+    cfg = ModelConfig.cpu()
+    cfg = dataclasses.replace(cfg, amplitude=dataclasses.replace(cfg.amplitude, n_hypotheses=n_hyp))
+    model = MachaGrasp.untrained(cfg)
+    model.use_decode(DecodeMode(refine=True, min_depth=0.001, tolerance=0.003, per_joint=True))
+    h = model.hypotheses(hand, obj, T)
+    assert (
+        h.q.shape == (4, n_hyp, hand.dof)
+        and h.amplitudes.shape == (4, n_hyp, 9)
+        and model.n_hypotheses == n_hyp
+    )
+    np.testing.assert_array_equal(h.q[:, 0], model.predict(hand, obj, T).q)
+    for k in range(n_hyp):
+        q = model.decode(hand, h.amplitudes[:, k])
+        np.testing.assert_array_equal(h.q[:, k], model.contact_refine(hand, obj, T, q))
+    assert (h.q >= hand.lower - 1e-12).all() and (h.q <= hand.upper + 1e-12).all()
