@@ -23,6 +23,11 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
     ("hand", "list"): ("machagrasp.hand._cli", "list_main", "list the bundled hands"),
     ("hand", "generate"): ("machagrasp.hand._cli", "generate_main", "write procedural hands as URDF files"),
     ("synth",): ("machagrasp.data._synth_cli", "synth_main", "synthesise grasps with the closing oracle"),
+    ("synth-scored",): (
+        "machagrasp.selection._cli",
+        "synth_scored_main",
+        "scored decodes: candidates hold-tested, for the success score",
+    ),
     ("holdtest",): ("machagrasp.data._replay_cli", "holdtest_main", "replay stored grasps in the hold test"),
     ("stats",): ("machagrasp.data._synth_cli", "stats_main", "counts and yields of a data set"),
     ("pretrain-objects",): (

@@ -235,24 +235,35 @@ class MachaGrasp:
         return self.net.n_hypotheses
 
     @torch.no_grad()
+    def amplitude_hypotheses(
+        self, hand: HandModel, obj: ObjectModel | np.ndarray, T_object_wrist: np.ndarray
+    ) -> np.ndarray:
+        """(B, H, K) every hypothesis's eigengrasp amplitudes at wrist poses (4, 4) or (B, 4, 4); zero for
+        k >= the hand's DoF."""
+        T = _poses(T_object_wrist)
+        morph, _, _ = self.encode_hand(hand)
+        f_obj = self.encode_object(obj)
+        t = torch.from_numpy(T[:, :3, 3]).float()
+        R = torch.from_numpy(T[:, :3, :3]).float()
+        a = self.net.predict_hypotheses(morph, f_obj, t, R, self._points_for(obj))
+        return (a * morph.eigengrasp_mask.float()[:, None]).numpy().copy()
+
+    @torch.no_grad()
     def hypotheses(
         self, hand: HandModel, obj: ObjectModel | np.ndarray, T_object_wrist: np.ndarray
     ) -> Hypotheses:
         """Every hypothesis's articulation at wrist poses ``T_object_wrist`` (4, 4) or (B, 4, 4), each through
         the hand's calibrated decode (as :meth:`predict` decodes its one)."""
         T = _poses(T_object_wrist)
+        a = torch.from_numpy(self.amplitude_hypotheses(hand, obj, T))  # (B, H, K)
         morph, _, _ = self.encode_hand(hand)
-        f_obj = self.encode_object(obj)
-        t = torch.from_numpy(T[:, :3, 3]).float()
-        R = torch.from_numpy(T[:, :3, :3]).float()
-        a = self.net.predict_hypotheses(morph, f_obj, t, R, self._points_for(obj))  # (B, H, K)
         B, H, K = a.shape
         mode = self.decode_mode(hand)
         q = self._finish(hand, decode(a.reshape(B * H, K), morph.E), mode.margin)
         T_rep = np.repeat(T, H, axis=0)
         if mode.refine:
             q = self._refiner(hand, mode).refine(q, T_rep, self._refine_cloud(obj))
-        return Hypotheses(q.reshape(B, H, -1), a.numpy().copy(), hand.dof_names, T)
+        return Hypotheses(q.reshape(B, H, -1), a.numpy(), hand.dof_names, T)
 
     @torch.no_grad()
     def predict(

@@ -19,6 +19,7 @@ def _bad_inputs(tmp: Path) -> dict[tuple[str, ...], list[str]]:
         ("hand", "list"): ["--bogus-flag"],
         ("synth",): ["--out", str(tmp / "s"), "--objects", "procedural:many", "--hands", "allegro"],
         ("holdtest",): ["--data", MISSING],
+        ("synth-scored",): ["--out", str(tmp / "sc"), "--checkpoint", f"{MISSING}.safetensors"],
         ("stats",): [MISSING],
         ("pretrain-objects",): ["--objects", "procedural:x", "--out", str(tmp / "ae.safetensors")],
         ("train",): ["--data", MISSING, "--out", str(tmp / "run")],

@@ -15,11 +15,15 @@ from ._eigengrasps import eigengrasps as eigengrasps
 from ._eigengrasps import project as project
 from ._objects import cached_object as cached_object
 from ._objects import object_ids_for as object_ids_for
+from ._schema import Q_PAD as Q_PAD
+from ._schema import REASON_CODE as REASON_CODE
 from ._schema import REASONS as REASONS
 from ._schema import list_shards as list_shards
 from ._schema import read_manifest as read_manifest
 from ._schema import read_shard as read_shard
+from ._schema import shard_name as shard_name
 from ._schema import write_manifest as write_manifest
+from ._schema import write_shard as write_shard
 from ._synth import SynthConfig as SynthConfig
 from ._synth import pending_shards as pending_shards
 from ._synth import perturb as perturb
