@@ -52,3 +52,5 @@ from ._rotation import rot6d as rot6d
 from ._rotation import rot6d_to_matrix as rot6d_to_matrix
 from ._sampling import ball_query as ball_query
 from ._sampling import farthest_point_sample as farthest_point_sample
+from ._score import ScoreConfig as ScoreConfig
+from ._score import SuccessScore as SuccessScore

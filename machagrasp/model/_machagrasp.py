@@ -20,6 +20,7 @@ from ._checks import check_tensor
 from ._model_config import ModelConfig
 from ._morphology import MorphologyEncoder, MorphologyOutput
 from ._pointnet2 import PointNet2Encoder
+from ._score import SuccessScore
 
 
 class GraspPrediction(NamedTuple):
@@ -48,6 +49,11 @@ class MachaGraspNet(nn.Module):
             d_max=mc.d_max,
             morph_dim=mc.morph_dim,
             obj_dim=cfg.pointnet.out_dim,
+        )
+        self.score = (
+            SuccessScore(cfg.score, morph_dim=mc.morph_dim, obj_dim=cfg.pointnet.out_dim, d_max=mc.d_max)
+            if cfg.score is not None
+            else None
         )
         self._object_encoder_frozen = False
 
@@ -86,6 +92,13 @@ class MachaGraspNet(nn.Module):
         out: Tensor = self.amplitude_predictor.hypotheses(
             morph.E, morph.m, morph.dof_mask, f_obj, t, R, points
         )
+        return out
+
+    def normalized_object(self, f_obj: Tensor) -> Tensor:
+        """``f_obj (B, F)`` standardised by the training objects' statistics (as the amplitude predictor and
+        the success score read it)."""
+        ap = self.amplitude_predictor
+        out: Tensor = (f_obj - ap.obj_mean) / ap.obj_std
         return out
 
     @property

@@ -11,12 +11,13 @@ import dataclasses
 import types
 import typing
 from dataclasses import dataclass, field
-from typing import Any, TypeVar
+from typing import Any, ClassVar, TypeVar
 
 from ..errors import ConfigError
 from ._amplitude import AmplitudeConfig
 from ._morphology import MorphologyConfig
 from ._pointnet2 import PointNet2Config
+from ._score import ScoreConfig
 
 
 @dataclass(frozen=True)
@@ -29,6 +30,11 @@ class ModelConfig:
     """Morphology encoder (also fixes K and D_max)."""
     amplitude: AmplitudeConfig = field(default_factory=AmplitudeConfig)
     """Amplitude predictor."""
+    score: ScoreConfig | None = None
+    """The success score of candidate articulations (None: a network without one)."""
+
+    NEW_FIELDS: ClassVar[tuple[str, ...]] = ("score",)
+    """Fields a checkpoint may lack (made before they existed); their defaults are the model it was."""
 
     @classmethod
     def paper(cls) -> ModelConfig:
@@ -74,6 +80,9 @@ def _build(tp: Any, value: Any, where: str) -> Any:
             raise ConfigError(f"{where} must be one of {typing.get_args(tp)}, got {value!r}")
         return value
     if origin in (typing.Union, types.UnionType):
+        inner = [a for a in typing.get_args(tp) if dataclasses.is_dataclass(a) and isinstance(a, type)]
+        if value is not None and inner:  # an optional config dataclass
+            return _from_dict(inner[0], value, where)
         return value
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, int | float):
