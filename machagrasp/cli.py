@@ -24,9 +24,14 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
     ("hand", "generate"): ("machagrasp.hand._cli", "generate_main", "write procedural hands as URDF files"),
     ("synth",): ("machagrasp.data._synth_cli", "synth_main", "synthesise grasps with the closing oracle"),
     ("synth-scored",): (
-        "machagrasp.selection._cli",
+        "machagrasp._selection_cli",
         "synth_scored_main",
         "scored decodes: candidates hold-tested, for the success score",
+    ),
+    ("train-score",): (
+        "machagrasp._selection_cli",
+        "train_score_main",
+        "train the success score on scored decodes",
     ),
     ("holdtest",): ("machagrasp.data._replay_cli", "holdtest_main", "replay stored grasps in the hold test"),
     ("stats",): ("machagrasp.data._synth_cli", "stats_main", "counts and yields of a data set"),

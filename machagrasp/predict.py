@@ -17,6 +17,7 @@ import numpy as np
 import torch
 
 from .checkpoint import load_checkpoint
+from .decode import DecodeMode as DecodeMode
 from .errors import ConfigError, ObjectError
 from .hand import HandModel, hand_batch
 from .model import MachaGraspNet, ModelConfig, MorphologyOutput, decode
@@ -67,32 +68,6 @@ def default_checkpoints(hand_name: str) -> tuple[Path, Path, str]:
         mse,
         "trained on this hand" if hand_name in trained_on else "zero-shot (not trained on this hand)",
     )
-
-
-@dataclass(frozen=True)
-class DecodeMode:
-    """How amplitudes become the returned q: an opening margin, then optionally the contact refinement."""
-
-    margin: float = 0.0
-    """Fraction of each flex joint's range the decoded q is opened by."""
-    refine: bool = False
-    min_depth: float = 0.0
-    """m, refinement only: a finger closes until an object point lies this deep in one of its links..."""
-    tolerance: float = 0.002
-    """m: ...and opens while one lies deeper than this."""
-    max_close: float = 0.4
-    """Fraction of its range a finger may close past its start (the closing budget)."""
-    per_joint: bool = False
-    """Refinement only: decide each flex joint on its own, so distal joints keep curling after a proximal
-    link touches (the curl decode, :attr:`~machagrasp.refine.RefineConfig.per_joint`)."""
-
-    @property
-    def label(self) -> str:
-        if self.refine:
-            budget = "" if self.max_close == 0.4 else f", budget {self.max_close:g}"
-            kind = "curl" if self.per_joint else "refine"
-            return f"{kind} {self.min_depth * 1000:g}-{self.tolerance * 1000:g} mm{budget}"
-        return f"margin {self.margin:g}"
 
 
 class MachaGrasp:
@@ -264,6 +239,28 @@ class MachaGrasp:
         if mode.refine:
             q = self._refiner(hand, mode).refine(q, T_rep, self._refine_cloud(obj))
         return Hypotheses(q.reshape(B, H, -1), a.numpy(), hand.dof_names, T)
+
+    def best(
+        self,
+        hand: HandModel,
+        obj: ObjectModel,
+        n_wrist: int = 32,
+        k: int | None = None,
+        *,
+        top: int = 5,
+        prior: int = 8,
+        constants: bool = True,
+        seed: int = 0,
+    ):  # -> selection.Ranking
+        """The ``top`` grasps on ``obj`` the checkpoint's success score rates most likely to hold, best
+        first, each with its calibrated probability: ``n_wrist`` naive wrist proposals, the network's first
+        ``k`` hypotheses at each (default: all), ``prior`` prior pre-shapes and the constant poses, one
+        decode; no physics (:func:`machagrasp.selection.best`)."""
+        from .selection import best
+
+        return best(
+            self, hand, obj, n_wrist=n_wrist, k=k, prior=prior, constants=constants, top=top, seed=seed
+        )
 
     @torch.no_grad()
     def predict(

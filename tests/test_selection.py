@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import torch
 
+from machagrasp._selection_cli import load_generator
 from machagrasp.checkpoint import save_checkpoint
 from machagrasp.data import object_split, read_manifest
 from machagrasp.errors import DataError
@@ -49,7 +50,7 @@ def test_the_score_trains_on_training_objects_only_never_on_evaluation_ones() ->
 
 def test_scored_decodes_hold_every_generator_through_one_decode(generator, tmp_path) -> None:
     out = tmp_path / "scored"
-    summary = synthesise_scored(_cfg(generator), out, workers=1, progress=False)
+    summary = synthesise_scored(_cfg(generator), out, load_generator, workers=1, progress=False)
     s = load_scored(out)
     n = len(s["success"])
     per_proposal = 2 + 3 + 2  # hypotheses, prior draws, mid and open
@@ -64,18 +65,18 @@ def test_scored_decodes_hold_every_generator_through_one_decode(generator, tmp_p
     assert manifest["generators"] == list(GENERATORS) and len(manifest["checkpoint_sha1"]) == 40
     # a rerun resumes (nothing to do) and another option is refused
     before = sorted(p.stat().st_mtime_ns for p in (out / "shards").iterdir())
-    synthesise_scored(_cfg(generator), out, workers=1, progress=False)
+    synthesise_scored(_cfg(generator), out, load_generator, workers=1, progress=False)
     assert sorted(p.stat().st_mtime_ns for p in (out / "shards").iterdir()) == before
     with pytest.raises(DataError, match="other options"):
-        synthesise_scored(_cfg(generator, prior=4), out, workers=1, progress=False)
+        synthesise_scored(_cfg(generator, prior=4), out, load_generator, workers=1, progress=False)
 
 
 def test_a_lost_shard_is_made_again_exactly(generator, tmp_path) -> None:
     out = tmp_path / "scored"
-    synthesise_scored(_cfg(generator), out, workers=1, progress=False)
+    synthesise_scored(_cfg(generator), out, load_generator, workers=1, progress=False)
     first = load_scored(out)
     (out / "shards" / "shard-00001.npz").unlink()
-    synthesise_scored(_cfg(generator), out, workers=1, progress=False)
+    synthesise_scored(_cfg(generator), out, load_generator, workers=1, progress=False)
     again = load_scored(out)
     for key in ("q", "success", "generator", "member", "wrist_pos"):
         assert np.array_equal(first[key], again[key]), key

@@ -3,11 +3,28 @@ them, and the selection metric.
 
 * :mod:`._scored`: the scored-decode data set (candidates at naive proposals on training objects, decoded
   and hold-tested) that trains the score;
+* :mod:`._features`: the contact features the score reads;
+* :mod:`._train_score`: fitting and calibrating the score, saved inside a copy of the network's checkpoint;
+* :mod:`._candidates`: every generator's candidates through one decode;
+* :mod:`._rank`: ranking by the score, and :func:`best` (no physics);
+* :mod:`._metrics`: AUC, calibration error, reliability.
 """
 
+from ._features import FEATURE_NAMES as FEATURE_NAMES
+from ._features import contact_features as contact_features
+from ._metrics import auc as auc
+from ._metrics import expected_calibration_error as expected_calibration_error
+from ._metrics import reliability as reliability
+from ._rank import RankedGrasp as RankedGrasp
+from ._rank import Ranking as Ranking
+from ._rank import best as best
+from ._rank import rank as rank
+from ._rank import score_candidates as score_candidates
 from ._scored import GENERATORS as GENERATORS
 from ._scored import ScoredConfig as ScoredConfig
 from ._scored import generate_candidates as generate_candidates
 from ._scored import load_scored as load_scored
 from ._scored import scored_summary as scored_summary
 from ._scored import synthesise_scored as synthesise_scored
+from ._train_score import ScoreTrainConfig as ScoreTrainConfig
+from ._train_score import train_score as train_score

@@ -21,8 +21,8 @@ from __future__ import annotations
 import hashlib
 import time
 import zlib
-from collections.abc import Sequence
-from dataclasses import dataclass, field
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -33,7 +33,6 @@ from .._versions import package_versions
 from ..data import (
     Q_PAD,
     REASON_CODE,
-    candidate_preshapes,
     list_shards,
     object_split,
     read_manifest,
@@ -43,9 +42,9 @@ from ..data import (
     write_shard,
 )
 from ..errors import DataError
+from ._candidates import GENERATORS as GENERATORS
+from ._candidates import decode_mode, generate_candidates
 
-GENERATORS = ("network", "prior", "constant")
-"""Candidate generators, by their code in a shard's ``generator`` column."""
 SCHEMA = "scored-decodes/1"
 
 
@@ -77,23 +76,6 @@ class ScoredConfig:
         d: dict[str, Any] = jsonable(self)
         d["checkpoint"], d["train_data"] = str(self.checkpoint), str(self.train_data)
         return d
-
-
-@dataclass(frozen=True)
-class Candidates:
-    """One (hand, object)'s candidates, as a shard stores them (C candidates)."""
-
-    proposal: np.ndarray
-    """(C,) int: the proposal's index (its wrist pose is ``T_object_wrist``)."""
-    generator: np.ndarray
-    """(C,) int: index into :data:`GENERATORS`."""
-    member: np.ndarray
-    """(C,) int: the hypothesis, prior draw or constant (0 mid, 1 open) within its generator."""
-    T_object_wrist: np.ndarray
-    """(C, 4, 4)."""
-    q: np.ndarray
-    """(C, D) the decoded articulations."""
-    extra: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 def training_objects(cfg: ScoredConfig) -> list[str]:
@@ -159,80 +141,24 @@ def prepare_scored(cfg: ScoredConfig, out: Path) -> dict[str, Any]:
     return manifest
 
 
-def decode_mode(model: Any, hand: Any, max_close: float, per_joint: bool) -> Any:
-    """The decode every candidate goes through: the model's calibrated depth band for ``hand`` (its
-    default band where it has none), with ``max_close`` and ``per_joint``."""
-    from ..predict import DecodeMode
-
-    cal = model.decode_mode(hand)
-    lo, hi = (cal.min_depth, cal.tolerance) if cal.refine else (0.0, DecodeMode().tolerance)
-    return DecodeMode(refine=True, min_depth=lo, tolerance=hi, max_close=max_close, per_joint=per_joint)
-
-
-def generate_candidates(
-    model: Any,
-    hand: Any,
-    obj: Any,
-    T: np.ndarray,
-    q_open: np.ndarray,
-    rng: np.random.Generator,
-    *,
-    prior: int,
-    mode: Any,
-) -> Candidates:
-    """Every generator's candidates at the wrist poses ``T`` (P, 4, 4) (with their open pre-shapes
-    ``q_open`` (P, D)), each through ``mode``'s decode."""
-    P, D = len(T), hand.dof
-    a = model.amplitude_hypotheses(hand, obj, T)  # (P, H, K)
-    H = a.shape[1]
-    model_start = model.decode(hand, a.reshape(P * H, -1))  # the network's articulations, not yet refined
-    drawn = (
-        np.stack([candidate_preshapes(hand, q_open[i], prior + 1, rng, 0.8, 0.5)[1:] for i in range(P)])
-        if prior
-        else np.zeros((P, 0, D))
-    )
-    consts = np.stack([hand.mid_q, hand.open_q(0.25)])
-    starts = [
-        (0, model_start.reshape(P, H, D)),
-        (1, drawn),
-        (2, np.broadcast_to(consts, (P, 2, D))),
-    ]
-    proposal, generator, member, qs = [], [], [], []
-    for g, q in starts:
-        n = q.shape[1]
-        if n == 0:
-            continue
-        proposal.append(np.repeat(np.arange(P), n))
-        generator.append(np.full(P * n, g))
-        member.append(np.tile(np.arange(n), P))
-        qs.append(q.reshape(P * n, D))
-    q0 = np.concatenate(qs)
-    idx = np.concatenate(proposal)
-    Tc = T[idx]
-    q_dec = model.contact_refine(hand, obj, Tc, q0, mode)
-    return Candidates(idx, np.concatenate(generator), np.concatenate(member), Tc, q_dec)
-
-
-def _shard_task(args: tuple[str, dict[str, Any], int]) -> dict[str, Any]:
-    out, manifest, index = args
-    return run_scored_shard(Path(out), manifest, index)
-
+Loader = Callable[[str], Any]
+"""Loads a grasp network (a :class:`~machagrasp.predict.MachaGrasp`) from a checkpoint path; a module-level
+function, so that worker processes can receive it."""
 
 _MODEL: dict[str, Any] = {}
 
 
-def _generator(path: str) -> Any:
-    """The generator network, loaded once per process."""
-    from ..predict import MachaGrasp
-
-    if path not in _MODEL:
+def _shard_task(args: tuple[Loader, str, dict[str, Any], int]) -> dict[str, Any]:
+    loader, out, manifest, index = args
+    path = manifest["config"]["checkpoint"]
+    if path not in _MODEL:  # the generator, loaded once per process
         _MODEL.clear()
-        _MODEL[path] = MachaGrasp.from_checkpoint(path)
-    return _MODEL[path]
+        _MODEL[path] = loader(path)
+    return run_scored_shard(_MODEL[path], Path(out), manifest, index)
 
 
-def run_scored_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]:
-    """Make and hold-test one shard's candidates, and write the shard."""
+def run_scored_shard(model: Any, out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]:
+    """Make and hold-test one shard's candidates with the generator ``model``, and write the shard."""
     from ..data import cached_object
     from ..geometry import matrix_to_quat_wxyz
     from ..hand import cached_hand
@@ -242,7 +168,6 @@ def run_scored_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[st
     t_wall, t_cpu = time.perf_counter(), time.process_time()
     k = cfg["objects_per_shard"]
     ids = manifest["object_ids"][index * k : (index + 1) * k]
-    model = _generator(cfg["checkpoint"])
     cols: dict[str, list[np.ndarray]] = {}
     for oi, oid in enumerate(ids):
         obj = cached_object(oid)
@@ -317,13 +242,14 @@ def pending_scored(out: Path, manifest: dict[str, Any], shard: tuple[int, int] |
 def synthesise_scored(
     cfg: ScoredConfig,
     out: Path,
+    loader: Loader,
     *,
     workers: int = 2,
     shard: tuple[int, int] | None = None,
     progress: bool = True,
 ) -> dict[str, Any]:
-    """Make (or resume) the set in ``out``: the pending shards in ``workers`` processes, with a progress bar;
-    returns :func:`scored_summary`."""
+    """Make (or resume) the set in ``out``: the pending shards in ``workers`` processes (each loads the
+    generator with ``loader``), with a progress bar; returns :func:`scored_summary`."""
     from tqdm import tqdm
 
     from ..procs import map_unordered, single_thread_worker
@@ -333,7 +259,7 @@ def synthesise_scored(
     bar = tqdm(total=len(todo), desc="scored decodes", unit="shard", dynamic_ncols=True, disable=not progress)
     n = holds = 0
     try:
-        tasks = [(str(out), manifest, i) for i in todo]
+        tasks = [(loader, str(out), manifest, i) for i in todo]
         for res in map_unordered(_shard_task, tasks, workers, initializer=single_thread_worker):
             n, holds = n + res["candidates"], holds + res["holds"]
             bar.set_postfix(candidates=n, hold=f"{holds / max(n, 1):.0%}")

@@ -1,4 +1,5 @@
-"""``machagrasp synth-scored``: the scored-decode data set that trains the success score."""
+"""``machagrasp synth-scored`` and ``machagrasp train-score``: the scored-decode data set that trains the success
+score, and its training (:mod:`machagrasp.selection`)."""
 
 from __future__ import annotations
 
@@ -8,8 +9,14 @@ from pathlib import Path
 
 import tyro
 
-from ..errors import DataError
-from ._scored import ScoredConfig, synthesise_scored
+from .errors import DataError
+from .predict import MachaGrasp
+from .selection import ScoredConfig, synthesise_scored
+
+
+def load_generator(path: str) -> MachaGrasp:
+    """The grasp network of a checkpoint (what the scored synthesis's workers call)."""
+    return MachaGrasp.from_checkpoint(path)
 
 
 @dataclass(frozen=True)
@@ -38,5 +45,26 @@ def synth_scored_main(argv: list[str]) -> int:
         if not 0 <= i < n:
             raise DataError(f"bad --shard {args.shard!r}: need 0 <= I < N", fix="e.g. --shard 3/8")
         shard = (i, n)
-    print(json.dumps(synthesise_scored(args.config, args.out, workers=args.workers, shard=shard)))
+    print(
+        json.dumps(
+            synthesise_scored(args.config, args.out, load_generator, workers=args.workers, shard=shard)
+        )
+    )
+    return 0
+
+
+def train_score_main(argv: list[str]) -> int:
+    from .selection import ScoreTrainConfig, train_score
+
+    cfg = tyro.cli(ScoreTrainConfig, args=argv, prog="machagrasp train-score")
+    m = train_score(cfg, MachaGrasp.from_checkpoint(cfg.checkpoint))
+    print(
+        json.dumps(
+            {
+                k: m[k]
+                for k in ("candidates", "val_objects", "best_epoch", "temperature", "val_auc", "val_ece")
+            }
+        )
+    )
+    print(f"wrote {cfg.out / 'scored.safetensors'} and {cfg.out / 'score.json'}")
     return 0

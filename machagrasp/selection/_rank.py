@@ -1,0 +1,184 @@
+"""Ranking candidates by the learned success score, and :func:`best`: the grasps on an object that should
+hold, without running physics.
+
+``best`` draws naive wrist proposals, generates candidates at each (the network's hypotheses, and optionally
+prior pre-shapes and the constant poses), decodes them all the same way, scores every one and returns them
+best first, at most ``max_per_pose`` from one wrist pose (so that the top five come from at least three).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import torch
+
+from ..errors import ConfigError
+from ._candidates import GENERATORS, Candidates, decode_mode, generate_candidates
+from ._features import contact_features
+
+FEATURE_POINTS = 1024
+"""Surface points (with normals) the contact features are computed on (as in training)."""
+
+
+@dataclass(frozen=True)
+class RankedGrasp:
+    """One candidate, with its predicted success."""
+
+    T_object_wrist: np.ndarray
+    """(4, 4) the wrist pose (a naive proposal)."""
+    q: np.ndarray
+    """(D,) the decoded articulation."""
+    probability: float
+    """Calibrated P(the strict hold test passes)."""
+    margin: float
+    """Predicted margin if it holds (1: the object does not move, 0: at the limits)."""
+    generator: str
+    """Which generator proposed it (:data:`~machagrasp.selection.GENERATORS`)."""
+    member: int
+    """The hypothesis, prior draw or constant within its generator."""
+    proposal: int
+    """Index of its wrist proposal."""
+
+
+@dataclass(frozen=True)
+class Ranking:
+    grasps: tuple[RankedGrasp, ...]
+    """Best first (see :func:`best`)."""
+    candidates: int
+    proposals: int
+    seconds: dict[str, float]
+    """Wall time per stage: proposals, candidates (with the decode), features, score."""
+
+
+def check_score(model: Any) -> Any:
+    """The network's success score, or a ConfigError saying how to get one."""
+    score = model.net.score
+    if score is None:
+        raise ConfigError(
+            f"the checkpoint {model.name!r} has no success score",
+            fix="train one with `machagrasp train-score` and load the checkpoint it writes",
+        )
+    return score
+
+
+@torch.no_grad()
+def score_candidates(
+    model: Any, hand: Any, obj: Any, T: np.ndarray, q: np.ndarray, features: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """(C,) calibrated P(success) and (C,) predicted margin of candidates (T (C, 4, 4), q (C, D)) with their
+    contact ``features`` (C, n)."""
+    score = check_score(model)
+    morph, _, _ = model.encode_hand(hand)
+    f = model.net.normalized_object(model.encode_object(obj))
+    d_max = model.net.cfg.morphology.d_max
+    qp = np.zeros((len(q), d_max), dtype=np.float32)
+    qp[:, : hand.dof] = q
+    score.eval()
+    logit, margin = score(
+        morph.m,
+        f,
+        torch.from_numpy(T[:, :3, 3]).float(),
+        torch.from_numpy(T[:, :3, :3]).float(),
+        torch.from_numpy(qp),
+        torch.from_numpy(np.asarray(features, dtype=np.float32)),
+    )
+    return score.probability(logit).numpy().astype(np.float64), margin.numpy().astype(np.float64)
+
+
+def rank(
+    probability: np.ndarray, margin: np.ndarray, proposal: np.ndarray, top: int, max_per_pose: int
+) -> np.ndarray:
+    """Indices of the ``top`` best candidates: by probability, then margin, at most ``max_per_pose`` from one
+    proposal (fewer if the candidates run out)."""
+    order = np.lexsort((-margin, -probability))
+    taken: dict[int, int] = {}
+    out = []
+    for i in order:
+        p = int(proposal[i])
+        if taken.get(p, 0) >= max_per_pose:
+            continue
+        taken[p] = taken.get(p, 0) + 1
+        out.append(int(i))
+        if len(out) == top:
+            break
+    return np.array(out, dtype=np.int64)
+
+
+def best(
+    model: Any,
+    hand: Any,
+    obj: Any,
+    *,
+    n_wrist: int = 32,
+    k: int | None = None,
+    prior: int = 8,
+    constants: bool = True,
+    top: int = 5,
+    max_per_pose: int = 2,
+    seed: int = 0,
+    scene: Any = None,
+) -> Ranking:
+    """The ``top`` grasps on ``obj`` the score rates most likely to hold.
+
+    Args:
+        model: a :class:`~machagrasp.predict.MachaGrasp` with a success score.
+        n_wrist: naive wrist proposals (:func:`machagrasp.sim.propose_wrist_poses`, seeded by ``seed``).
+        k: the network's hypotheses used per proposal (default: all of them).
+        prior: prior pre-shapes added per proposal; constants: add the mid-range and open poses.
+        max_per_pose: at most this many of the returned grasps share a wrist pose.
+        scene: a compiled :class:`~machagrasp.sim.Scene` of the pair for the proposals' collision check
+            (default: built here; no physics is stepped either way).
+    """
+    from ..refine import ContactRefiner
+    from ..sim import build_scene, propose_wrist_poses
+
+    check_score(model)
+    t0 = time.perf_counter()
+    sc = scene if scene is not None else build_scene(hand, obj)
+    pts, nrm = obj.sample_surface(2048, seed=0)
+    rng = np.random.default_rng(seed)
+    props = propose_wrist_poses(sc, pts, nrm, n_wrist, rng)
+    t1 = time.perf_counter()
+    if not len(props.T_object_wrist):
+        return Ranking((), 0, 0, {"proposals": t1 - t0, "candidates": 0.0, "features": 0.0, "score": 0.0})
+    mode = decode_mode(model, hand, 1.0, True)
+    c = generate_candidates(
+        model,
+        hand,
+        obj,
+        props.T_object_wrist,
+        props.q_open,
+        rng,
+        prior=prior,
+        mode=mode,
+        k=k,
+        constants=constants,
+    )
+    t2 = time.perf_counter()
+    fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
+    feats = contact_features(ContactRefiner(hand), c.T_object_wrist, c.q, fp, fn)
+    t3 = time.perf_counter()
+    p, margin = score_candidates(model, hand, obj, c.T_object_wrist, c.q, feats)
+    chosen = rank(p, margin, c.proposal, top, max_per_pose)
+    t4 = time.perf_counter()
+    return Ranking(
+        tuple(_ranked(c, p, margin, i) for i in chosen),
+        len(c.q),
+        len(props.T_object_wrist),
+        {"proposals": t1 - t0, "candidates": t2 - t1, "features": t3 - t2, "score": t4 - t3},
+    )
+
+
+def _ranked(c: Candidates, p: np.ndarray, margin: np.ndarray, i: int) -> RankedGrasp:
+    return RankedGrasp(
+        c.T_object_wrist[i],
+        c.q[i],
+        float(p[i]),
+        float(margin[i]),
+        GENERATORS[int(c.generator[i])],
+        int(c.member[i]),
+        int(c.proposal[i]),
+    )
