@@ -68,3 +68,70 @@ def train_score_main(argv: list[str]) -> int:
     )
     print(f"wrote {cfg.out / 'scored.safetensors'} and {cfg.out / 'score.json'}")
     return 0
+
+
+@dataclass(frozen=True)
+class EvaluateSelectionArgs:
+    """The selection metric on unseen objects: per object N naive wrist proposals, every generator's
+    candidates hold-tested once, every ranker judged on the same verdicts (docs/design.md, "Metrics")."""
+
+    checkpoint: Path
+    """A network with a success score (``machagrasp train-score``)."""
+    data: tuple[Path, ...] = (Path("static_assets/data/unseen_real"), Path("static_assets/data/unseen_proc"))
+    """Test data sets whose objects are used (never trained on)."""
+    hands: tuple[str, ...] = ("shadowhand", "allegro", "barrett")
+    max_objects: int = 40
+    """Objects per hand, spread evenly over the test sets' objects."""
+    proposals: int = 32
+    prior: int = 8
+    seed: int = 0
+    workers: int = 2
+    out: Path | None = None
+    """Results (JSON)."""
+    candidates: Path | None = None
+    """Every candidate with its verdict and scores (.npz), to judge other rankers offline."""
+    report: Path | None = None
+    """Markdown report."""
+
+
+def evaluate_selection_main(argv: list[str]) -> int:
+    import numpy as np
+
+    from ._io import atomic_write_json, atomic_write_text
+    from .data import read_manifest
+    from .selection import (
+        SelectionJob,
+        check_score,
+        render_selection,
+        run_selection,
+        save_candidates,
+        summarise_selection,
+    )
+
+    args = tyro.cli(EvaluateSelectionArgs, args=argv, prog="machagrasp evaluate-selection")
+    check_score(load_generator(str(args.checkpoint)))  # a missing file or score is an error before any work
+    ids: list[str] = []
+    for d in args.data:
+        ids += [o for o in read_manifest(d)["object_ids"] if o not in ids]
+    if len(ids) > args.max_objects:
+        ids = [ids[i] for i in np.linspace(0, len(ids) - 1, args.max_objects).round().astype(int)]
+    job = SelectionJob(str(args.checkpoint), args.proposals, args.prior, args.seed)
+    units = run_selection(job, {h: ids for h in args.hands}, load_generator, workers=args.workers)
+    out = {
+        "checkpoint": str(args.checkpoint),
+        "data": [str(d) for d in args.data],
+        "objects_per_hand": len(ids),
+        "proposals": args.proposals,
+        "prior": args.prior,
+        "command": "machagrasp evaluate-selection " + " ".join(argv),
+        "per_hand": summarise_selection(units),
+    }
+    if args.candidates is not None:
+        save_candidates(args.candidates, units)
+    if args.out is not None:
+        atomic_write_json(args.out, out, indent=1)
+    report = render_selection(out)
+    if args.report is not None:
+        atomic_write_text(args.report, report)
+    print(report)
+    return 0

@@ -33,6 +33,11 @@ COMMANDS: dict[tuple[str, ...], tuple[str, str, str]] = {
         "train_score_main",
         "train the success score on scored decodes",
     ),
+    ("evaluate-selection",): (
+        "machagrasp._selection_cli",
+        "evaluate_selection_main",
+        "top-1 / top-5 selection on unseen objects",
+    ),
     ("holdtest",): ("machagrasp.data._replay_cli", "holdtest_main", "replay stored grasps in the hold test"),
     ("stats",): ("machagrasp.data._synth_cli", "stats_main", "counts and yields of a data set"),
     ("pretrain-objects",): (

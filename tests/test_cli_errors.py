@@ -27,6 +27,7 @@ def _bad_inputs(tmp: Path) -> dict[tuple[str, ...], list[str]]:
             "--out",
             str(tmp / "ts"),
         ],
+        ("evaluate-selection",): ["--checkpoint", f"{MISSING}.safetensors", "--data", MISSING],
         ("synth-scored",): ["--out", str(tmp / "sc"), "--checkpoint", f"{MISSING}.safetensors"],
         ("stats",): [MISSING],
         ("pretrain-objects",): ["--objects", "procedural:x", "--out", str(tmp / "ae.safetensors")],

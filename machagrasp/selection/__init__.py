@@ -7,9 +7,19 @@ them, and the selection metric.
 * :mod:`._train_score`: fitting and calibrating the score, saved inside a copy of the network's checkpoint;
 * :mod:`._candidates`: every generator's candidates through one decode;
 * :mod:`._rank`: ranking by the score, and :func:`best` (no physics);
+* :mod:`._evaluate`: the selection metric (every candidate hold-tested once, rankers judged offline) and
+  :mod:`._report` its Markdown;
 * :mod:`._metrics`: AUC, calibration error, reliability.
 """
 
+from ._evaluate import METHODS as METHODS
+from ._evaluate import RANKERS as RANKERS
+from ._evaluate import SelectionJob as SelectionJob
+from ._evaluate import judge as judge
+from ._evaluate import load_candidates as load_candidates
+from ._evaluate import run_selection as run_selection
+from ._evaluate import save_candidates as save_candidates
+from ._evaluate import summarise_selection as summarise_selection
 from ._features import FEATURE_NAMES as FEATURE_NAMES
 from ._features import contact_features as contact_features
 from ._metrics import auc as auc
@@ -18,8 +28,10 @@ from ._metrics import reliability as reliability
 from ._rank import RankedGrasp as RankedGrasp
 from ._rank import Ranking as Ranking
 from ._rank import best as best
+from ._rank import check_score as check_score
 from ._rank import rank as rank
 from ._rank import score_candidates as score_candidates
+from ._report import render_selection as render_selection
 from ._scored import GENERATORS as GENERATORS
 from ._scored import ScoredConfig as ScoredConfig
 from ._scored import generate_candidates as generate_candidates

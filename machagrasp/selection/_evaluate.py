@@ -1,0 +1,289 @@
+"""The selection metric (docs/design.md, "Metrics"): per unseen object, N naive wrist proposals, the same for
+every method; every candidate of every generator hold-tested once, and every ranker judged offline on those
+verdicts.
+
+A *unit* is one (hand, object): its proposals (seeded by the hand and object, as ``evaluate`` seeds them), the
+candidates of each generator through one decode (the network's hypotheses, prior pre-shapes, the constant
+poses) and the closing oracle from each proposal's open pre-shape (tested at the wrist pose as simulated),
+each with its strict verdict and margin, the learned score's probability, the analytic qualities (ε of the
+contacts, the contact-count heuristic) and the compute time of each. :func:`judge` then ranks them.
+"""
+
+from __future__ import annotations
+
+import time
+import zlib
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ._candidates import GENERATORS, decode_mode, generate_candidates
+from ._features import contact_features
+from ._rank import FEATURE_POINTS, rank, score_candidates
+
+ORACLE = len(GENERATORS)
+"""The oracle's generator code in a candidates table (after :data:`GENERATORS`)."""
+SOURCES = (*GENERATORS, "oracle")
+
+
+@dataclass(frozen=True)
+class SelectionJob:
+    checkpoint: str
+    """The network (with its success score)."""
+    proposals: int = 32
+    prior: int = 8
+    seed: int = 0
+    protocols: tuple[str, ...] = ("strict",)
+    """Every candidate is tested under the first; the others test each ranker's picks (see :func:`judge`)."""
+
+
+@dataclass(frozen=True)
+class SelectionTask:
+    job: SelectionJob
+    hand: str
+    object_id: str
+
+
+_MODELS: dict[str, Any] = {}
+
+
+def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[str, np.ndarray]:
+    """One (hand, object)'s candidates with their verdicts, scores and times (see the module)."""
+    from ..data import cached_object
+    from ..hand import cached_hand
+    from ..quality import analytic_quality
+    from ..refine import ContactRefiner
+    from ..sim import HoldTester, close_hand, hold_margin, propose_wrist_poses
+
+    job = task.job
+    if job.checkpoint not in _MODELS:
+        _MODELS.clear()
+        _MODELS[job.checkpoint] = loader(job.checkpoint)
+    model = _MODELS[job.checkpoint]
+    hand, obj = cached_hand(task.hand), cached_object(task.object_id)
+    tester = HoldTester(hand, obj)
+    rng = np.random.default_rng(
+        [job.seed, zlib.crc32(hand.urdf_hash.encode()), zlib.crc32(task.object_id.encode())]
+    )
+    pts, nrm = obj.sample_surface(2048, seed=0)
+    t = time.perf_counter()
+    props = propose_wrist_poses(tester.scene, pts, nrm, job.proposals, rng)
+    t_prop = time.perf_counter() - t
+    P = len(props.T_object_wrist)
+    if P == 0:
+        return {"n_proposals": np.array(0)}
+    t = time.perf_counter()
+    c = generate_candidates(
+        model,
+        hand,
+        obj,
+        props.T_object_wrist,
+        props.q_open,
+        rng,
+        prior=job.prior,
+        mode=decode_mode(model, hand, 1.0, True),
+    )
+    t_cand = time.perf_counter() - t
+    t = time.perf_counter()
+    oracle = [close_hand(tester, props.T_object_wrist[i], props.q_open[i]) for i in range(P)]
+    t_oracle = time.perf_counter() - t
+    T = np.concatenate([c.T_object_wrist, np.stack([o[1] for o in oracle])])
+    q = np.concatenate([c.q, np.stack([o[0] for o in oracle])])
+    source = np.concatenate([c.generator, np.full(P, ORACLE)])
+    proposal = np.concatenate([c.proposal, np.arange(P)])
+    member = np.concatenate([c.member, np.zeros(P, dtype=np.int64)])
+    t = time.perf_counter()
+    fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
+    feats = contact_features(ContactRefiner(hand), T, q, fp, fn)
+    t_feat = time.perf_counter() - t
+    t = time.perf_counter()
+    p, margin_pred = score_candidates(model, hand, obj, T, q, feats)
+    t_score = time.perf_counter() - t
+    a = analytic_quality(hand, q, T, pts, nrm)
+    cfg = tester.config_for(job.protocols[0])
+    results = [tester.run(T[i], q[i], protocol=job.protocols[0]) for i in range(len(q))]  # type: ignore[arg-type]
+    return {
+        "n_proposals": np.array(P),
+        "source": source.astype(np.int8),
+        "proposal": proposal.astype(np.int16),
+        "member": member.astype(np.int8),
+        "T_object_wrist": T,
+        "q": q,
+        "success": np.array([r.success for r in results]),
+        "reason": np.array([r.reason for r in results]),
+        "margin": np.array([hold_margin(r, cfg) for r in results]),
+        "probability": p,
+        "predicted_margin": margin_pred,
+        "epsilon": a.epsilon,
+        "heuristic": a.heuristic(),
+        # compute per object, no physics: proposals; candidates with the decode; the oracle's closing (physics,
+        # its own cost); the features; the score
+        "seconds": np.array([t_prop, t_cand, t_oracle, t_feat, t_score]),
+    }
+
+
+RANKERS = ("learned", "epsilon", "heuristic", "random")
+
+
+def _pool(u: dict[str, np.ndarray], sources: Sequence[int], k: int | None) -> np.ndarray:
+    """Candidate indices of the given sources (each generator's first ``k`` members)."""
+    sel = np.isin(u["source"], sources)
+    if k is not None:
+        sel &= u["member"] < k
+    return np.flatnonzero(sel)
+
+
+def _ranked(u: dict[str, np.ndarray], idx: np.ndarray, ranker: str, top: int, seed: int) -> np.ndarray:
+    """The ``top`` of candidates ``idx`` under ``ranker`` (random: a seeded shuffle), at most two per pose."""
+    if ranker == "learned":
+        key, tie = u["probability"][idx], u["predicted_margin"][idx]
+    elif ranker == "epsilon":
+        key, tie = u["epsilon"][idx], u["heuristic"][idx]
+    elif ranker == "heuristic":
+        key, tie = u["heuristic"][idx], u["epsilon"][idx]
+    else:
+        rng = np.random.default_rng(seed)
+        key, tie = rng.random(len(idx)), np.zeros(len(idx))
+    return idx[rank(key, tie, u["proposal"][idx], top, 2)]
+
+
+def judge(
+    units: list[dict[str, np.ndarray]], methods: Mapping[str, tuple[Sequence[int], int | None]]
+) -> dict[str, Any]:
+    """Top-1 success, top-5 precision and per-object time of every (candidate pool, ranker), the coverage of
+    every pool, and the ceiling, over the units (objects) of one hand.
+
+    ``methods``: name -> (sources of the pool, members per source or None). Random order's figures are the
+    expectation over 20 shuffles."""
+    units = [u for u in units if int(u["n_proposals"]) > 0]
+    out: dict[str, Any] = {"objects": len(units)}
+    rows = {}
+    for name, (sources, k) in methods.items():
+        cov = []
+        for u in units:
+            idx = _pool(u, sources, k)
+            ok = np.zeros(int(u["n_proposals"]), dtype=bool)
+            np.logical_or.at(ok, u["proposal"][idx], u["success"][idx])
+            cov.append(ok.mean())
+        for ranker in RANKERS:
+            top1, top5 = [], []
+            for u in units:
+                idx = _pool(u, sources, k)
+                shuffles = range(20) if ranker == "random" else range(1)
+                t1 = [bool(u["success"][_ranked(u, idx, ranker, 1, s)].all()) for s in shuffles]
+                t5 = [float(u["success"][_ranked(u, idx, ranker, 5, s)].mean()) for s in shuffles]
+                top1.append(np.mean(t1))
+                top5.append(np.mean(t5))
+            rows[f"{name} / {ranker}"] = {
+                "top1": float(np.mean(top1)) if top1 else None,
+                "top1_successes": float(np.sum(top1)),
+                "top5_precision": float(np.mean(top5)) if top5 else None,
+                "coverage": float(np.mean(cov)) if cov else None,
+            }
+    out["methods"] = rows
+    out["ceiling_top1"] = float(np.mean([u["success"].any() for u in units])) if units else None
+    return out
+
+
+METHODS: dict[str, tuple[tuple[int, ...], int | None]] = {
+    "all candidates": ((0, 1, 2), None),
+    "network hypotheses": ((0,), None),
+    "prior pre-shapes": ((1,), None),
+    "constant poses": ((2,), None),
+    "closing oracle": ((ORACLE,), None),
+}
+"""The candidate pools every ranker is judged on (sources by code, members per source)."""
+
+
+def _unit_task(
+    item: tuple[SelectionTask, Callable[[str], Any]],
+) -> tuple[SelectionTask, dict[str, np.ndarray]]:
+    task, loader = item
+    return task, selection_unit(task, loader)
+
+
+def run_selection(
+    job: SelectionJob,
+    objects: dict[str, list[str]],
+    loader: Callable[[str], Any],
+    *,
+    workers: int = 2,
+    progress: bool = True,
+) -> dict[str, list[dict[str, np.ndarray]]]:
+    """Every (hand, object) unit of ``objects`` (hand spec -> object ids), in ``workers`` processes."""
+    from tqdm import tqdm
+
+    from ..procs import map_unordered, single_thread_worker
+
+    tasks = [(SelectionTask(job, h, o), loader) for h, ids in objects.items() for o in ids]
+    out: dict[str, list[dict[str, np.ndarray]]] = {h: [] for h in objects}
+    bar = tqdm(total=len(tasks), desc="selection", unit="object", disable=not progress)
+    for task, unit in map_unordered(_unit_task, tasks, workers, initializer=single_thread_worker):
+        unit["object_id"] = np.array(task.object_id)
+        out[task.hand].append(unit)
+        bar.update(1)
+    bar.close()
+    for h in out:  # completion order varies with the workers; the report must not
+        out[h].sort(key=lambda u: str(u["object_id"]))
+    return out
+
+
+def summarise_selection(units: dict[str, list[dict[str, np.ndarray]]]) -> dict[str, Any]:
+    """Per hand: :func:`judge` of every method, the score's AUC and calibration on all candidates, and the
+    median compute per object (no physics) beside the oracle's closing time."""
+    from ._metrics import auc, expected_calibration_error, reliability
+
+    out: dict[str, Any] = {}
+    for hand, us in units.items():
+        us = [u for u in us if int(u["n_proposals"]) > 0]
+        res = judge(us, METHODS)
+        p = np.concatenate([u["probability"] for u in us]) if us else np.zeros(0)
+        y = np.concatenate([u["success"] for u in us]) if us else np.zeros(0, bool)
+        src = np.concatenate([u["source"] for u in us]) if us else np.zeros(0, int)
+        res["score_auc"] = auc(p, y)
+        res["score_ece"] = expected_calibration_error(p, y)
+        res["score_reliability"] = reliability(p, y)
+        res["score_auc_per_source"] = {
+            s: auc(p[src == i], y[src == i]) for i, s in enumerate(SOURCES) if (src == i).any()
+        }
+        eps = np.concatenate([u["epsilon"] for u in us]) if us else np.zeros(0)
+        res["epsilon_auc"] = auc(eps, y)
+        res["candidate_success"] = {
+            s: float(y[src == i].mean()) for i, s in enumerate(SOURCES) if (src == i).any()
+        }
+        sec = np.stack([u["seconds"] for u in us]) if us else np.zeros((0, 5))
+        res["seconds_per_object"] = {
+            "proposals": float(np.median(sec[:, 0])),
+            "candidates_and_decode": float(np.median(sec[:, 1])),
+            "features": float(np.median(sec[:, 3])),
+            "score": float(np.median(sec[:, 4])),
+            "ranking_total": float(np.median(sec[:, [0, 1, 3, 4]].sum(axis=1))),
+            "oracle_closing": float(np.median(sec[:, 2])),
+        }
+        out[hand] = res
+    return out
+
+
+def save_candidates(path: Any, units: dict[str, list[dict[str, np.ndarray]]]) -> None:
+    """Every unit's candidates as one .npz (``<hand>/<i>/<key>`` arrays), so that rankers can be judged
+    again offline."""
+    from .._io import atomic_write
+
+    arrays = {
+        f"{h}/{i}/{k}": np.asarray(v)
+        for h, us in units.items()
+        for i, u in enumerate(us)
+        for k, v in u.items()
+    }
+    atomic_write(path, lambda f: np.savez_compressed(f, allow_pickle=False, **arrays))
+
+
+def load_candidates(path: Any) -> dict[str, list[dict[str, np.ndarray]]]:
+    out: dict[str, dict[int, dict[str, np.ndarray]]] = {}
+    with np.load(path, allow_pickle=False) as z:
+        for key in z.files:
+            h, i, k = key.split("/", 2)
+            out.setdefault(h, {}).setdefault(int(i), {})[k] = z[key]
+    return {h: [us[i] for i in sorted(us)] for h, us in out.items()}

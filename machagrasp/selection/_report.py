@@ -1,0 +1,49 @@
+"""The selection metric's Markdown report."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from ._evaluate import METHODS, RANKERS
+
+
+def _pct(x: float | None) -> str:
+    return "–" if x is None else f"{100 * x:.1f} %"
+
+
+def render_selection(out: dict[str, Any]) -> str:
+    lines = [
+        "# Selection (strict, unseen objects)",
+        "",
+        f"{out['objects_per_hand']} objects per hand × {out['proposals']} naive wrist proposals; candidates: the "
+        f"network's hypotheses, {out['prior']} prior pre-shapes and the two constant poses per proposal, each "
+        "through the same decode, and the closing oracle from each proposal's open pre-shape. Every candidate "
+        "is hold-tested once; each ranker's top 1 and top 5 (at most two per wrist pose) are judged on those "
+        "verdicts. Random order is the mean over 20 shuffles.",
+        "",
+    ]
+    for hand, r in out["per_hand"].items():
+        lines += [
+            f"## {hand} ({r['objects']} objects)",
+            "",
+            "| pool | ranker | top-1 | top-5 precision | coverage |",
+            "|---|---|---|---|---|",
+        ]
+        for pool in METHODS:
+            for ranker in RANKERS:
+                m = r["methods"][f"{pool} / {ranker}"]
+                lines.append(
+                    f"| {pool} | {ranker} | {_pct(m['top1'])} | {_pct(m['top5_precision'])} | {_pct(m['coverage'])} |"
+                )
+        s = r["seconds_per_object"]
+        lines += [
+            "",
+            f"Ceiling (some candidate holds): {_pct(r['ceiling_top1'])}. Learned score on every candidate: AUC "
+            f"{r['score_auc'] or 0:.3f}, ECE {r['score_ece']:.3f}; ε's AUC {r['epsilon_auc'] or 0:.3f}. Candidate "
+            "success: " + ", ".join(f"{k} {_pct(v)}" for k, v in r["candidate_success"].items()) + ".",
+            f"Compute per object (median, no physics): {1000 * s['ranking_total']:.0f} ms (proposals "
+            f"{1000 * s['proposals']:.0f}, candidates and decode {1000 * s['candidates_and_decode']:.0f}, features "
+            f"{1000 * s['features']:.0f}, score {1000 * s['score']:.0f}); the oracle's closing {1000 * s['oracle_closing']:.0f} ms.",
+            "",
+        ]
+    return "\n".join(lines)
