@@ -80,3 +80,97 @@ def test_a_lost_shard_is_made_again_exactly(generator, tmp_path) -> None:
     again = load_scored(out)
     for key in ("q", "success", "generator", "member", "wrist_pos"):
         assert np.array_equal(first[key], again[key]), key
+
+
+# ---------------------------------------------------------------------------------------------------
+# ranking and the selection metric
+# ---------------------------------------------------------------------------------------------------
+def test_rank_orders_by_probability_then_margin_with_at_most_two_per_pose() -> None:
+    from machagrasp.selection import rank
+
+    p = np.array([0.9, 0.9, 0.9, 0.5, 0.8, 0.95])
+    margin = np.array([0.1, 0.3, 0.2, 0.9, 0.5, 0.0])
+    pose = np.array([0, 0, 0, 1, 2, 3])
+    assert rank(p, margin, pose, 5, 2).tolist() == [5, 1, 2, 4, 3]  # pose 0's third is left out
+    assert rank(p, margin, pose, 2, 2).tolist() == [5, 1]
+    assert len(set(pose[rank(p, margin, pose, 5, 2)])) >= 3
+
+
+def _unit(success: list[bool], probability: list[float], source: list[int], proposal: list[int]) -> dict:
+    n = len(success)
+    return {
+        "n_proposals": np.array(max(proposal) + 1),
+        "success": np.array(success),
+        "probability": np.array(probability),
+        "predicted_margin": np.zeros(n),
+        "epsilon": np.array(probability[::-1]),
+        "heuristic": np.zeros(n),
+        "source": np.array(source),
+        "member": np.zeros(n, dtype=int),
+        "proposal": np.array(proposal),
+    }
+
+
+def test_judge_scores_rankers_on_the_same_verdicts() -> None:
+    from machagrasp.selection import judge
+
+    units = [
+        _unit([False, True, False, False], [0.9, 0.8, 0.1, 0.2], [0, 0, 1, 1], [0, 1, 0, 1]),
+        _unit([True, False, False, True], [0.7, 0.2, 0.1, 0.6], [0, 0, 1, 1], [0, 1, 0, 1]),
+    ]
+    r = judge(units, {"all": ((0, 1), None), "network": ((0,), None), "prior": ((1,), None)})
+    m = r["methods"]
+    assert r["objects"] == 2 and r["ceiling_top1"] == 1.0
+    assert m["all / learned"]["top1"] == 0.5  # the first object's best-scored candidate drops
+    assert m["network / learned"]["coverage"] == pytest.approx((0.5 + 0.5) / 2)
+    assert m["prior / learned"]["coverage"] == pytest.approx((0.0 + 0.5) / 2)
+    assert m["all / epsilon"]["top1"] == 0.5  # ε reverses the order: object 1 picks a drop, object 2 a hold
+    assert 0.0 <= m["all / random"]["top1"] <= 1.0
+
+
+def test_best_ranks_without_running_physics(monkeypatch, tmp_path) -> None:
+    """best() proposes, generates, decodes and scores without stepping the simulator; each grasp carries
+    its calibrated probability, and the top five come from at least three wrist poses."""
+    import mujoco
+
+    from machagrasp.hand import load_hand
+    from machagrasp.model import ScoreConfig, SuccessScore
+    from machagrasp.objects import procedural
+    from machagrasp.predict import MachaGrasp
+    from machagrasp.selection import FEATURE_NAMES
+
+    torch.manual_seed(0)
+    cfg = ModelConfig.cpu()
+    cfg = dataclasses.replace(cfg, amplitude=dataclasses.replace(cfg.amplitude, n_hypotheses=2))
+    net = MachaGraspNet(cfg)
+    net.cfg = dataclasses.replace(cfg, score=ScoreConfig(len(FEATURE_NAMES)))
+    net.score = SuccessScore(
+        net.cfg.score, morph_dim=cfg.morphology.morph_dim, obj_dim=cfg.pointnet.out_dim, d_max=24
+    )
+    path = tmp_path / "scored.safetensors"
+    save_checkpoint(path, net, {"name": "K2", "loss": "kal", "n_points": 1024})
+    model = MachaGrasp.from_checkpoint(path)
+    hand, obj = load_hand("barrett"), procedural.generate("box", 3)
+
+    def no_physics(*a, **k):
+        raise AssertionError("best() stepped the simulator")
+
+    monkeypatch.setattr(mujoco, "mj_step", no_physics)
+    ranking = model.best(hand, obj, n_wrist=6, prior=2, top=5)
+    assert ranking.proposals >= 3 and ranking.candidates == ranking.proposals * (2 + 2 + 2)
+    g = ranking.grasps
+    assert len(g) == 5 and len({x.proposal for x in g}) >= 3
+    assert all(0.0 <= x.probability <= 1.0 for x in g)
+    assert [x.probability for x in g] == sorted((x.probability for x in g), reverse=True)
+    assert all(x.q.shape == (hand.dof,) and x.T_object_wrist.shape == (4, 4) for x in g)
+    assert set(ranking.seconds) == {"proposals", "candidates", "features", "score"}
+
+
+def test_best_needs_a_score() -> None:
+    from machagrasp.errors import ConfigError
+    from machagrasp.hand import load_hand
+    from machagrasp.objects import procedural
+    from machagrasp.predict import MachaGrasp
+
+    with pytest.raises(ConfigError, match="no success score"):
+        MachaGrasp.untrained().best(load_hand("barrett"), procedural.generate("box", 3))
