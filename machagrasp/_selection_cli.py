@@ -92,6 +92,9 @@ class EvaluateSelectionArgs:
     """Every candidate with its verdict and scores (.npz), to judge other rankers offline."""
     report: Path | None = None
     """Markdown report."""
+    reproduction: int = 150
+    """Stored wrist poses per hand (spread evenly) where the score's top candidate of the network's
+    hypotheses, and of as many prior pre-shapes, is hold-tested (0: skip)."""
 
 
 def evaluate_selection_main(argv: list[str]) -> int:
@@ -103,6 +106,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
         SelectionJob,
         check_score,
         render_selection,
+        run_reproduction,
         run_selection,
         save_candidates,
         summarise_selection,
@@ -117,6 +121,9 @@ def evaluate_selection_main(argv: list[str]) -> int:
         ids = [ids[i] for i in np.linspace(0, len(ids) - 1, args.max_objects).round().astype(int)]
     job = SelectionJob(str(args.checkpoint), args.proposals, args.prior, args.seed)
     units = run_selection(job, {h: ids for h in args.hands}, load_generator, workers=args.workers)
+    repro = run_reproduction(
+        job, args.data, args.hands, args.reproduction, load_generator, workers=args.workers
+    )
     out = {
         "checkpoint": str(args.checkpoint),
         "data": [str(d) for d in args.data],
@@ -125,6 +132,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
         "prior": args.prior,
         "command": "machagrasp evaluate-selection " + " ".join(argv),
         "per_hand": summarise_selection(units),
+        "reproduction": repro,
     }
     if args.candidates is not None:
         save_candidates(args.candidates, units)

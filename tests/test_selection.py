@@ -128,15 +128,10 @@ def test_judge_scores_rankers_on_the_same_verdicts() -> None:
     assert 0.0 <= m["all / random"]["top1"] <= 1.0
 
 
-def test_best_ranks_without_running_physics(monkeypatch, tmp_path) -> None:
-    """best() proposes, generates, decodes and scores without stepping the simulator; each grasp carries
-    its calibrated probability, and the top five come from at least three wrist poses."""
-    import mujoco
-
-    from machagrasp.hand import load_hand
+@pytest.fixture(scope="module")
+def scored_checkpoint(tmp_path_factory) -> Path:
+    """An untrained cpu-preset network with two hypotheses and an (untrained) success score."""
     from machagrasp.model import ScoreConfig, SuccessScore
-    from machagrasp.objects import procedural
-    from machagrasp.predict import MachaGrasp
     from machagrasp.selection import FEATURE_NAMES
 
     torch.manual_seed(0)
@@ -147,9 +142,21 @@ def test_best_ranks_without_running_physics(monkeypatch, tmp_path) -> None:
     net.score = SuccessScore(
         net.cfg.score, morph_dim=cfg.morphology.morph_dim, obj_dim=cfg.pointnet.out_dim, d_max=24
     )
-    path = tmp_path / "scored.safetensors"
+    path = tmp_path_factory.mktemp("scored") / "scored.safetensors"
     save_checkpoint(path, net, {"name": "K2", "loss": "kal", "n_points": 1024})
-    model = MachaGrasp.from_checkpoint(path)
+    return path
+
+
+def test_best_ranks_without_running_physics(monkeypatch, scored_checkpoint) -> None:
+    """best() proposes, generates, decodes and scores without stepping the simulator; each grasp carries
+    its calibrated probability, and the top five come from at least three wrist poses."""
+    import mujoco
+
+    from machagrasp.hand import load_hand
+    from machagrasp.objects import procedural
+    from machagrasp.predict import MachaGrasp
+
+    model = MachaGrasp.from_checkpoint(scored_checkpoint)
     hand, obj = load_hand("barrett"), procedural.generate("box", 3)
 
     def no_physics(*a, **k):
@@ -164,6 +171,45 @@ def test_best_ranks_without_running_physics(monkeypatch, tmp_path) -> None:
     assert [x.probability for x in g] == sorted((x.probability for x in g), reverse=True)
     assert all(x.q.shape == (hand.dof,) and x.T_object_wrist.shape == (4, 4) for x in g)
     assert set(ranking.seconds) == {"proposals", "candidates", "features", "score"}
+
+
+def test_evaluate_selection_judges_every_ranker_on_stored_verdicts(
+    scored_checkpoint, tmp_path, capsys
+) -> None:
+    """The command hold-tests every candidate once, writes the candidates file, and its summary is what
+    judging the stored candidates again gives; reproduction with K tests one pick per pool and pose."""
+    from machagrasp.cli import main
+    from machagrasp.selection import METHODS, load_candidates, summarise_selection
+
+    out, cand = tmp_path / "sel.json", tmp_path / "sel.npz"
+    argv = ["evaluate-selection", "--checkpoint", str(scored_checkpoint), "--data", str(DATA / "unseen_proc")]
+    argv += [
+        "--hands",
+        "barrett",
+        "--max-objects",
+        "2",
+        "--proposals",
+        "3",
+        "--prior",
+        "2",
+        "--reproduction",
+        "3",
+    ]
+    assert main([*argv, "--workers", "1", "--out", str(out), "--candidates", str(cand)]) == 0
+    assert "Selection (strict, unseen objects)" in capsys.readouterr().out
+    res = json.loads(out.read_text())
+    r = res["per_hand"]["barrett"]
+    assert r["objects"] == 2 and set(r["methods"]) == {
+        f"{p} / {k}" for p in METHODS for k in ("learned", "epsilon", "heuristic", "random")
+    }
+    units = load_candidates(cand)
+    again = summarise_selection(units)["barrett"]
+    assert again["methods"] == r["methods"] and again["ceiling_top1"] == r["ceiling_top1"]
+    u = units["barrett"][0]
+    n_prop = int(u["n_proposals"])
+    assert len(u["success"]) == n_prop * (2 + 2 + 2 + 1)  # hypotheses, prior, constants, oracle
+    rep = res["reproduction"]["barrett"]
+    assert rep["network"]["n"] == rep["prior"]["n"] == rep["both"]["n"] == 3
 
 
 def test_best_needs_a_score() -> None:

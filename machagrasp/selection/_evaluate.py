@@ -287,3 +287,112 @@ def load_candidates(path: Any) -> dict[str, list[dict[str, np.ndarray]]]:
             h, i, k = key.split("/", 2)
             out.setdefault(h, {}).setdefault(int(i), {})[k] = z[key]
     return {h: [us[i] for i in sorted(us)] for h, us in out.items()}
+
+
+def reproduction_unit(
+    item: tuple[SelectionJob, str, str, np.ndarray, Callable[[str], Any]],
+) -> dict[str, np.ndarray]:
+    """At the stored wrist poses T (n, 4, 4) of one (hand, object): the score's top candidate of each pool
+    (the network's hypotheses, the same number of prior pre-shapes, both together), hold-tested."""
+    from ..data import cached_object
+    from ..hand import cached_hand
+    from ..refine import ContactRefiner
+    from ..sim import HoldTester
+
+    job, hand_spec, object_id, T, loader = item
+    if job.checkpoint not in _MODELS:
+        _MODELS.clear()
+        _MODELS[job.checkpoint] = loader(job.checkpoint)
+    model = _MODELS[job.checkpoint]
+    hand, obj = cached_hand(hand_spec), cached_object(object_id)
+    tester = HoldTester(hand, obj)
+    rng = np.random.default_rng(
+        [job.seed, zlib.crc32(hand.urdf_hash.encode()), zlib.crc32(object_id.encode())]
+    )
+    q_open = np.tile(hand.flex_opened(hand.mid_q), (len(T), 1))
+    k = model.n_hypotheses
+    c = generate_candidates(
+        model, hand, obj, T, q_open, rng, prior=k, mode=decode_mode(model, hand, 1.0, True), constants=False
+    )
+    fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
+    p, margin = score_candidates(
+        model,
+        hand,
+        obj,
+        c.T_object_wrist,
+        c.q,
+        contact_features(ContactRefiner(hand), c.T_object_wrist, c.q, fp, fn),
+    )
+    out: dict[str, list[bool]] = {"network": [], "prior": [], "both": []}
+    for i in range(len(T)):
+        here = c.proposal == i
+        for name, sel in (
+            ("network", here & (c.generator == 0)),
+            ("prior", here & (c.generator == 1)),
+            ("both", here),
+        ):
+            idx = np.flatnonzero(sel)
+            j = idx[rank(p[idx], margin[idx], c.proposal[idx], 1, 1)[0]]
+            out[name].append(bool(tester.run(c.T_object_wrist[j], c.q[j]).success))
+    return {name: np.array(v) for name, v in out.items()}
+
+
+def _keyed_reproduction(item: tuple[int, Any]) -> tuple[int, dict[str, np.ndarray]]:
+    i, task = item
+    return i, reproduction_unit(task)
+
+
+def run_reproduction(
+    job: SelectionJob,
+    data: Sequence[Any],
+    hands: Sequence[str],
+    per_hand: int,
+    loader: Callable[[str], Any],
+    *,
+    workers: int = 2,
+    progress: bool = True,
+) -> dict[str, Any]:
+    """Reproduction with K: at ``per_hand`` stored wrist poses per hand of the test ``data`` (spread evenly,
+    as ``evaluate`` picks them), the success of the score's top candidate of each pool
+    (:func:`reproduction_unit`), with 95 % Wilson intervals."""
+    from tqdm import tqdm
+
+    from .._io import even_subsample
+    from ..data import load_grasps
+    from ..evaluation import wilson_interval
+    from ..hand import load_hand
+    from ..procs import map_unordered, single_thread_worker
+
+    if per_hand <= 0:
+        return {}
+    g = load_grasps(list(data))
+    tasks: list[Any] = []
+    for spec in hands:
+        h = g.hand_id(load_hand(spec).name)
+        idx = even_subsample(np.flatnonzero(g.hand_index == h), per_hand)
+        for o in dict.fromkeys(int(x) for x in g.object_index[idx]):
+            sel = idx[g.object_index[idx] == o]
+            tasks.append((job, spec, str(g.object_ids[o]), g.T_object_wrist[sel], loader))
+    results: dict[int, dict[str, np.ndarray]] = {}
+    bar = tqdm(total=len(tasks), desc="reproduction with K", unit="object", disable=not progress)
+    for i, res in map_unordered(
+        _keyed_reproduction, list(enumerate(tasks)), workers, initializer=single_thread_worker
+    ):
+        results[i] = res
+        bar.update(1)
+    bar.close()
+    out: dict[str, Any] = {}
+    for spec in hands:
+        mine = [results[i] for i, t in enumerate(tasks) if t[1] == spec]
+        row = {}
+        for pool in ("network", "prior", "both"):
+            ok = np.concatenate([r[pool] for r in mine]) if mine else np.zeros(0, bool)
+            lo, hi = wilson_interval(int(ok.sum()), len(ok))
+            row[pool] = {
+                "n": len(ok),
+                "successes": int(ok.sum()),
+                "rate": float(ok.mean()) if len(ok) else None,
+                "ci95": [lo, hi],
+            }
+        out[spec] = row
+    return out

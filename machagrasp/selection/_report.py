@@ -46,4 +46,22 @@ def render_selection(out: dict[str, Any]) -> str:
             f"{1000 * s['features']:.0f}, score {1000 * s['score']:.0f}); the oracle's closing {1000 * s['oracle_closing']:.0f} ms.",
             "",
         ]
+    repro = out.get("reproduction") or {}
+    if repro:
+        lines += [
+            "## Reproduction with K (stored wrist poses of the test sets)",
+            "",
+            "The score's top candidate at each stored wrist pose, hold-tested: among the network's hypotheses, "
+            "among as many prior pre-shapes, and among both.",
+            "",
+            "| hand | n | network hypotheses | prior pre-shapes | both |",
+            "|---|---|---|---|---|",
+        ]
+        for hand, r in repro.items():
+            cells = [
+                f"{_pct(r[p]['rate'])} [{100 * r[p]['ci95'][0]:.0f}–{100 * r[p]['ci95'][1]:.0f}]"
+                for p in ("network", "prior", "both")
+            ]
+            lines.append(f"| {hand} | {r['network']['n']} | " + " | ".join(cells) + " |")
+        lines.append("")
     return "\n".join(lines)
