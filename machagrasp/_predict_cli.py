@@ -40,6 +40,12 @@ class PredictArgs:
     and ``gallery.npz`` (all of them); see :mod:`machagrasp.export`."""
     protocol: str = "strict"
     """The hold test of ``--export``: ``strict``, ``paper`` or ``dro``."""
+    best: int | None = None
+    """Return the N grasps the checkpoint's success score rates most likely to hold, best first, each with
+    its probability: candidates at ``--wrist-proposals`` naive wrist poses, no physics. With ``--export``
+    only these N are hold-tested, and they keep the score's order."""
+    wrist_proposals: int = 32
+    """With ``--best``: naive wrist proposals ranked over."""
 
 
 def predict_main(argv: list[str]) -> int:
@@ -52,6 +58,8 @@ def predict_main(argv: list[str]) -> int:
     if not Path(ckpt).is_file():
         raise CheckpointError("no checkpoint", source=ckpt, fix="pass --checkpoint path/to/model.safetensors")
     model = MachaGrasp.from_checkpoint(ckpt)
+    if args.best is not None:
+        return _best_main(args, hand, obj, model, Path(ckpt))
     if args.wrist is not None:
         T = np.eye(4)
         T[:3, 3] = args.wrist[:3]
@@ -131,5 +139,100 @@ def _export_predictions(
         "grasps": len(grasps),
         "successes": sum(g.success for g in grasps),
         "protocol": args.protocol,
+        "files": {k: str(v) for k, v in files.items()},
+    }
+
+
+def _best_main(args: PredictArgs, hand: HandModel, obj: ObjectModel, model: MachaGrasp, ckpt: Path) -> int:
+    """``predict --best N``: the score's N best grasps; with ``--export`` those N hold-tested, in that order."""
+    from .errors import ConfigError
+    from .geometry import matrix_to_quat_wxyz
+
+    if args.best is None or args.best < 1:
+        raise ConfigError(f"--best {args.best}: ask for at least one grasp", fix="e.g. --best 5")
+    t0 = time.perf_counter()
+    ranking = model.best(hand, obj, n_wrist=args.wrist_proposals, top=args.best, seed=args.seed)
+    dt = time.perf_counter() - t0
+    rows = [
+        {
+            "rank": i + 1,
+            "probability": round(g.probability, 4),
+            "predicted_margin": round(g.margin, 4),
+            "generator": g.generator,
+            "proposal": g.proposal,
+            "q": g.q.round(6).tolist(),
+            "T_object_wrist": {
+                "position": g.T_object_wrist[:3, 3].round(6).tolist(),
+                "quat_wxyz": matrix_to_quat_wxyz(g.T_object_wrist[:3, :3]).round(6).tolist(),
+            },
+        }
+        for i, g in enumerate(ranking.grasps)
+    ]
+    out: dict[str, Any] = {
+        "hand": hand.name,
+        "object": obj.object_id,
+        "checkpoint": str(ckpt),
+        "model": model.name,
+        "joint_names": list(hand.dof_names),
+        "candidates": ranking.candidates,
+        "proposals": ranking.proposals,
+        "seconds": round(dt, 4),
+        "best": rows,
+    }
+    if args.export is not None and ranking.grasps:
+        out["export"] = _export_ranked(args, hand, obj, model.name, ckpt, ranking.grasps)
+    if args.json:
+        print(json.dumps(out))
+        return 0
+    print(
+        f"{hand.name} on {obj.name} with {model.name}: {len(rows)} best of {ranking.candidates} candidates at "
+        f"{ranking.proposals} wrist proposals, {dt * 1000:.0f} ms (no physics)"
+    )
+    for r in rows:
+        print(
+            f"  #{r['rank']}  P(hold) {r['probability']:.2f}  {r['generator']:<8} wrist {r['T_object_wrist']}"
+        )
+    if "export" in out:
+        e = out["export"]
+        print(f"hold-tested the {e['grasps']} ({e['successes']} hold, {args.protocol}) into {args.export}:")
+        print("  " + "  ".join(e["files"].values()))
+    return 0
+
+
+def _export_ranked(
+    args: PredictArgs, hand: HandModel, obj: ObjectModel, model_name: str, ckpt: Path, grasps: Any
+) -> dict[str, Any]:
+    """Hold-test the ranked grasps and write them in the score's order."""
+    from .export import Grasp, hold_margin, write_exports
+    from .sim import HoldTester
+
+    tester = HoldTester(hand, obj)
+    cfg = tester.config_for(args.protocol)
+    out = []
+    for i, g in enumerate(grasps):
+        result = tester.run(g.T_object_wrist, g.q, protocol=cfg.name)
+        extra = {"rank": i + 1, "probability": g.probability, "generator": g.generator}
+        out.append(
+            Grasp(
+                hand,
+                obj,
+                g.T_object_wrist,
+                g.q,
+                result,
+                hold_margin(result, cfg),
+                model=model_name,
+                extra=extra,
+            )
+        )
+    assert args.export is not None
+    object_ref = args.object if args.scale == 1.0 else obj.object_id
+    files = write_exports(
+        args.export, out, hand_ref=args.hand, object_ref=object_ref, checkpoint=ckpt, ranked=True
+    )
+    return {
+        "grasps": len(out),
+        "successes": sum(g.success for g in out),
+        "protocol": args.protocol,
+        "hold": [bool(g.success) for g in out],
         "files": {k: str(v) for k, v in files.items()},
     }

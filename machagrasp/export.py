@@ -445,13 +445,14 @@ def write_exports(
     hand_ref: str,
     object_ref: str,
     checkpoint: str | Path | None = None,
+    ranked: bool = False,
 ) -> dict[str, Path]:
-    """Write the grasps, best first (:func:`rank`), into ``directory``: ``grasp.json`` and ``grasp.py`` (the
-    best one), ``scene.xml`` (a keyframe per grasp, ``grasp_0`` the best; ``grasp`` when there is one),
-    ``gallery.npz`` (all). Returns
-    ``{"json", "python", "mjcf", "gallery"}`` -> path."""
-    ranked = rank(grasps)
-    if not ranked:
+    """Write the grasps, best first, into ``directory``: ``grasp.json`` and ``grasp.py`` (the best one),
+    ``scene.xml`` (a keyframe per grasp, ``grasp_0`` the best; ``grasp`` when there is one), ``gallery.npz``
+    (all). Best first is by the hold test (:func:`rank`), or, with ``ranked``, the order given (e.g. a
+    success score's). Returns ``{"json", "python", "mjcf", "gallery"}`` -> path."""
+    ranked_grasps = list(grasps) if ranked else rank(grasps)
+    if not ranked_grasps:
         raise ConfigError("no grasp to export", fix="predict at least one grasp")
     out = Path(directory)
     paths = {
@@ -460,12 +461,12 @@ def write_exports(
         "mjcf": out / "scene.xml",
         "gallery": out / "gallery.npz",
     }
-    best = ranked[0]
+    best = ranked_grasps[0]
     atomic_write_text(paths["json"], grasp_json(best, checkpoint=checkpoint))
     atomic_write_text(
         paths["python"], python_snippet(best, hand_ref=hand_ref, object_ref=object_ref, checkpoint=checkpoint)
     )
-    atomic_write_text(paths["mjcf"], mjcf_scene(ranked if len(ranked) > 1 else best))
-    data = gallery_npz(ranked)
+    atomic_write_text(paths["mjcf"], mjcf_scene(ranked_grasps if len(ranked_grasps) > 1 else best))
+    data = gallery_npz(ranked_grasps)
     atomic_write(paths["gallery"], lambda f: f.write(data))
     return paths

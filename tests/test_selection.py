@@ -220,3 +220,38 @@ def test_best_needs_a_score() -> None:
 
     with pytest.raises(ConfigError, match="no success score"):
         MachaGrasp.untrained().best(load_hand("barrett"), procedural.generate("box", 3))
+
+
+def test_predict_best_exports_only_its_grasps_in_the_scores_order(
+    scored_checkpoint, tmp_path, capsys, monkeypatch
+):
+    from machagrasp.cli import main
+    from machagrasp.sim import HoldTester
+
+    calls = []
+    original = HoldTester.run
+
+    def counting(self, *a, **k):
+        calls.append(1)
+        return original(self, *a, **k)
+
+    monkeypatch.setattr(HoldTester, "run", counting)
+    out = tmp_path / "export"
+    argv = [
+        "predict",
+        "--hand",
+        "barrett",
+        "--object",
+        "procedural:box:3",
+        "--checkpoint",
+        str(scored_checkpoint),
+    ]
+    assert main([*argv, "--best", "3", "--wrist-proposals", "4", "--export", str(out), "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    best = res["best"]
+    assert [r["rank"] for r in best] == [1, 2, 3] and len(calls) == 3  # only the three returned are tested
+    assert [r["probability"] for r in best] == sorted((r["probability"] for r in best), reverse=True)
+    z = np.load(out / "gallery.npz")
+    np.testing.assert_allclose(z["q"], np.array([r["q"] for r in best]), atol=1e-6)  # the score's order kept
+    assert res["export"]["grasps"] == 3 and len(res["export"]["hold"]) == 3
+    assert main([*argv, "--best", "0"]) == 2
