@@ -255,3 +255,21 @@ def test_predict_best_exports_only_its_grasps_in_the_scores_order(
     np.testing.assert_allclose(z["q"], np.array([r["q"] for r in best]), atol=1e-6)  # the score's order kept
     assert res["export"]["grasps"] == 3 and len(res["export"]["hold"]) == 3
     assert main([*argv, "--best", "0"]) == 2
+
+
+def test_scored_hypotheses_pick_each_poses_most_probable(scored_checkpoint) -> None:
+    from machagrasp.hand import load_hand
+    from machagrasp.objects import procedural
+    from machagrasp.predict import MachaGrasp
+    from machagrasp.selection import score_hypotheses
+    from machagrasp.sim import build_scene, propose_wrist_poses
+
+    model = MachaGrasp.from_checkpoint(scored_checkpoint)
+    hand, obj = load_hand("barrett"), procedural.generate("box", 3)
+    pts, nrm = obj.sample_surface(2048, 0)
+    T = propose_wrist_poses(build_scene(hand, obj), pts, nrm, 3, np.random.default_rng(0)).T_object_wrist
+    s = score_hypotheses(model, hand, obj, T)
+    assert s.q.shape == (len(T), 2, hand.dof) and s.probability.shape == (len(T), 2)
+    assert (s.probability[np.arange(len(T)), s.best] == s.probability.max(axis=1)).all()
+    one = score_hypotheses(model, hand, obj, T[0])
+    np.testing.assert_allclose(one.probability[0], s.probability[0], atol=1e-6)

@@ -28,10 +28,12 @@ from ._metrics import expected_calibration_error as expected_calibration_error
 from ._metrics import reliability as reliability
 from ._rank import RankedGrasp as RankedGrasp
 from ._rank import Ranking as Ranking
+from ._rank import ScoredHypotheses as ScoredHypotheses
 from ._rank import best as best
 from ._rank import check_score as check_score
 from ._rank import rank as rank
 from ._rank import score_candidates as score_candidates
+from ._rank import score_hypotheses as score_hypotheses
 from ._report import render_selection as render_selection
 from ._scored import GENERATORS as GENERATORS
 from ._scored import ScoredConfig as ScoredConfig

@@ -182,3 +182,39 @@ def _ranked(c: Candidates, p: np.ndarray, margin: np.ndarray, i: int) -> RankedG
         int(c.member[i]),
         int(c.proposal[i]),
     )
+
+
+@dataclass(frozen=True)
+class ScoredHypotheses:
+    """The network's hypotheses at one or more wrist poses, each decoded and scored."""
+
+    q: np.ndarray
+    """(B, H, D) decoded articulations."""
+    probability: np.ndarray
+    """(B, H) calibrated P(success)."""
+    margin: np.ndarray
+    """(B, H) predicted margin."""
+
+    @property
+    def best(self) -> np.ndarray:
+        """(B,) index of each pose's best-scored hypothesis (probability, then margin)."""
+        return np.lexsort((-self.margin, -self.probability), axis=-1)[:, 0]
+
+
+def score_hypotheses(model: Any, hand: Any, obj: Any, T_object_wrist: np.ndarray) -> ScoredHypotheses:
+    """Every hypothesis of the network at wrist poses (4, 4) or (B, 4, 4), through the selection's decode
+    (the calibrated band, the curl decode, a closing budget of 1.0), with the success score's probability and
+    margin: what a live view shows while the wrist moves (no proposals, no physics)."""
+    from ..refine import ContactRefiner
+
+    T = np.asarray(T_object_wrist, dtype=np.float64).reshape(-1, 4, 4)
+    B = len(T)
+    a = model.amplitude_hypotheses(hand, obj, T)  # (B, H, K)
+    H = a.shape[1]
+    q0 = model.decode(hand, a.reshape(B * H, -1))
+    Tr = np.repeat(T, H, axis=0)
+    q = model.contact_refine(hand, obj, Tr, q0, decode_mode(model, hand, 1.0, True))
+    fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
+    feats = contact_features(ContactRefiner(hand), Tr, q, fp, fn)
+    p, m = score_candidates(model, hand, obj, Tr, q, feats)
+    return ScoredHypotheses(q.reshape(B, H, -1), p.reshape(B, H), m.reshape(B, H))
