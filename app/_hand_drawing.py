@@ -49,6 +49,19 @@ def kal_color(weight: float, max_weight: float) -> RGB:
     return int(c[0]), int(c[1]), int(c[2])
 
 
+SUCCESS_STOPS = np.array([[215, 48, 39], [240, 200, 50], [40, 170, 70]], dtype=np.float64)
+"""The P(hold) ramp: red at 0, yellow at 0.5, green at 1."""
+
+
+def success_color(probability: float) -> RGB:
+    """The colour of a predicted success ``probability`` (clipped to [0, 1]) on :data:`SUCCESS_STOPS`."""
+    pos = float(np.clip(probability, 0.0, 1.0)) * (len(SUCCESS_STOPS) - 1)
+    i = min(int(pos), len(SUCCESS_STOPS) - 2)
+    c = SUCCESS_STOPS[i] + (pos - i) * (SUCCESS_STOPS[i + 1] - SUCCESS_STOPS[i])
+    r, g, b = np.rint(c).astype(int)
+    return int(r), int(g), int(b)
+
+
 def link_dof_index(hand: HandModel) -> np.ndarray:
     """(n_links,) the DoF whose KAL weight colours each link: the nearest movable joint above the link
     (a mimic follower maps to its leader); -1 for links moved by no joint (the palm)."""

@@ -33,7 +33,7 @@ from ._hold_jobs import SceneCache
 from ._models import ModelSlots
 from ._panels import MODE_LIVE, MODE_MANUAL, Panels, set_value
 from ._playback import Playback
-from ._predictor import Predictor
+from ._predictor import PredictedSuccess, Predictor
 from ._readouts import Readouts
 from ._scene import SceneView
 from ._state import COMPARE, PRIMARY, ViewState
@@ -139,15 +139,23 @@ class LiveView:
         self.set_wrist(T)
         return T
 
-    def show_pose(self, T_object_wrist: np.ndarray, q: np.ndarray, amplitudes: np.ndarray | None) -> None:
+    def show_pose(
+        self,
+        T_object_wrist: np.ndarray,
+        q: np.ndarray,
+        amplitudes: np.ndarray | None,
+        success: PredictedSuccess | None = None,
+    ) -> None:
         """Show the main hand at ``T_object_wrist`` (4, 4) with ``q`` (D,) (and its ``amplitudes`` (K,), when
-        known), as a gallery row does; in live mode the compare hand is predicted there."""
+        known, and the success score's ``success``), as a gallery row does; in live mode the compare hand is
+        predicted there."""
         st = self._state
         with st.lock:
             self._playback.stop()
             st.T = np.array(T_object_wrist, dtype=np.float64)
             self._scene.set_gizmo(st.T)
             st.primary.q = q.copy()
+            st.primary.success = success
             if amplitudes is not None:
                 st.primary.amplitudes = np.array(amplitudes, dtype=np.float64)
             if st.mode == MODE_LIVE and st.compare_visible:
@@ -256,10 +264,11 @@ class LiveView:
         with self._state.lock:
             self._scene.show_primitives(visible)
 
-    def show_kal(self) -> None:
-        """Colour the links by KAL weight, or not, as the KAL panel's checkbox says."""
+    def show_colours(self) -> None:
+        """Colour the hands as the KAL panel's and the Model panel's checkboxes say (KAL weights, P(hold))."""
         with self._state.lock:
-            self._readouts.kal()
+            self._readouts.success()
+            self._readouts.colours()
 
     # A new hand or object --------------------------------------------------------------------------
     def show_hand(self, hand: HandModel, *, follow_defaults: bool) -> list[str]:

@@ -1,5 +1,6 @@
 """Which model each drawn hand uses, and running them: checkpoints (loaded once each), the hand's default
 (KAL, MSE) pair, models injected by scripts and tests, prediction at the wrist and decoding slider amplitudes.
+A main model with a success score shows, at each wrist pose, the hypothesis its score rates best.
 
 Every computation is a :mod:`app._predictor` call into :mod:`machagrasp.predict`; this module only decides
 which model fills which :class:`~app._state.Slot` and records why one is missing.
@@ -21,9 +22,11 @@ from ._predictor import (
     Predictor,
     decode_one,
     default_checkpoints,
+    has_score,
     load_predictor,
     n_eigengrasps,
     predict_one,
+    score_one,
 )
 from ._state import COMPARE, PRIMARY, Slot, ViewState
 
@@ -85,6 +88,7 @@ class ModelSlots:
                     path = None
             slot.predictor = slot.loaded = p
             slot.checkpoint = path if injected[name] is None else None
+            slot.success = None
         self.model_errors = errors
 
     def _checkpoint_paths(
@@ -114,6 +118,7 @@ class ModelSlots:
         self.use_default_checkpoints = False
         s.predictor = s.loaded = predictor
         s.checkpoint = path
+        s.success = None
         self.checkpoint_label = "custom"
         self.model_errors = []
 
@@ -125,6 +130,7 @@ class ModelSlots:
             slot.amplitudes = np.zeros(N_EIGENGRASPS)
             slot.q = hand.mid_q.copy()
             slot.predictor = slot.loaded
+            slot.success = None
             if slot.predictor is None:
                 continue
             try:
@@ -134,13 +140,22 @@ class ModelSlots:
                 self.hand_errors.append(f"{slot.label} on {hand.name}: {error_text(e)}")
                 slot.predictor = None
 
+    def scored(self, slot: Slot) -> bool:
+        """Whether ``slot`` shows its model's best-scored hypothesis (the main hand, with a success score)."""
+        return slot.name == PRIMARY and has_score(slot.predictor)
+
     def predict(self, slot: Slot) -> None:
-        """Run ``slot``'s model at the current wrist (nothing without a model)."""
+        """Run ``slot``'s model at the current wrist (nothing without a model): the main hand with a success
+        score shows the hypothesis it rates best and that prediction; any other, the model's prediction."""
         if slot.predictor is None:
             return
         st = self._state
         t0 = time.perf_counter()
-        slot.amplitudes, slot.q = predict_one(slot.predictor, st.hand, st.obj, st.T)
+        if self.scored(slot):
+            slot.amplitudes, slot.q, slot.success = score_one(slot.predictor, st.hand, st.obj, st.T)
+        else:
+            slot.amplitudes, slot.q = predict_one(slot.predictor, st.hand, st.obj, st.T)
+            slot.success = None
         slot.model_ms = (time.perf_counter() - t0) * 1000.0
         self.n_predictions += 1
 
@@ -163,4 +178,5 @@ class ModelSlots:
         a[min(K, hand.dof) :] = 0.0
         slot.amplitudes = a
         slot.q = decode_one(slot.predictor, hand, a)
+        slot.success = None
         return True

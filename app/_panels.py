@@ -109,6 +109,10 @@ class ModelPanel:
     checkpoint: viser.GuiTextHandle
     load_checkpoint: viser.GuiButtonHandle
     info: viser.GuiMarkdownHandle
+    success: viser.GuiMarkdownHandle
+    """The success score's P(hold) for the main hand (empty without a score)."""
+    success_colour: viser.GuiCheckboxHandle
+    """Colour the main hand by that P(hold) (shown only for a main model with a score)."""
     timing: viser.GuiMarkdownHandle
 
 
@@ -342,6 +346,13 @@ def _model_panel(gui: viser.GuiApi) -> ModelPanel:
             checkpoint=gui.add_text("Checkpoint", "", hint="path of the main checkpoint"),
             load_checkpoint=gui.add_button("Load checkpoint"),
             info=gui.add_markdown(""),
+            success=gui.add_markdown(""),
+            success_colour=gui.add_checkbox(
+                "Colour the hand by P(hold)",
+                True,
+                hint="red: the score expects the hold test to fail, green: to pass (KAL colours win when on)",
+                visible=False,
+            ),
             timing=gui.add_markdown(""),
         )
 

@@ -1,6 +1,7 @@
 """The panels' read-outs: status line, checkpoint info, slider values and enabled state, the joint-angle and
-amplitude tables, the wrist pose and the KAL-weight colouring. Formatting only: the numbers come from the
-viewer state and :mod:`machagrasp` (``HandModel.kal_weights``)."""
+amplitude tables, the wrist pose, the success score's P(hold) and the hand colours (KAL weights, or P(hold)).
+Formatting only: the numbers come from the viewer state and :mod:`machagrasp` (``HandModel.kal_weights``,
+:func:`machagrasp.selection.score_hypotheses`)."""
 
 from __future__ import annotations
 
@@ -9,10 +10,10 @@ import viser.transforms as vtf
 
 from machagrasp.hand import HandModel
 
-from ._hand_drawing import NO_JOINT_COLOR, kal_color
+from ._hand_drawing import NO_JOINT_COLOR, kal_color, success_color
 from ._models import ModelSlots
-from ._panels import Panels, set_value
-from ._predictor import n_eigengrasps
+from ._panels import MODE_MANUAL, Panels, set_value
+from ._predictor import PredictedSuccess, has_score, n_eigengrasps
 from ._scene import SceneView
 from ._state import PRIMARY, Slot, ViewState
 
@@ -61,14 +62,35 @@ def kal_legend(hand: HandModel, weights: np.ndarray) -> str:
     return legend + "\n".join(rows)
 
 
-def timing_text(slots: list[Slot], refines: list[bool | None], update_ms: float, recent: np.ndarray) -> str:
-    """Markdown: each model's time in the last update (and what it includes), the update latency and its
-    recent percentiles."""
+def success_text(success: PredictedSuccess | None, *, manual: bool, colour: bool) -> str:
+    """Markdown: the success score's P(hold) of the main hand and which candidate it is (see
+    :class:`~app._predictor.PredictedSuccess`); a dash for an articulation the score did not rate."""
+    if success is None:
+        why = "the sliders drive the hand" if manual else "move the wrist to score its hypotheses"
+        return f"**P(hold):** — ({why})"
+    key = " (the hand's colour: red 0 → yellow 0.5 → green 1)" if colour else ""
+    return (
+        f"**P(hold): {success.probability:.2f}**, predicted margin {success.margin:.2f}  \n"
+        f"{success.source}{key}"
+    )
+
+
+def timing_text(
+    slots: list[Slot],
+    refines: list[bool | None],
+    update_ms: float,
+    recent: np.ndarray,
+    scored: list[bool] | None = None,
+) -> str:
+    """Markdown: each model's time in the last update (and what it includes: ``scored``, every hypothesis
+    decoded and rated by the success score), the update latency and its recent percentiles."""
     parts = []
-    for slot, refine in zip(slots, refines, strict=True):
+    for i, (slot, refine) in enumerate(zip(slots, refines, strict=True)):
         if slot.predictor is None or not np.isfinite(slot.model_ms):
             continue
         what = {True: "network + contact refinement", False: "network, no refinement", None: "model"}[refine]
+        if scored is not None and scored[i]:
+            what = "network, every hypothesis decoded and scored"
         parts.append(f"{slot.label} {slot.model_ms:.1f} ms ({what})")
     if not parts:
         return ""
@@ -95,7 +117,8 @@ class Readouts:
         st = self._state
         slots = st.visible_slots()
         refines = [self._models.refines(s) for s in slots]
-        self._panels.model.timing.content = timing_text(slots, refines, st.update_ms, recent)
+        scored = [self._models.scored(s) for s in slots]
+        self._panels.model.timing.content = timing_text(slots, refines, st.update_ms, recent, scored)
 
     def status(self, text: str) -> None:
         """The status line under the hand and object choices."""
@@ -137,14 +160,36 @@ class Readouts:
         else:
             p.compare.amplitudes.content = "no compare checkpoint loaded"
         p.wrist.readout.content = wrist_text(st.T)
-        self.kal()
+        self.success()
+        self.colours()
 
-    def kal(self) -> None:
-        """Colour each hand's links by KAL weight (when switched on) and fill the legend."""
+    def success(self) -> None:
+        """The main hand's P(hold) in the Model panel, for a main model with a success score (else empty)."""
+        st, p = self._state, self._panels.model
+        shown = has_score(st.primary.predictor) or st.primary.success is not None
+        p.success_colour.visible = shown
+        if not shown:
+            p.success.content = ""
+            return
+        colour = self.success_colour() is not None
+        p.success.content = success_text(st.primary.success, manual=st.mode == MODE_MANUAL, colour=colour)
+
+    def success_colour(self) -> tuple[int, int, int] | None:
+        """The main hand's P(hold) colour, when it is coloured by it (switched on, no KAL colours, a score)."""
+        success = self._state.primary.success
+        if success is None or self._panels.kal.enabled.value or not self._panels.model.success_colour.value:
+            return None
+        return success_color(success.probability)
+
+    def colours(self) -> None:
+        """Colour the hands: each link by KAL weight when switched on (and fill the legend), else the main
+        hand by its P(hold) where it has one, else their own materials."""
         if not self._panels.kal.enabled.value:
+            colour = self.success_colour()
             for slot in self._state.slots.values():
                 if slot.drawing is not None:
-                    slot.drawing.set_link_colors(None)
+                    tint = colour if slot.name == PRIMARY else None
+                    slot.drawing.set_link_colors(None if tint is None else [tint] * len(slot.drawing.visuals))
             self._panels.kal.legend.content = ""
             return
         hand = self._state.hand

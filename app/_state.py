@@ -21,7 +21,7 @@ from ._archive import UnpackedHand
 from ._hand_drawing import HandDrawing
 from ._hold_jobs import HoldOutcome
 from ._panels import LAYOUT_OVERLAID, LAYOUT_SIDE, MODE_LIVE
-from ._predictor import N_EIGENGRASPS, Predictor
+from ._predictor import N_EIGENGRASPS, PredictedSuccess, Predictor
 
 PRIMARY, COMPARE = "primary", "compare"
 
@@ -45,6 +45,8 @@ class Slot:
     outcome: HoldOutcome | None = None
     model_ms: float = float("nan")
     """Wall time of the model's last prediction (network, and the contact refinement where it runs)."""
+    success: PredictedSuccess | None = None
+    """The success score's prediction for the shown articulation (``None``: no score, or a hand-set one)."""
 
     @property
     def label(self) -> str:

@@ -5,7 +5,8 @@ Everything the viewer *does* is a library call (``load_hand``, ``resolve_object`
 parts and delegates each public call to the controller that owns it:
 
 - :class:`~app._live.LiveView` (:mod:`app._live`): the wrist, the modes, the two hands' models and
-  articulations, the compare hand and the display options;
+  articulations (a main model with a success score shows its best-scored hypothesis and its P(hold)), the
+  compare hand and the display options;
 - :class:`~app._hand_object.HandObjectLoader`: switching hands and objects (choices, typed paths, uploads) and
   the hand analysis' overrides;
 - :class:`~app._hold_panel.HoldResults` and :class:`~app._playback.Playback`: hold tests and replaying them;
@@ -24,7 +25,8 @@ Threads:
 - one *update worker* applies wrist moves, coalescing a burst of gizmo updates into the newest pose
   (:class:`app._updates.UpdateWorker`);
 - hold tests run in their own thread (:class:`app._hold_jobs.HoldJobs`), playback in another;
-- galleries fill in their own thread (:class:`app._gallery.GalleryJobs`), each with its own MuJoCo scenes;
+- galleries fill in their own thread (:class:`app._gallery.GalleryJobs`), each with its own MuJoCo scenes
+  (and, ranking by a success score, its own copy of the main model);
 - an adaptation runs in a child process in its own process group, watched by a thread
   (:class:`app._adapt_jobs.AdaptJob`); one at a time.
 
@@ -366,9 +368,11 @@ class GraspViewer:
     def fill_gallery(
         self, n: int | None = None, *, wait: bool = False, timeout: float = 300.0
     ) -> list[Grasp]:
-        """Propose ``n`` wrist poses (default: the panel's number), predict the main hand at each and hold-test
-        them (the hold-test panel's protocol) in the background; rows appear as tests finish, best first. A
-        running fill is dropped. With ``wait``, block and return the gallery. Raises
+        """Propose ``n`` wrist poses (default: the panel's number) and hold-test the main hand's grasps there
+        (the hold-test panel's protocol) in the background. Without a success score: the model's prediction
+        at each, rows appearing as tests finish, best first. With one: the ``n`` candidates the score rates
+        best, listed at once by P(hold) (each row's ``extra["probability"]``) and hold-tested in that order.
+        A running fill is dropped. With ``wait``, block and return the gallery. Raises
         :class:`MachaGraspError` when the main hand has no model."""
         return self.grasp_gallery.fill(n, wait=wait, timeout=timeout)
 

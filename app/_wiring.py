@@ -125,7 +125,7 @@ def _wire_hand_object(panels: Panels, loader: HandObjectLoader, status: Callable
 
 
 def _wire_display(panels: Panels, live: LiveView) -> None:
-    """The show-mesh / point-cloud / primitives checkboxes and the KAL colouring."""
+    """The show-mesh / point-cloud / primitives checkboxes and the hand colours (KAL weights, P(hold))."""
     ho = panels.hand_object
 
     @ho.show_object.on_update
@@ -142,7 +142,11 @@ def _wire_display(panels: Panels, live: LiveView) -> None:
 
     @panels.kal.enabled.on_update
     def _(_: viser.GuiEvent) -> None:
-        live.show_kal()
+        live.show_colours()
+
+    @panels.model.success_colour.on_update
+    def _(_: viser.GuiEvent) -> None:
+        live.show_colours()
 
 
 def _wire_model(panels: Panels, live: LiveView, status: Callable[[str], None]) -> None:

@@ -260,7 +260,10 @@ def measure_update_latency(
             viewer.set_wrist(T, wait=True)
         lat = np.array(list(viewer.latencies_ms)[mark:])
         predicted = viewer.n_predictions - before
-        models = [s.label for s in viewer.state.visible_slots()]
+        models = [
+            f"{s.label} (best hypothesis by its success score)" if viewer.models.scored(s) else s.label
+            for s in viewer.state.visible_slots()
+        ]
         load = [measure_drag_load(viewer, c, hz, seconds) for c in (1, clients)] if clients > 0 else None
     finally:
         viewer.stop()
