@@ -431,6 +431,118 @@ def test_export_json_mjcf_gallery_and_python(tab: Page, viewer: GraspViewer, tmp
     assert tab.errors == []
 
 
+@pytest.fixture(scope="module")
+def scored_checkpoint(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """An untrained cpu-preset network with two hypotheses and an (untrained) success score."""
+    import dataclasses
+
+    import torch
+
+    from machagrasp.checkpoint import save_checkpoint
+    from machagrasp.model import MachaGraspNet, ModelConfig, ScoreConfig, SuccessScore
+    from machagrasp.selection import FEATURE_NAMES
+
+    torch.manual_seed(0)
+    cfg = ModelConfig.cpu()
+    cfg = dataclasses.replace(cfg, amplitude=dataclasses.replace(cfg.amplitude, n_hypotheses=2))
+    net = MachaGraspNet(cfg)
+    net.cfg = dataclasses.replace(cfg, score=ScoreConfig(len(FEATURE_NAMES)))
+    net.score = SuccessScore(
+        net.cfg.score, morph_dim=cfg.morphology.morph_dim, obj_dim=cfg.pointnet.out_dim, d_max=24
+    )
+    path = tmp_path_factory.mktemp("scored") / "scored.safetensors"
+    save_checkpoint(path, net, {"name": "K2", "loss": "kal", "n_points": 1024})
+    return path
+
+
+def hand_colours(viewer: GraspViewer) -> list[list[tuple[int, ...]]]:
+    """The main hand's colour of every drawn visual, link by link."""
+    drawing = viewer.slots["primary"].drawing
+    assert drawing is not None
+    return [[tuple(int(c) for c in h.color) for h in hs] for hs in drawing.visuals]
+
+
+def no_score_shown(tab: Page, viewer: GraspViewer) -> bool:
+    """Nothing of a success score is on screen: no P(hold) in the panels or the gallery, own colours."""
+    drawing, m = viewer.slots["primary"].drawing, viewer.panels.model
+    assert drawing is not None
+    own = [[tuple(c) for c in cs] for cs in drawing.visual_colors]
+    return (
+        viewer.slots["primary"].success is None
+        and str(m.success.content) == ""
+        and not m.success_colour.visible
+        and hand_colours(viewer) == own
+        and all("P(hold)" not in str(b.label) for b in viewer.panels.gallery.rows)
+        and "P(hold)" not in tab.text()
+    )
+
+
+@needs_browser
+def test_a_success_score_ranks_the_gallery_and_colours_the_dragged_hand(
+    tab: Page, viewer: GraspViewer, checkpoints: tuple[Path, Path], scored_checkpoint: Path
+) -> None:
+    """A main model with a success score: the gallery lists the score's picks by P(hold), each row with its
+    probability beside its hold test; a drag shows the best-scored of its hypotheses, its P(hold) in the
+    panel and as the hand's colour. A model without a score shows none of it."""
+    from app._hand_drawing import success_color
+    from machagrasp.selection import score_hypotheses
+
+    set_value(viewer.panels.kal.enabled, False)
+    viewer.set_mode(MODE_LIVE)
+    viewer.next_proposal()
+    assert viewer.wait_idle() and no_score_shown(tab, viewer)  # the KAL checkpoint has no score
+    viewer.load_checkpoint(scored_checkpoint)
+    assert viewer.wait_idle()
+    try:
+        model = viewer.slots["primary"].predictor
+        assert model is not None and model.n_hypotheses == 2  # type: ignore[attr-defined]
+        grasps = viewer.fill_gallery(3, wait=True, timeout=180.0)
+        p = [float(g.extra["probability"]) for g in grasps]
+        assert len(grasps) == 3 and p == sorted(p, reverse=True) and all(0.0 <= x <= 1.0 for x in p)
+        assert all(g.result is not None and g.result.protocol == "strict" for g in grasps)
+        rows = [str(b.label) for b in viewer.panels.gallery.rows]
+        for i, (r, g) in enumerate(zip(rows, grasps, strict=True)):
+            assert r.startswith(f"{i + 1}. P(hold) {g.extra['probability']:.2f} · "), r
+            assert ("✓ holds" in r) == g.success and f"{g.result.contact_count} contacts" in r  # type: ignore[union-attr]
+        wait_for(lambda: "3 grasps ranked by P(hold), 3 hold-tested" in tab.text(), what="the ranked summary")
+        client = WsClient(viewer.url)  # the wrist dragged as a browser tab drags it
+        try:
+            shown = []
+            for step in range(2):
+                T = viewer.T_object_wrist.copy()
+                T[:3, 3] += np.array([0.01, -0.005, 0.005]) * (step + 1)
+                client.drag(T)
+                wait_for(
+                    lambda T=T: np.allclose(viewer.T_object_wrist, T, atol=1e-6), what="the dragged pose"
+                )
+                assert viewer.wait_idle()
+                s = viewer.slots["primary"].success
+                assert s is not None
+                sh = score_hypotheses(model, viewer.hand, viewer.obj, viewer.T_object_wrist)
+                b = int(sh.best[0])
+                assert np.allclose(viewer.q(), sh.q[0, b]) and s.probability == pytest.approx(
+                    sh.probability[0, b]
+                )
+                assert f"**P(hold): {s.probability:.2f}**" in str(viewer.panels.model.success.content)
+                colour = success_color(s.probability)
+                assert all(c == colour for cs in hand_colours(viewer) for c in cs)
+                shown.append((s.probability, colour))
+        finally:
+            client.close()
+        assert shown[0][0] != shown[1][0]  # a new pose, a new P(hold)
+        wait_for(lambda: "P(hold):" in tab.text(), what="P(hold) in the Model panel")
+        assert viewer.panels.model.success_colour.visible
+        large_screenshot(tab, ARTIFACTS / "viewer_success_score.png")
+        set_value(viewer.panels.model.success_colour, False)  # off: the hand's own materials
+        assert all(c != shown[1][1] for cs in hand_colours(viewer) for c in cs)
+        set_value(viewer.panels.model.success_colour, True)
+    finally:
+        viewer.load_checkpoint(checkpoints[0])
+        assert viewer.wait_idle()
+    viewer.fill_gallery(2, wait=True, timeout=180.0)
+    wait_for(lambda: no_score_shown(tab, viewer), what="no P(hold) with the KAL checkpoint again")
+
+
 def zip_folder(folder: Path, prefix: str) -> bytes:
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
