@@ -17,7 +17,7 @@ HISTORY = re.compile(r"\bissue \d+|\d+(\.\d+)? ?%", re.IGNORECASE)
 ALLOWED: tuple[tuple[str, str], ...] = (
     ("machagrasp/adapt/_heldout.py", "95 % Wilson interval"),
     ("machagrasp/bench_hands.py", "95 % Wilson intervals"),
-    ("machagrasp/evaluation/_stats.py", "95 % Wilson score interval"),
+    ("machagrasp/stats.py", "95 % Wilson score interval"),
     ("machagrasp/calibrate.py", "squeezes 10 % of each joint's range"),
     ("machagrasp/refine.py", "squeezes 10 % of each joint's range"),
     ("machagrasp/sim/_strict.py", "opened by 20 % of each flex joint's range"),

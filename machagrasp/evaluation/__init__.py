@@ -28,10 +28,11 @@ prediction per model and metric. Units run in ``--workers`` processes.
 
 Modules, in the order an evaluation runs: ``_args`` (the options), ``_plan`` (checkpoints, hands, data and
 the units), ``_job`` (the job and its units), ``_workers`` (the unit pool), ``_unit`` (one unit's methods and hold tests), ``_baselines`` (PCA
-mean, nearest neighbour), ``_summary`` and ``_stats`` (rates and intervals), ``_report`` (Markdown),
+mean, nearest neighbour), ``_summary`` (rates; the intervals are :mod:`machagrasp.stats`), ``_report`` (Markdown),
 ``_plot`` (PNG), ``_run`` (the whole run) and ``_cli`` (the command).
 """
 
+from ..stats import wilson_interval as wilson_interval
 from ._args import EvaluateArgs as EvaluateArgs
 from ._baselines import HandBaselines as HandBaselines
 from ._baselines import object_descriptor as object_descriptor
@@ -44,5 +45,4 @@ from ._plan import resolve_hands as resolve_hands
 from ._plot import render_plot as render_plot
 from ._report import render_report as render_report
 from ._run import run_evaluation as run_evaluation
-from ._stats import wilson_interval as wilson_interval
 from ._summary import summarise as summarise

@@ -9,8 +9,8 @@ from typing import Any
 import numpy as np
 
 from ..sim import PROTOCOL_VERSIONS
+from ..stats import rate_entry
 from ._names import METRICS, method_order
-from ._stats import rate_entry
 
 GroupKey = tuple[str, str, str, str]
 """(protocol, hand, metric, method)."""

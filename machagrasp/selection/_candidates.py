@@ -2,7 +2,7 @@
 
 * ``network``: the grasp network's hypotheses;
 * ``prior``: pre-shapes drawn from the per-hand prior as the data engine draws them (spread and wrist joints
-  over the central 80 % of their range, flex joints up to half their range in from open);
+  over the central four fifths of their range, flex joints up to half their range in from open);
 * ``constant``: the mid-range pose and the constant open pose.
 """
 

@@ -354,14 +354,14 @@ def run_reproduction(
 ) -> dict[str, Any]:
     """Reproduction with K: at ``per_hand`` stored wrist poses per hand of the test ``data`` (spread evenly,
     as ``evaluate`` picks them), the success of the score's top candidate of each pool
-    (:func:`reproduction_unit`), with 95 % Wilson intervals."""
+    (:func:`reproduction_unit`), with Wilson intervals (:mod:`machagrasp.stats`)."""
     from tqdm import tqdm
 
     from .._io import even_subsample
     from ..data import load_grasps
-    from ..evaluation import wilson_interval
     from ..hand import load_hand
     from ..procs import map_unordered, single_thread_worker
+    from ..stats import wilson_interval
 
     if per_hand <= 0:
         return {}

@@ -6,7 +6,7 @@ depth band, the curl decode, a closing budget of 1.0) turns each into the articu
 
 * ``network``: the checkpoint's hypotheses;
 * ``prior``: pre-shapes drawn from the per-hand prior as the data engine draws them (spread and wrist joints
-  over the central 80 % of their range, flex joints up to half their range in from open);
+  over the central four fifths of their range, flex joints up to half their range in from open);
 * ``constant``: the mid-range pose and the constant open pose.
 
 The objects are the training split of a training data set (never an evaluation object). The set is sharded

@@ -1,4 +1,4 @@
-"""Binomial rates with 95 % Wilson score intervals."""
+"""Binomial rates with 95 % Wilson score intervals (every success rate in the reports carries one)."""
 
 from __future__ import annotations
 
@@ -6,6 +6,8 @@ import math
 from typing import Any
 
 import numpy as np
+
+__all__ = ["rate_entry", "wilson_interval"]
 
 
 def wilson_interval(successes: int, n: int, z: float = 1.959964) -> tuple[float, float]:
