@@ -244,8 +244,9 @@ def gallery_arrays(grasps: Sequence[Grasp]) -> dict[str, np.ndarray]:
     Keys: ``T_object_wrist`` (N, 4, 4), ``q`` (N, D), ``amplitudes`` (N, K; NaN rows where unknown), ``tested``,
     ``success`` (N,) bool, ``margin``, ``penetration_m`` (N,), ``translation_m``, ``rotation_deg`` (N, 6; NaN
     where not measured), ``contacts``, ``protocol_version`` (N,) int (-1 untested), ``reason``, ``protocol``,
-    ``model`` (N,) str, ``dof_names`` (D,) str, and the scalars ``hand``, ``urdf_hash``, ``object_id``,
-    ``format``, ``format_version``.
+    ``model`` (N,) str, ``probability`` (N,: a success score's P(hold), NaN where none) and ``generator`` (N,
+    str: the candidate generator that proposed it, "" where none), ``dof_names`` (D,) str, and the scalars
+    ``hand``, ``urdf_hash``, ``object_id``, ``format``, ``format_version``.
 
     Raises:
         ConfigError: no grasp, or grasps of different hands or objects.
@@ -284,6 +285,8 @@ def gallery_arrays(grasps: Sequence[Grasp]) -> dict[str, np.ndarray]:
         "reason": np.array(["untested" if r is None else r.reason for r in res]),
         "protocol": np.array(["" if r is None else r.protocol for r in res]),
         "model": np.array([g.model or "" for g in grasps]),
+        "probability": np.array([float(g.extra.get("probability", np.nan)) for g in grasps]),
+        "generator": np.array([str(g.extra.get("generator", "")) for g in grasps]),
         "dof_names": np.array(hand.dof_names),
         "hand": np.array(hand.name),
         "urdf_hash": np.array(hand.urdf_hash),
@@ -337,7 +340,13 @@ def python_snippet(
         f"q = np.array({_array_literal(grasp.q)})  # radians, in the order of hand.dof_names",
         "assert hand.dof_names == " + repr(tuple(grasp.hand.dof_names)),
     ]
-    if grasp.model is not None and checkpoint is not None:
+    if "probability" in grasp.extra:  # chosen by a success score among candidates: predict does not remake it
+        lines += [
+            "",
+            f"# chosen by {grasp.model or 'the'} success score (P(hold) {float(grasp.extra['probability']):.2f}) among "
+            f"the candidates of MachaGrasp.best; re-rank with model.best(hand, obj)",
+        ]
+    elif grasp.model is not None and checkpoint is not None:
         lines += [
             "",
             "from machagrasp.predict import MachaGrasp",

@@ -190,6 +190,8 @@ class ScoredHypotheses:
 
     q: np.ndarray
     """(B, H, D) decoded articulations."""
+    amplitudes: np.ndarray
+    """(B, H, K) their eigengrasp amplitudes."""
     probability: np.ndarray
     """(B, H) calibrated P(success)."""
     margin: np.ndarray
@@ -205,8 +207,6 @@ def score_hypotheses(model: Any, hand: Any, obj: Any, T_object_wrist: np.ndarray
     """Every hypothesis of the network at wrist poses (4, 4) or (B, 4, 4), through the selection's decode
     (the calibrated band, the curl decode, a closing budget of 1.0), with the success score's probability and
     margin: what a live view shows while the wrist moves (no proposals, no physics)."""
-    from ..refine import ContactRefiner
-
     T = np.asarray(T_object_wrist, dtype=np.float64).reshape(-1, 4, 4)
     B = len(T)
     a = model.amplitude_hypotheses(hand, obj, T)  # (B, H, K)
@@ -214,7 +214,32 @@ def score_hypotheses(model: Any, hand: Any, obj: Any, T_object_wrist: np.ndarray
     q0 = model.decode(hand, a.reshape(B * H, -1))
     Tr = np.repeat(T, H, axis=0)
     q = model.contact_refine(hand, obj, Tr, q0, decode_mode(model, hand, 1.0, True))
-    fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
-    feats = contact_features(ContactRefiner(hand), Tr, q, fp, fn)
+    fp, fn = _feature_cloud(obj)
+    feats = contact_features(_refiner(hand), Tr, q, fp, fn)
     p, m = score_candidates(model, hand, obj, Tr, q, feats)
-    return ScoredHypotheses(q.reshape(B, H, -1), p.reshape(B, H), m.reshape(B, H))
+    return ScoredHypotheses(q.reshape(B, H, -1), a, p.reshape(B, H), m.reshape(B, H))
+
+
+_REFINERS: dict[tuple[str, str], Any] = {}
+_CLOUDS: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _refiner(hand: Any) -> Any:
+    """The hand's contact refiner (its precomputation kept for the next call; a few hands at a time)."""
+    from ..refine import ContactRefiner
+
+    key = (hand.urdf_hash, repr(sorted(hand.config.lock.items())))
+    if key not in _REFINERS:
+        if len(_REFINERS) >= 8:
+            _REFINERS.pop(next(iter(_REFINERS)))
+        _REFINERS[key] = ContactRefiner(hand)
+    return _REFINERS[key]
+
+
+def _feature_cloud(obj: Any) -> tuple[np.ndarray, np.ndarray]:
+    """The object's feature points and normals (kept for the next call; a few objects at a time)."""
+    if obj.object_id not in _CLOUDS:
+        if len(_CLOUDS) >= 16:
+            _CLOUDS.pop(next(iter(_CLOUDS)))
+        _CLOUDS[obj.object_id] = obj.sample_surface(FEATURE_POINTS, seed=2)
+    return _CLOUDS[obj.object_id]
