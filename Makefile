@@ -105,6 +105,25 @@ $(MH)/kal_noallegro/CALIBRATED: $(MH)/data/DONE
 	  --max-grasps-per-hand 150 --margins 0 --threads 2
 	touch $@
 
+# Generate and select: KAL with 8 hypotheses, the scored decodes on its training objects, its success score,
+# and the selection report (static_assets/checkpoints/kal_select.safetensors and eval/selection.*).
+K8 := $(RUNS)/k8
+SCORE_ARGS := --no-use-object --dropout 0.3 --weight-decay 0.001
+select: $(CKPT)/kal_select.safetensors
+	$(MG) evaluate-selection --checkpoint $< --max-objects 40 --proposals 32 --prior 8 --reproduction 150 --workers 2 \
+	  --out $(EVAL)/selection.json --candidates $(RUNS)/selection_candidates.npz --report $(EVAL)/selection.md
+$(K8)/kal_s0/CALIBRATED: | $(VENV)/.installed
+	$(MG) train --data $(DATA)/train --loss kal $(TRAIN_ARGS) --seed 0 --hypotheses 8 --out $(K8)/kal_s0 --name KAL-K8
+	$(MG) calibrate --checkpoint $(K8)/kal_s0/best.safetensors --data $(DATA)/train $(CALIBRATE)
+	touch $@
+$(K8)/SCORED: $(K8)/kal_s0/CALIBRATED
+	$(MG) synth-scored --out $(DATA)/scored_train --checkpoint $(K8)/kal_s0/best.safetensors --n-objects 150 \
+	  --proposals-per-object 8 --prior 8 --objects-per-shard 3 --workers 2
+	touch $@
+$(CKPT)/kal_select.safetensors: $(K8)/SCORED
+	$(MG) train-score --checkpoint $(K8)/kal_s0/best.safetensors --data $(DATA)/scored_train --out $(K8)/score $(SCORE_ARGS)
+	cp $(K8)/score/scored.safetensors $@
+
 # The reports in static_assets/checkpoints/eval (JSON, Markdown and plot), from the shipped checkpoints.
 EV := --workers 2 --no-progress
 BASE := --checkpoint $(CKPT)/kal.safetensors --compare $(CKPT)/mse.safetensors --hands shadowhand allegro barrett
@@ -138,5 +157,5 @@ eval: $(VENV)/.installed
 card: $(VENV)/.installed
 	$(MG) card
 
-.PHONY: data train eval card
+.PHONY: data train eval card select
 .SECONDARY:  # keep every run's files: they are what a rerun resumes from
