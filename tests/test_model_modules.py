@@ -6,6 +6,7 @@ import dataclasses
 import json
 import math
 
+import numpy as np
 import pytest
 import torch
 
@@ -728,3 +729,73 @@ def test_wta_moves_only_the_winner_toward_the_label() -> None:
         g = hyps.grad[0]
         assert float(g[0].abs().sum()) > 0 and bool((g[0] < 0).all())  # the winner moves up, toward 1
         assert (float(g[1:].abs().sum()) > 0) == others_move
+
+
+def _naive_depth(code: int, size: np.ndarray, x: np.ndarray) -> float:
+    """One point's signed depth inside one primitive, written plainly."""
+    if code == 0:
+        return float(min(size[i] / 2 - abs(x[i]) for i in range(3)))
+    if code == 1:
+        return float(min(size[1] - np.hypot(x[0], x[1]), size[0] / 2 - abs(x[2])))
+    return float(size[0] - np.linalg.norm(x))
+
+
+def test_primitive_depth_matches_a_naive_loop() -> None:
+    rng = np.random.default_rng(0)
+    code = torch.tensor([0, 1, 2, 1])
+    size = torch.tensor(
+        [[0.04, 0.02, 0.03], [0.05, 0.012, 0.0], [0.015, 0.0, 0.0], [0.03, 0.02, 0.0]], dtype=torch.float64
+    )
+    pts = torch.from_numpy(rng.normal(scale=0.02, size=(2, 4, 30, 3)))
+    d = mm.primitive_depth(pts, code, size)
+    assert d.shape == (2, 4, 30)
+    for b in range(2):
+        for k in range(4):
+            for n in range(30):
+                ref = _naive_depth(int(code[k]), size[k].numpy(), pts[b, k, n].numpy())
+                assert abs(float(d[b, k, n]) - ref) < 1e-9
+
+
+def _penetration_case(seed: int = 1):
+    rng = np.random.default_rng(seed)
+    B, L, N = 2, 3, 40
+    code = torch.tensor([0, 1, 2])
+    size = torch.tensor([[0.04, 0.03, 0.03], [0.05, 0.015, 0.0], [0.02, 0.0, 0.0]], dtype=torch.float64)
+    T = torch.eye(4, dtype=torch.float64).repeat(B, L, 1, 1)
+    T[..., :3, 3] = torch.from_numpy(rng.normal(scale=0.01, size=(B, L, 3)))
+    pts = torch.from_numpy(rng.normal(scale=0.03, size=(B, N, 3)))
+    contact = torch.tensor([[True, False, True], [False, True, True]])
+    return T, code, size, pts, contact
+
+
+def test_penetration_is_each_links_deepest_point_and_contact_its_gap() -> None:
+    T, code, size, pts, contact = _penetration_case()
+    pen, gap = mm.penetration_and_contact(T, code, size, pts, contact)
+    for b in range(2):
+        deepest = [
+            max(
+                _naive_depth(int(code[k]), size[k].numpy(), (pts[b, n] - T[b, k, :3, 3]).numpy())
+                for n in range(40)
+            )
+            for k in range(3)
+        ]
+        assert float(pen[b]) == pytest.approx(sum(max(0.0, d) for d in deepest), abs=1e-8)  # sqrt smoothing
+        assert float(gap[b]) == pytest.approx(
+            sum(max(0.0, -d) for d, c in zip(deepest, contact[b]) if c), abs=1e-12
+        )
+    far = T.clone()
+    far[..., :3, 3] += 10.0  # every link far from the object: no penetration
+    assert float(mm.penetration_and_contact(far, code, size, pts)[0].abs().max()) == 0.0
+
+
+def test_penetration_and_contact_gradients_pass_gradcheck() -> None:
+    T, code, size, pts, contact = _penetration_case(2)
+    t = T[..., :3, 3].clone().requires_grad_(True)
+
+    def f(t: torch.Tensor) -> torch.Tensor:
+        TT = T.clone()
+        TT[..., :3, 3] = t
+        pen, gap = mm.penetration_and_contact(TT, code, size, pts, contact)
+        return pen + 0.5 * gap
+
+    assert torch.autograd.gradcheck(f, (t,), eps=1e-7, atol=1e-5)

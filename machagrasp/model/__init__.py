@@ -36,6 +36,8 @@ from ._losses import articulation_errors as articulation_errors
 from ._losses import eigengrasp_loss as eigengrasp_loss
 from ._losses import kal_loss as kal_loss
 from ._losses import mse_loss as mse_loss
+from ._losses import penetration_and_contact as penetration_and_contact
+from ._losses import primitive_depth as primitive_depth
 from ._losses import winner_takes_all as winner_takes_all
 from ._machagrasp import GraspPrediction as GraspPrediction
 from ._machagrasp import MachaGraspNet as MachaGraspNet

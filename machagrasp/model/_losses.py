@@ -101,3 +101,57 @@ def winner_takes_all(errors: Tensor, relax: float = 0.0) -> Tensor:
         raise ConfigError(f"relax must be in [0, 1], got {relax}")
     best = errors.min(dim=1).values
     return ((1.0 - relax) * best + relax * errors.mean(dim=1)).mean()
+
+
+BOX, CYLINDER, SPHERE = 0, 1, 2
+"""Primitive codes of :func:`primitive_depth` (the hand's token codes)."""
+
+
+def primitive_depth(points: Tensor, code: Tensor, size: Tensor) -> Tensor:
+    """Signed depth of points inside collision primitives (> 0 inside; outside, the negative distance to the
+    nearest face for boxes and cylinders, exactly the distance for spheres).
+
+    Args:
+        points: ``(..., L, N, 3)`` points in each primitive's own frame (centre at the origin; a cylinder's
+            axis is z).
+        code: ``(L,)`` long: 0 box, 1 cylinder, 2 sphere.
+        size: ``(L, 3)``: box (length, width, height), cylinder (length, radius, -), sphere (radius, -, -).
+
+    Returns ``(..., L, N)``.
+    """
+    check_tensor("size", size, (None, 3), spec="(L, 3)", kind="float")
+    a = points.abs()
+    box = torch.minimum(
+        torch.minimum(size[:, 0, None] / 2 - a[..., 0], size[:, 1, None] / 2 - a[..., 1]),
+        size[:, 2, None] / 2 - a[..., 2],
+    )
+    radial = torch.sqrt(points[..., 0] ** 2 + points[..., 1] ** 2 + 1e-12)
+    cyl = torch.minimum(size[:, 1, None] - radial, size[:, 0, None] / 2 - a[..., 2])
+    sph = size[:, 0, None] - torch.sqrt((points**2).sum(-1) + 1e-12)
+    c = code[:, None]
+    return torch.where(c == BOX, box, torch.where(c == CYLINDER, cyl, sph))
+
+
+def penetration_and_contact(
+    T_wrist_prim: Tensor, code: Tensor, size: Tensor, points: Tensor, contact: Tensor | None = None
+) -> tuple[Tensor, Tensor]:
+    """Per sample, the hand's penetration into the object and its distance from contacts it should make.
+
+    Args:
+        T_wrist_prim: ``(B, L, 4, 4)`` each link primitive's pose in the wrist frame (differentiable in q).
+        code, size: the primitives (:func:`primitive_depth`).
+        points: ``(B, N, 3)`` object surface points in the wrist frame.
+        contact: ``(B, L)`` bool, the links that should touch (e.g. those touching at the label), or None.
+
+    Returns ``(penetration (B,), contact (B,))``: the sum over links of each link's deepest point inside it
+    (m, 0 for a link that cuts into nothing), and the sum over ``contact`` links of their distance from the
+    surface (m, 0 for a link touching or inside it; zeros without ``contact``).
+    """
+    check_tensor("T_wrist_prim", T_wrist_prim, (None, None, 4, 4), spec="(B, L, 4, 4)", kind="float")
+    R, t = T_wrist_prim[..., :3, :3], T_wrist_prim[..., :3, 3]
+    local = torch.einsum("blji,blnj->blni", R, points[:, None] - t[:, :, None])  # R^T (p - t): (B, L, N, 3)
+    deepest = primitive_depth(local, code, size).max(dim=-1).values  # (B, L)
+    pen = torch.relu(deepest).sum(dim=-1)
+    if contact is None:
+        return pen, torch.zeros_like(pen)
+    return pen, (torch.relu(-deepest) * contact).sum(dim=-1)
