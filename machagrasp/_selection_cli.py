@@ -92,6 +92,9 @@ class EvaluateSelectionArgs:
     """Every candidate with its verdict and scores (.npz), to judge other rankers offline."""
     report: Path | None = None
     """Markdown report."""
+    from_candidates: Path | None = None
+    """Judge ``--checkpoint``'s score on the candidates and verdicts of an earlier run's candidates file,
+    without hold-testing anything again (the objects, proposals and candidates are that run's)."""
     reproduction: int = 150
     """Stored wrist poses per hand (spread evenly) where the score's top candidate of the network's
     hypotheses, and of as many prior pre-shapes, is hold-tested (0: skip)."""
@@ -105,7 +108,9 @@ def evaluate_selection_main(argv: list[str]) -> int:
     from .selection import (
         SelectionJob,
         check_score,
+        load_candidates,
         render_selection,
+        rescore,
         run_reproduction,
         run_selection,
         save_candidates,
@@ -120,7 +125,12 @@ def evaluate_selection_main(argv: list[str]) -> int:
     if len(ids) > args.max_objects:
         ids = [ids[i] for i in np.linspace(0, len(ids) - 1, args.max_objects).round().astype(int)]
     job = SelectionJob(str(args.checkpoint), args.proposals, args.prior, args.seed)
-    units = run_selection(job, {h: ids for h in args.hands}, load_generator, workers=args.workers)
+    if args.from_candidates is not None:
+        units = rescore(
+            load_candidates(args.from_candidates), str(args.checkpoint), load_generator, workers=args.workers
+        )
+    else:
+        units = run_selection(job, {h: ids for h in args.hands}, load_generator, workers=args.workers)
     repro = run_reproduction(
         job, args.data, args.hands, args.reproduction, load_generator, workers=args.workers
     )

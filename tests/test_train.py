@@ -466,3 +466,37 @@ def test_paper_heads_preset_keeps_the_cpu_object_encoder() -> None:
     net.object_encoder.load_state_dict(load_autoencoder(ae, cfg).state_dict())
     with pytest.raises(ConfigError, match="unknown model preset"):
         preset_config("tiny")
+
+
+def test_the_penetration_term_cuts_into_the_object_less(tiny_data, tmp_path):
+    """Hypotheses trained with the penetration term (and the contact term) log both (m); against the same
+    run where the term barely counts, the validation penetration of the hypotheses is lower."""
+    common = dict(epochs=4, hypotheses=2, local_points=64, contact_weight=0.5)
+    weak = _train(tiny_data, tmp_path / "weak", penetration_weight=1e-4, **common)
+    strong = _train(tiny_data, tmp_path / "strong", penetration_weight=20.0, **common)
+    for run in (weak, strong):
+        assert run["val"]["pen"] >= 0 and run["val"]["gap"] >= 0
+    assert weak["val"]["pen"] > 0
+    assert strong["val"]["pen"] < weak["val"]["pen"]
+    plain = _train(tiny_data, tmp_path / "plain", epochs=1)
+    assert plain["val"]["pen"] == 0.0  # the terms are off: nothing computed
+
+
+def test_hand_geometry_penetrates_points_inside_its_links_and_has_gradients():
+    from machagrasp.hand import load_hand
+    from machagrasp.training.data import hand_geometry
+    from machagrasp.training.step import _primitive_poses, penetration_depths
+
+    hand = load_hand("barrett")
+    (g,) = hand_geometry([hand])
+    q = torch.tensor(hand.mid_q, dtype=torch.float32)[None].requires_grad_(True)
+    T = _primitive_poses(g, q)  # (1, L, 4, 4)
+    centres = T[:, :, :3, 3].detach()
+    depth = penetration_depths(T, g.code, g.size, centres)
+    assert bool((depth > 0).all())  # each primitive holds its own centre
+    assert bool((penetration_depths(T, g.code, g.size, centres + 10.0) < -1.0).all())
+    # points where the links lie at a slightly more closed pose: their depth changes with the joints
+    shifted = _primitive_poses(g, q.detach() + 0.05 * torch.tensor(hand.closing_direction, dtype=torch.float32))
+    depth = penetration_depths(T, g.code, g.size, shifted[:, :, :3, 3])
+    depth.clamp_min(0).sum().backward()
+    assert q.grad is not None and float(q.grad.abs().sum()) > 0  # the depth moves with the joints

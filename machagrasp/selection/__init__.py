@@ -17,6 +17,7 @@ from ._evaluate import RANKERS as RANKERS
 from ._evaluate import SelectionJob as SelectionJob
 from ._evaluate import judge as judge
 from ._evaluate import load_candidates as load_candidates
+from ._evaluate import rescore as rescore
 from ._evaluate import run_reproduction as run_reproduction
 from ._evaluate import run_selection as run_selection
 from ._evaluate import save_candidates as save_candidates

@@ -396,3 +396,54 @@ def run_reproduction(
             }
         out[spec] = row
     return out
+
+
+def _rescore_task(
+    item: tuple[str, dict[str, np.ndarray], str, Callable[[str], Any]],
+) -> tuple[str, str, np.ndarray, np.ndarray]:
+    from ..data import cached_object
+    from ..hand import cached_hand
+    from ..refine import ContactRefiner
+
+    hand_spec, unit, checkpoint, loader = item
+    if checkpoint not in _MODELS:
+        _MODELS.clear()
+        _MODELS[checkpoint] = loader(checkpoint)
+    model = _MODELS[checkpoint]
+    hand, obj = cached_hand(hand_spec), cached_object(str(unit["object_id"]))
+    fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
+    T, q = unit["T_object_wrist"], unit["q"]
+    p, m = score_candidates(model, hand, obj, T, q, contact_features(ContactRefiner(hand), T, q, fp, fn))
+    return hand_spec, str(unit["object_id"]), p, m
+
+
+def rescore(
+    units: dict[str, list[dict[str, np.ndarray]]],
+    checkpoint: str,
+    loader: Callable[[str], Any],
+    *,
+    workers: int = 2,
+    progress: bool = True,
+) -> dict[str, list[dict[str, np.ndarray]]]:
+    """The same candidates and verdicts with the probabilities of another scored checkpoint: judge a new
+    score on stored verdicts, without a hold test."""
+    from tqdm import tqdm
+
+    from ..procs import map_unordered, single_thread_worker
+
+    tasks = [(h, u, checkpoint, loader) for h, us in units.items() for u in us if int(u["n_proposals"]) > 0]
+    scores: dict[tuple[str, str], tuple[np.ndarray, np.ndarray]] = {}
+    bar = tqdm(total=len(tasks), desc="rescoring", unit="object", disable=not progress)
+    for h, oid, p, m in map_unordered(_rescore_task, tasks, workers, initializer=single_thread_worker):
+        scores[(h, oid)] = (p, m)
+        bar.update(1)
+    bar.close()
+    out: dict[str, list[dict[str, np.ndarray]]] = {}
+    for h, us in units.items():
+        out[h] = []
+        for u in us:
+            key = (h, str(u["object_id"]))
+            if key in scores:
+                u = {**u, "probability": scores[key][0], "predicted_margin": scores[key][1]}
+            out[h].append(u)
+    return out

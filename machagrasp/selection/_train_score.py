@@ -22,7 +22,7 @@ from torch import nn
 
 from .._io import atomic_write_json
 from ..errors import DataError
-from ._features import N_FEATURES, contact_features
+from ._features import FEATURE_NAMES, N_FEATURES, contact_features
 from ._scored import GENERATORS, load_scored
 
 FEATURE_POINTS = 1024
@@ -179,8 +179,10 @@ def train_score(cfg: ScoreTrainConfig, model: Any, progress: bool = True) -> dic
         raise DataError("no scored decodes in the data", fix="make them with `machagrasp synth-scored`")
     cache = cfg.out / "features.npz"
     key = hashlib.sha1(
-        np.ascontiguousarray(s["q"]).tobytes() + np.ascontiguousarray(s["wrist_pos"]).tobytes()
-    ).hexdigest()
+        np.ascontiguousarray(s["q"]).tobytes()
+        + np.ascontiguousarray(s["wrist_pos"]).tobytes()
+        + " ".join(FEATURE_NAMES).encode()
+    ).hexdigest()  # the candidates and the features computed
     if cache.is_file() and str(np.load(cache)["key"]) == key:
         feats = np.load(cache)["features"]
     else:

@@ -41,6 +41,13 @@ class RunOptions:
     freeze_morphology: bool = False
     """Keep the morphology encoder fixed (fine-tuning ablation)."""
     log_every: int = 20
+    penetration_weight: float = 0.0
+    """Weight of the penetration term: the sum over the hand's link primitives of each one's deepest object
+    point (m), for every hypothesis (0: off, the paper's loss)."""
+    contact_weight: float = 0.0
+    """Weight of the contact term: the best hypothesis's gap (m) at the links that touch at the label."""
+    geometry_points: int = 256
+    """Object surface points the two terms test."""
     wta_relax: float = 0.05
     """For a network with several hypotheses: the share of the articulation loss spread over all of them
     (the rest is the best one's), so that none stops learning."""

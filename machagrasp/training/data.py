@@ -4,6 +4,7 @@ KAL weights at the ground truth, and the batches of one step."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import torch
@@ -14,7 +15,9 @@ from ..errors import DataError
 from ..hand import HandBatch, HandModel, hand_batch, load_hand
 from .config import TrainConfig
 
-StepInputs = tuple[HandBatch, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor | None]
+StepInputs = tuple[
+    HandBatch, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor, Tensor | None, Tensor, Tensor | None
+]
 """The arguments of :meth:`~machagrasp.training.step.TrainStep.forward`."""
 
 
@@ -102,6 +105,8 @@ class BatchMaker:
     """Draws the rotations and the pose / articulation noise (its state is part of the resume state)."""
     points: Tensor | None = None
     """(n_obj, P, 3) the objects' surface points for a model that sees them in the wrist frame, else None."""
+    geometry_points: Tensor | None = None
+    """(n_obj, Pg, 3) the surface points the penetration and contact terms test, else None."""
 
     def __call__(self, data: dict[str, Tensor], idx: Tensor, augment: bool) -> StepInputs:
         """The batch ``idx`` of ``data``: augmented (a random bank rotation and noise) or clean."""
@@ -118,7 +123,52 @@ class BatchMaker:
             a = torch.zeros(len(idx), dtype=torch.long)
             t, R, q = data["t"][idx], data["R"][idx], data["q"][idx]
         f = self.feats[data["obj"][idx], a]
-        pts = None
+        pts = geo = None
         if self.points is not None:  # turned with the object, as the wrist pose was
             pts = torch.einsum("bij,bnj->bni", self.bank[a], self.points[data["obj"][idx]])
-        return hb, inv, self.hands.E_star[uniq], f, t, R, q, data["w"][idx], pts
+        if self.geometry_points is not None:
+            geo = torch.einsum("bij,bnj->bni", self.bank[a], self.geometry_points[data["obj"][idx]])
+        return hb, inv, self.hands.E_star[uniq], f, t, R, q, data["w"][idx], pts, uniq, geo
+
+
+@dataclass(eq=False)
+class HandGeometry:
+    """A hand's collision primitives for the penetration and contact terms."""
+
+    kinematics: Any
+    """The hand's :class:`~machagrasp.hand.HandKinematics` (float32)."""
+    link_index: Tensor
+    """(L,) the links with a box, cylinder or sphere primitive, into ``kinematics.link_poses``."""
+    T_link_prim: Tensor
+    """(L, 4, 4) each primitive's pose in its link's frame."""
+    code: Tensor
+    """(L,) primitive codes."""
+    size: Tensor
+    """(L, 3) primitive sizes (zero-padded)."""
+
+
+def hand_geometry(models: list[HandModel]) -> list[HandGeometry]:
+    """Each hand's :class:`HandGeometry`, in the hand table's order."""
+    from ..hand import BOX, CYLINDER, SPHERE
+
+    out = []
+    for hand in models:
+        rows = [
+            (i, lk.primitive)
+            for i, lk in enumerate(hand.links)
+            if lk.primitive.code in (BOX, CYLINDER, SPHERE)
+        ]
+        size = torch.zeros(len(rows), 3)
+        for k, (_, prim) in enumerate(rows):
+            v = torch.as_tensor(np.asarray(prim.size, dtype=np.float32))
+            size[k, : len(v)] = v
+        out.append(
+            HandGeometry(
+                hand.kinematics(torch.float32),
+                torch.tensor([i for i, _ in rows], dtype=torch.long),
+                torch.from_numpy(np.stack([np.asarray(p.T_link_prim) for _, p in rows]).astype(np.float32)),
+                torch.tensor([p.code for _, p in rows], dtype=torch.long),
+                size,
+            )
+        )
+    return out

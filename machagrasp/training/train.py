@@ -15,7 +15,7 @@ from ..data import AugmentConfig, GraspSet, rotation_bank
 from ..model import MachaGraspNet
 from ..procs import peak_rss_mb
 from .config import TrainConfig
-from .data import BatchMaker, HandTable, build_hand_table, load_splits, split_tensors
+from .data import BatchMaker, HandTable, build_hand_table, hand_geometry, load_splits, split_tensors
 from .distributed import barrier, init_distributed
 from .features import CACHE_NAME, ensure_feature_cache
 from .loop import Trainer
@@ -110,7 +110,15 @@ def _trainer(
     )
     if not cfg.init_checkpoint:
         normalise_object_features(net, feats, train_set)
-    step = TrainStep(net, cfg.loss, cfg.wta_relax)
+    geometric = cfg.penetration_weight > 0 or cfg.contact_weight > 0
+    step = TrainStep(
+        net,
+        cfg.loss,
+        cfg.wta_relax,
+        hand_geometry(hands.models) if geometric else None,
+        cfg.penetration_weight,
+        cfg.contact_weight,
+    )
     model: nn.Module = step
     if world > 1:
         model = nn.parallel.DistributedDataParallel(step, find_unused_parameters=cfg.freeze_morphology)
@@ -125,7 +133,15 @@ def _trainer(
         params=params,
         opt=opt,
         sched=sched,
-        batches=BatchMaker(hands, feats, bank, aug, gen, local_point_table(net, grasps)),
+        batches=BatchMaker(
+            hands,
+            feats,
+            bank,
+            aug,
+            gen,
+            local_point_table(net, grasps),
+            _geometry_points(grasps, cfg.geometry_points) if geometric else None,
+        ),
         batch_size=cfg.batch_size,
         steps_per_epoch=steps_per_epoch,
         seed=cfg.seed,
@@ -134,6 +150,11 @@ def _trainer(
         log_every=cfg.log_every,
     )
     return trainer, hands
+
+
+def _geometry_points(grasps: GraspSet, n: int) -> torch.Tensor:
+    """(n_obj, n, 3) the first ``n`` points of each object's stored cloud (a uniform sample of its surface)."""
+    return torch.from_numpy(np.ascontiguousarray(grasps.points[:, :n])).float()
 
 
 def local_point_table(net: MachaGraspNet, grasps: GraspSet) -> torch.Tensor | None:
