@@ -496,7 +496,9 @@ def test_hand_geometry_penetrates_points_inside_its_links_and_has_gradients():
     assert bool((depth > 0).all())  # each primitive holds its own centre
     assert bool((penetration_depths(T, g.code, g.size, centres + 10.0) < -1.0).all())
     # points where the links lie at a slightly more closed pose: their depth changes with the joints
-    shifted = _primitive_poses(g, q.detach() + 0.05 * torch.tensor(hand.closing_direction, dtype=torch.float32))
+    shifted = _primitive_poses(
+        g, q.detach() + 0.05 * torch.tensor(hand.closing_direction, dtype=torch.float32)
+    )
     depth = penetration_depths(T, g.code, g.size, shifted[:, :, :3, 3])
     depth.clamp_min(0).sum().backward()
     assert q.grad is not None and float(q.grad.abs().sum()) > 0  # the depth moves with the joints
