@@ -48,6 +48,9 @@ class RunOptions:
     """Weight of the contact term: the best hypothesis's gap (m) at the links that touch at the label."""
     geometry_points: int = 256
     """Object surface points the two terms test."""
+    geometry_samples: int | None = None
+    """Samples of each batch the two terms see (the first ones of its random order; default: all), which
+    bounds their cost."""
     wta_relax: float = 0.05
     """For a network with several hypotheses: the share of the articulation loss spread over all of them
     (the rest is the best one's), so that none stops learning."""

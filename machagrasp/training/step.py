@@ -32,6 +32,7 @@ class TrainStep(nn.Module):
         geometry: list[HandGeometry] | None = None,
         penetration_weight: float = 0.0,
         contact_weight: float = 0.0,
+        geometry_samples: int | None = None,
     ) -> None:
         super().__init__()
         self.net = net
@@ -40,6 +41,8 @@ class TrainStep(nn.Module):
         self.geometry = geometry
         """Per hand of the table: its collision primitives, for the penetration and contact terms."""
         self.penetration_weight, self.contact_weight = penetration_weight, contact_weight
+        self.geometry_samples = geometry_samples
+        """Samples of a batch the two terms see (the first ones; None: all)."""
 
     def forward(
         self,
@@ -75,7 +78,10 @@ class TrainStep(nn.Module):
         winner = (kal if self.loss == "kal" else mse).argmin(dim=1)  # (B,)
         pen = gap = torch.zeros((), dtype=q_pred.dtype)
         if self.geometry is not None and geometry_points is not None and hand_ids is not None:
-            pen, gap = self._geometry_terms(q_pred, q, winner, hand_idx, hand_ids, t, R, geometry_points)
+            n = len(q) if self.geometry_samples is None else min(len(q), self.geometry_samples)
+            pen, gap = self._geometry_terms(
+                q_pred[:n], q[:n], winner[:n], hand_idx[:n], hand_ids, t[:n], R[:n], geometry_points[:n]
+            )
         l_geo = self.penetration_weight * pen + self.contact_weight * gap
         with torch.no_grad():
             valid = per.dof_mask[:, None].to(q_pred.dtype)

@@ -118,6 +118,7 @@ def _trainer(
         hand_geometry(hands.models) if geometric else None,
         cfg.penetration_weight,
         cfg.contact_weight,
+        cfg.geometry_samples,
     )
     model: nn.Module = step
     if world > 1:
