@@ -21,7 +21,7 @@ import numpy as np
 
 from ._candidates import GENERATORS, decode_mode, generate_candidates
 from ._features import contact_features
-from ._rank import FEATURE_POINTS, rank, score_candidates
+from ._rank import FEATURE_POINTS, placement_ok, rank, score_candidates
 
 ORACLE = len(GENERATORS)
 """The oracle's generator code in a candidates table (after :data:`GENERATORS`)."""
@@ -95,6 +95,9 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
     proposal = np.concatenate([c.proposal, np.arange(P)])
     member = np.concatenate([c.member, np.zeros(P, dtype=np.int64)])
     t = time.perf_counter()
+    ok = placement_ok(tester.scene, T, q)
+    t_cand += time.perf_counter() - t
+    t = time.perf_counter()
     fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
     feats = contact_features(ContactRefiner(hand), T, q, fp, fn)
     t_feat = time.perf_counter() - t
@@ -116,6 +119,7 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
         "margin": np.array([hold_margin(r, cfg) for r in results]),
         "probability": p,
         "predicted_margin": margin_pred,
+        "placement_ok": ok,
         "epsilon": a.epsilon,
         "heuristic": a.heuristic(),
         # compute per object, no physics: proposals; candidates with the decode; the oracle's closing (physics,
@@ -124,7 +128,9 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
     }
 
 
-RANKERS = ("learned", "epsilon", "heuristic", "random")
+RANKERS = ("learned", "epsilon", "heuristic", "random", "learned, no placement check")
+"""The rankers judged. All but random order and the last skip candidates that fail the strict test's
+placement (penetration) check, which needs collision detection only."""
 
 
 def _pool(u: dict[str, np.ndarray], sources: Sequence[int], k: int | None) -> np.ndarray:
@@ -137,6 +143,9 @@ def _pool(u: dict[str, np.ndarray], sources: Sequence[int], k: int | None) -> np
 
 def _ranked(u: dict[str, np.ndarray], idx: np.ndarray, ranker: str, top: int, seed: int) -> np.ndarray:
     """The ``top`` of candidates ``idx`` under ``ranker`` (random: a seeded shuffle), at most two per pose."""
+    ok = u["placement_ok"][idx] if "placement_ok" in u else np.ones(len(idx), dtype=bool)
+    if ranker == "learned, no placement check":
+        return idx[rank(u["probability"][idx], u["predicted_margin"][idx], u["proposal"][idx], top, 2)]
     if ranker == "learned":
         key, tie = u["probability"][idx], u["predicted_margin"][idx]
     elif ranker == "epsilon":
@@ -146,6 +155,8 @@ def _ranked(u: dict[str, np.ndarray], idx: np.ndarray, ranker: str, top: int, se
     else:
         rng = np.random.default_rng(seed)
         key, tie = rng.random(len(idx)), np.zeros(len(idx))
+        return idx[rank(key, tie, u["proposal"][idx], top, 2)]
+    key = np.where(ok, key, -np.inf)
     return idx[rank(key, tie, u["proposal"][idx], top, 2)]
 
 
@@ -323,6 +334,7 @@ def reproduction_unit(
         c.q,
         contact_features(ContactRefiner(hand), c.T_object_wrist, c.q, fp, fn),
     )
+    p = np.where(placement_ok(tester.scene, c.T_object_wrist, c.q), p, p - 2.0)  # placement failures last
     out: dict[str, list[bool]] = {"network": [], "prior": [], "both": []}
     for i in range(len(T)):
         here = c.proposal == i
@@ -400,10 +412,11 @@ def run_reproduction(
 
 def _rescore_task(
     item: tuple[str, dict[str, np.ndarray], str, Callable[[str], Any]],
-) -> tuple[str, str, np.ndarray, np.ndarray]:
+) -> tuple[str, str, np.ndarray, np.ndarray, np.ndarray]:
     from ..data import cached_object
     from ..hand import cached_hand
     from ..refine import ContactRefiner
+    from ..sim import build_scene
 
     hand_spec, unit, checkpoint, loader = item
     if checkpoint not in _MODELS:
@@ -414,7 +427,8 @@ def _rescore_task(
     fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
     T, q = unit["T_object_wrist"], unit["q"]
     p, m = score_candidates(model, hand, obj, T, q, contact_features(ContactRefiner(hand), T, q, fp, fn))
-    return hand_spec, str(unit["object_id"]), p, m
+    ok = unit["placement_ok"] if "placement_ok" in unit else placement_ok(build_scene(hand, obj), T, q)
+    return hand_spec, str(unit["object_id"]), p, m, ok
 
 
 def rescore(
@@ -432,10 +446,10 @@ def rescore(
     from ..procs import map_unordered, single_thread_worker
 
     tasks = [(h, u, checkpoint, loader) for h, us in units.items() for u in us if int(u["n_proposals"]) > 0]
-    scores: dict[tuple[str, str], tuple[np.ndarray, np.ndarray]] = {}
+    scores: dict[tuple[str, str], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
     bar = tqdm(total=len(tasks), desc="rescoring", unit="object", disable=not progress)
-    for h, oid, p, m in map_unordered(_rescore_task, tasks, workers, initializer=single_thread_worker):
-        scores[(h, oid)] = (p, m)
+    for h, oid, p, m, ok in map_unordered(_rescore_task, tasks, workers, initializer=single_thread_worker):
+        scores[(h, oid)] = (p, m, ok)
         bar.update(1)
     bar.close()
     out: dict[str, list[dict[str, np.ndarray]]] = {}
@@ -444,6 +458,7 @@ def rescore(
         for u in us:
             key = (h, str(u["object_id"]))
             if key in scores:
-                u = {**u, "probability": scores[key][0], "predicted_margin": scores[key][1]}
+                p, m, ok = scores[key]
+                u = {**u, "probability": p, "predicted_margin": m, "placement_ok": ok}
             out[h].append(u)
     return out

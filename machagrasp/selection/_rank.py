@@ -50,7 +50,7 @@ class Ranking:
     candidates: int
     proposals: int
     seconds: dict[str, float]
-    """Wall time per stage: proposals, candidates (with the decode), features, score."""
+    """Wall time per stage: proposals, candidates (with the decode and the placement check), features, score."""
 
 
 def check_score(model: Any) -> Any:
@@ -88,6 +88,20 @@ def score_candidates(
     return score.probability(logit).numpy().astype(np.float64), margin.numpy().astype(np.float64)
 
 
+def placement_ok(scene: Any, T: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """(C,) bool: the candidates (T (C, 4, 4), q (C, D)) whose kinematic placement in ``scene`` lies within the
+    strict test's penetration limits (hand-object and self): the others fail it before any physics, so no
+    ranking should return them. Collision detection only, no simulation step."""
+    from ..sim import StrictConfig, placement
+
+    cfg = StrictConfig()
+    out = np.zeros(len(q), dtype=bool)
+    for i in range(len(q)):
+        p = placement(scene, T[i], q[i])
+        out[i] = p.penetration <= cfg.penetration_limit and p.self_penetration <= cfg.self_penetration_limit
+    return out
+
+
 def rank(
     probability: np.ndarray, margin: np.ndarray, proposal: np.ndarray, top: int, max_per_pose: int
 ) -> np.ndarray:
@@ -121,7 +135,8 @@ def best(
     seed: int = 0,
     scene: Any = None,
 ) -> Ranking:
-    """The ``top`` grasps on ``obj`` the score rates most likely to hold.
+    """The ``top`` grasps on ``obj`` the score rates most likely to hold; a candidate that cuts into the object
+    (or itself) beyond the strict test's limits at placement gets probability 0.
 
     Args:
         model: a :class:`~machagrasp.predict.MachaGrasp` with a success score.
@@ -157,11 +172,13 @@ def best(
         k=k,
         constants=constants,
     )
+    ok = placement_ok(sc, c.T_object_wrist, c.q)
     t2 = time.perf_counter()
     fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
     feats = contact_features(ContactRefiner(hand), c.T_object_wrist, c.q, fp, fn)
     t3 = time.perf_counter()
     p, margin = score_candidates(model, hand, obj, c.T_object_wrist, c.q, feats)
+    p = np.where(ok, p, 0.0)  # the strict test fails these at placement
     chosen = rank(p, margin, c.proposal, top, max_per_pose)
     t4 = time.perf_counter()
     return Ranking(

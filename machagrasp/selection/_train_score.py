@@ -21,6 +21,7 @@ import torch
 from torch import nn
 
 from .._io import atomic_write_json
+from ..data import REASON_CODE
 from ..errors import DataError
 from ._features import FEATURE_NAMES, N_FEATURES, contact_features
 from ._scored import GENERATORS, load_scored
@@ -51,6 +52,9 @@ class ScoreTrainConfig:
     use_object: bool = True
     margin_weight: float = 0.5
     """Weight of the margin regression (successes only) beside the success loss."""
+    placed_only: bool = True
+    """Train on the candidates that pass the strict test's placement (penetration) check only: the ranking
+    sets the others aside by that check, which needs no physics, so the score learns what decides the rest."""
     workers: int = 2
     """Processes computing the contact features."""
     threads: int = 2
@@ -188,6 +192,12 @@ def train_score(cfg: ScoreTrainConfig, model: Any, progress: bool = True) -> dic
     else:
         feats = candidate_features(s, cfg.workers, progress)
         np.savez(cache, features=feats, key=key)
+    if cfg.placed_only:
+        placed = ~np.isin(s["reason"], [REASON_CODE["penetration"], REASON_CODE["self_collision"]])
+        s = {
+            k: (v[placed] if isinstance(v, np.ndarray) and len(v) == len(placed) else v) for k, v in s.items()
+        }
+        feats = feats[placed]
     m, f_obj = _embeddings(model, s)
     val = np.array([_is_val(str(o), cfg.val_share, cfg.seed) for o in s["object_id"]])
     if val.all() or not val.any():

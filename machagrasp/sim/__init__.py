@@ -13,6 +13,7 @@ from ._config import check_protocol as check_protocol
 from ._config import protocol_label as protocol_label
 from ._hold import HoldTester as HoldTester
 from ._hold import hold_test as hold_test
+from ._hold import placement as placement
 from ._hold import pose_to_wxyz as pose_to_wxyz
 from ._hold import wrist_pose as wrist_pose
 from ._oracle import OracleConfig as OracleConfig
@@ -29,6 +30,7 @@ from ._result import DIRECTION_NAMES as DIRECTION_NAMES
 from ._result import DRO_PUSH_ORDER as DRO_PUSH_ORDER
 from ._result import Frame as Frame
 from ._result import HoldResult as HoldResult
+from ._result import Placement as Placement
 from ._result import hold_margin as hold_margin
 from ._scene import Scene as Scene
 from ._scene import build_scene as build_scene

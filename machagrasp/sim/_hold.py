@@ -107,13 +107,20 @@ class HoldTester:
 
     @staticmethod
     def _place(scene: Scene, T: np.ndarray, q: np.ndarray) -> Placement:
-        scene.reset()
-        scene.set_wrist(T)
-        scene.set_hand_q(q)
-        scene.set_targets(q)
-        mujoco.mj_forward(scene.model, scene.data)
-        pen = scene.penetrations()[0]
-        return Placement(pen, scene.self_collision_check())
+        return placement(scene, T, q)
+
+
+def placement(scene: Scene, T_object_wrist: np.ndarray, q: np.ndarray) -> Placement:
+    """The kinematic placement every protocol starts from (no simulation step): the hand at ``q`` (D,) and the
+    wrist at ``T_object_wrist`` (4, 4) in ``scene``, with its hand-object and self-penetration (m). The strict
+    test fails a grasp whose penetration exceeds its limits here, before any physics."""
+    scene.reset()
+    scene.set_wrist(T_object_wrist)
+    scene.set_hand_q(q)
+    scene.set_targets(q)
+    mujoco.mj_forward(scene.model, scene.data)
+    pen = scene.penetrations()[0]
+    return Placement(pen, scene.self_collision_check())
 
 
 def _frame(scene: Scene, phase: str, t: float) -> Frame:
