@@ -171,6 +171,12 @@ def test_best_ranks_without_running_physics(monkeypatch, scored_checkpoint) -> N
     assert [x.probability for x in g] == sorted((x.probability for x in g), reverse=True)
     assert all(x.q.shape == (hand.dof,) and x.T_object_wrist.shape == (4, 4) for x in g)
     assert set(ranking.seconds) == {"proposals", "candidates", "features", "score"}
+    from machagrasp.sim import build_scene, placement
+
+    scene = build_scene(hand, obj)
+    for x in g:  # a grasp that the strict test fails at placement is never rated above zero
+        pen = placement(scene, x.T_object_wrist, x.q)
+        assert x.probability == 0.0 or (pen.penetration <= 0.005 and pen.self_penetration <= 0.005)
 
 
 def test_evaluate_selection_judges_every_ranker_on_stored_verdicts(
@@ -179,7 +185,7 @@ def test_evaluate_selection_judges_every_ranker_on_stored_verdicts(
     """The command hold-tests every candidate once, writes the candidates file, and its summary is what
     judging the stored candidates again gives; reproduction with K tests one pick per pool and pose."""
     from machagrasp.cli import main
-    from machagrasp.selection import METHODS, load_candidates, summarise_selection
+    from machagrasp.selection import METHODS, RANKERS, load_candidates, summarise_selection
 
     out, cand = tmp_path / "sel.json", tmp_path / "sel.npz"
     argv = ["evaluate-selection", "--checkpoint", str(scored_checkpoint), "--data", str(DATA / "unseen_proc")]
@@ -199,9 +205,7 @@ def test_evaluate_selection_judges_every_ranker_on_stored_verdicts(
     assert "Selection (strict, unseen objects)" in capsys.readouterr().out
     res = json.loads(out.read_text())
     r = res["per_hand"]["barrett"]
-    assert r["objects"] == 2 and set(r["methods"]) == {
-        f"{p} / {k}" for p in METHODS for k in ("learned", "epsilon", "heuristic", "random")
-    }
+    assert r["objects"] == 2 and set(r["methods"]) == {f"{p} / {k}" for p in METHODS for k in RANKERS}
     units = load_candidates(cand)
     again = summarise_selection(units)["barrett"]
     assert again["methods"] == r["methods"] and again["ceiling_top1"] == r["ceiling_top1"]
@@ -273,3 +277,24 @@ def test_scored_hypotheses_pick_each_poses_most_probable(scored_checkpoint) -> N
     assert (s.probability[np.arange(len(T)), s.best] == s.probability.max(axis=1)).all()
     one = score_hypotheses(model, hand, obj, T[0])
     np.testing.assert_allclose(one.probability[0], s.probability[0], atol=1e-6)
+
+
+def test_the_placement_check_sets_aside_grasps_that_cut_into_the_object() -> None:
+    from machagrasp.hand import load_hand
+    from machagrasp.objects import procedural
+    from machagrasp.selection._rank import placement_ok
+    from machagrasp.sim import HoldTester, build_scene, propose_wrist_poses
+
+    hand, obj = load_hand("barrett"), procedural.generate("box", 3)
+    scene = build_scene(hand, obj)
+    pts, nrm = obj.sample_surface(2048, 0)
+    props = propose_wrist_poses(scene, pts, nrm, 4, np.random.default_rng(0))
+    T = props.T_object_wrist
+    deep = T.copy()
+    deep[:, :3, 3] += (T[:, :3, :3] @ hand.approach_axis) * 0.04  # 4 cm along the approach: into the box
+    Ts, qs = np.concatenate([T, deep]), np.concatenate([props.q_open, props.q_open])
+    ok = placement_ok(scene, Ts, qs)
+    assert ok[: len(T)].all() and not ok[len(T) :].all()  # collision-free proposals pass, pushed-in ones fail
+    tester = HoldTester(hand, obj)  # the strict test agrees, grasp by grasp
+    verdict = [tester.run(Ts[i], qs[i]).reason not in ("penetration", "self_collision") for i in range(len(qs))]
+    assert ok.tolist() == verdict

@@ -255,7 +255,11 @@ def summarise_selection(units: dict[str, list[dict[str, np.ndarray]]]) -> dict[s
         src = np.concatenate([u["source"] for u in us]) if us else np.zeros(0, int)
         res["score_auc"] = auc(p, y)
         res["score_ece"] = expected_calibration_error(p, y)
-        res["score_reliability"] = reliability(p, y)
+        placed = np.concatenate([u["placement_ok"] for u in us]) if us else np.zeros(0, bool)
+        res["placed_share"] = float(placed.mean()) if len(placed) else None
+        res["score_auc_placed"] = auc(p[placed], y[placed])
+        res["score_ece_placed"] = expected_calibration_error(p[placed], y[placed])
+        res["score_reliability"] = reliability(p[placed], y[placed])
         res["score_auc_per_source"] = {
             s: auc(p[src == i], y[src == i]) for i, s in enumerate(SOURCES) if (src == i).any()
         }

@@ -38,8 +38,10 @@ def render_selection(out: dict[str, Any]) -> str:
         s = r["seconds_per_object"]
         lines += [
             "",
-            f"Ceiling (some candidate holds): {_pct(r['ceiling_top1'])}. Learned score on every candidate: AUC "
-            f"{r['score_auc'] or 0:.3f}, ECE {r['score_ece']:.3f}; ε's AUC {r['epsilon_auc'] or 0:.3f}. Candidate "
+            f"Ceiling (some candidate holds): {_pct(r['ceiling_top1'])}. Learned score on the "
+            f"{_pct(r['placed_share'])} of candidates that pass the placement check: AUC {r['score_auc_placed'] or 0:.3f}, "
+            f"ECE {r['score_ece_placed']:.3f} (on every candidate {r['score_auc'] or 0:.3f}, {r['score_ece']:.3f}); "
+            f"ε's AUC on every candidate {r['epsilon_auc'] or 0:.3f}. Candidate "
             "success: " + ", ".join(f"{k} {_pct(v)}" for k, v in r["candidate_success"].items()) + ".",
             f"Compute per object (median, no physics): {1000 * s['ranking_total']:.0f} ms (proposals "
             f"{1000 * s['proposals']:.0f}, candidates and decode {1000 * s['candidates_and_decode']:.0f}, features "
