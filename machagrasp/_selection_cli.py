@@ -114,8 +114,10 @@ def evaluate_selection_main(argv: list[str]) -> int:
         run_reproduction,
         run_selection,
         save_candidates,
+        selection_rows,
         summarise_selection,
     )
+    from .sim import PROTOCOL_VERSIONS
 
     args = tyro.cli(EvaluateSelectionArgs, args=argv, prog="machagrasp evaluate-selection")
     check_score(load_generator(str(args.checkpoint)))  # a missing file or score is an error before any work
@@ -134,15 +136,20 @@ def evaluate_selection_main(argv: list[str]) -> int:
     repro = run_reproduction(
         job, args.data, args.hands, args.reproduction, load_generator, workers=args.workers
     )
+    per_hand = summarise_selection(units)
     out = {
+        "kind": "selection",
+        "protocols": ["strict"],
+        "protocol_versions": {"strict": PROTOCOL_VERSIONS["strict"]},
         "checkpoint": str(args.checkpoint),
         "data": [str(d) for d in args.data],
         "objects_per_hand": len(ids),
         "proposals": args.proposals,
         "prior": args.prior,
         "command": "machagrasp evaluate-selection " + " ".join(argv),
-        "per_hand": summarise_selection(units),
+        "per_hand": per_hand,
         "reproduction": repro,
+        "results": selection_rows(per_hand, repro),
     }
     if args.candidates is not None:
         save_candidates(args.candidates, units)

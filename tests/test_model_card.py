@@ -14,6 +14,7 @@ from machagrasp.cli import main
 from machagrasp.errors import ConfigError
 from machagrasp.evaluation import render_report
 from machagrasp.evaluation._card import MARKER, render_table, update_cards
+from machagrasp.selection import render_selection
 from machagrasp.sim import PROTOCOL_VERSIONS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -70,8 +71,11 @@ def test_every_report_names_the_protocol_versions_it_ran(path: Path) -> None:
     "path", sorted(p for p in EVAL.rglob("*.json") if p.with_suffix(".md").exists()), ids=lambda p: p.stem
 )
 def test_every_shipped_report_is_its_json_rendered(path: Path) -> None:
-    """The markdown beside each result is ``render_report`` of that JSON: re-rendering changes nothing."""
-    assert path.with_suffix(".md").read_text() == render_report(json.loads(path.read_text()))
+    """The markdown beside each result is its JSON rendered (``render_report``, or ``render_selection`` for a
+    selection report): re-rendering changes nothing."""
+    out = json.loads(path.read_text())
+    render = render_selection if out.get("kind") == "selection" else render_report
+    assert path.with_suffix(".md").read_text() == render(out)
 
 
 def test_every_card_table_names_a_shipped_result() -> None:

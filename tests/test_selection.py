@@ -296,5 +296,7 @@ def test_the_placement_check_sets_aside_grasps_that_cut_into_the_object() -> Non
     ok = placement_ok(scene, Ts, qs)
     assert ok[: len(T)].all() and not ok[len(T) :].all()  # collision-free proposals pass, pushed-in ones fail
     tester = HoldTester(hand, obj)  # the strict test agrees, grasp by grasp
-    verdict = [tester.run(Ts[i], qs[i]).reason not in ("penetration", "self_collision") for i in range(len(qs))]
+    verdict = [
+        tester.run(Ts[i], qs[i]).reason not in ("penetration", "self_collision") for i in range(len(qs))
+    ]
     assert ok.tolist() == verdict

@@ -36,6 +36,7 @@ from ._rank import rank as rank
 from ._rank import score_candidates as score_candidates
 from ._rank import score_hypotheses as score_hypotheses
 from ._report import render_selection as render_selection
+from ._report import selection_rows as selection_rows
 from ._scored import GENERATORS as GENERATORS
 from ._scored import ScoredConfig as ScoredConfig
 from ._scored import generate_candidates as generate_candidates

@@ -67,3 +67,22 @@ def render_selection(out: dict[str, Any]) -> str:
             lines.append(f"| {hand} | {r['network']['n']} | " + " | ".join(cells) + " |")
         lines.append("")
     return "\n".join(lines)
+
+
+def selection_rows(per_hand: dict[str, Any], reproduction: dict[str, Any]) -> list[dict[str, Any]]:
+    """The results as flat rows (one per hand, pool and ranker; one per hand and pool of reproduction with
+    K), each with its protocol and version."""
+    from ..sim import PROTOCOL_VERSIONS
+
+    tag = {"protocol": "strict", "protocol_version": PROTOCOL_VERSIONS["strict"]}
+    rows = [
+        {**tag, "hand": hand, "metric": "selection", "method": name, **m}
+        for hand, r in per_hand.items()
+        for name, m in r["methods"].items()
+    ]
+    rows += [
+        {**tag, "hand": hand, "metric": "reproduction with K", "method": pool, **v}
+        for hand, r in reproduction.items()
+        for pool, v in r.items()
+    ]
+    return rows
