@@ -11,7 +11,9 @@ compare numbers of one run with each other, and rerun before quoting one.
 * ``synth``: stable grasps per CPU-hour per hand (``time.process_time`` of the shard workers) and the yield.
 * ``proposals``: wrist proposals per second including the collision rejection, and the rejection rate.
 * ``predict``: model latency at batch 1 with cached embeddings, throughput at batch 1024, prediction from
-  a raw mesh file, and the ratio to the closing oracle's time per successful grasp on the same object.
+  a raw mesh file, and the ratio to the closing oracle's time per successful grasp on the same object;
+  with ``--best N``, the selection instead: from the mesh file to the score's top-1 over N wrist proposals
+  x K hypotheses (:func:`machagrasp.selection.best`), per stage.
 
 The viewer's update latency is the app's own benchmark (``machagrasp-viewer --bench``): the library does not
 depend on the app.
@@ -438,6 +440,18 @@ class BenchPredictArgs:
     threads: int = 1
     """Torch intra-op threads (1: one core, as a robot controller would give it)."""
     seed: int = 0
+    best: int = 0
+    """Time the selection instead: N naive wrist proposals, the network's hypotheses at each, every candidate
+    decoded and scored, from the mesh file to the top-1 (0: the prediction figures). Needs a checkpoint with
+    a success score (default: the bundled ``kal_select.safetensors``)."""
+    k: int | None = None
+    """With ``--best``: hypotheses per proposal (default: all the network has)."""
+    prior: int = 0
+    """With ``--best``: prior pre-shapes added per proposal (the shipped selection adds 8)."""
+    constants: bool = False
+    """With ``--best``: add the two constant poses per proposal (the shipped selection does)."""
+    best_repeats: int = 5
+    """With ``--best``: selections timed (the median is reported)."""
     json: JsonFlag = False
 
 
@@ -557,6 +571,92 @@ def _against_oracle(
     }
 
 
+SELECTION_TARGET_MS = 100.0
+"""The selection's budget per object (N = 32 proposals x K = 8 hypotheses, one thread)."""
+
+
+def bench_best(args: BenchPredictArgs) -> dict[str, Any]:
+    """Time :func:`machagrasp.selection.best` from the mesh file to the top-1, per stage (median over
+    ``best_repeats`` runs; the first, which builds the per-hand caches, is not timed)."""
+    import torch
+
+    from .hand import load_hand
+    from .objects import demo_objects_dir, load_object
+    from .predict import MachaGrasp, checkpoints_dir
+    from .selection import check_score
+
+    torch.set_num_threads(max(1, args.threads))
+    hand = load_hand(args.hand)
+    ckpt = args.checkpoint or checkpoints_dir() / "kal_select.safetensors"
+    model = MachaGrasp.from_checkpoint(ckpt)
+    check_score(model)
+    mesh = args.mesh or demo_objects_dir() / "mug.obj"
+
+    def once() -> Any:
+        return model.best(
+            hand,
+            load_object(mesh),
+            n_wrist=args.best,
+            k=args.k,
+            prior=args.prior,
+            constants=args.constants,
+            top=1,
+            seed=args.seed,
+        )
+
+    once()
+    runs, walls = [], []
+    for _ in range(max(1, args.best_repeats)):
+        t = time.perf_counter()
+        runs.append(once())
+        walls.append(time.perf_counter() - t)
+    i = int(np.argsort(walls)[len(walls) // 2])
+    r = runs[i]
+    stages = {name: round(1000 * float(np.median([x.seconds[name] for x in runs])), 2) for name in r.seconds}
+    total = 1000 * walls[i]
+    top = r.grasps[0] if r.grasps else None
+    return {
+        "bench": "predict --best",
+        "model": model.name,
+        "checkpoint": str(ckpt),
+        "hand": hand.name,
+        "mesh": str(mesh),
+        "torch_threads": torch.get_num_threads(),
+        "proposals": r.proposals,
+        "hypotheses": int(model.net.n_hypotheses if args.k is None else min(args.k, model.net.n_hypotheses)),
+        "prior": args.prior,
+        "constants": args.constants,
+        "candidates": r.candidates,
+        "per_object_ms": round(total, 1),
+        "stage_ms": stages,
+        "mesh_load_ms": round(total - sum(1000 * v for v in r.seconds.values()), 1),
+        "candidates_per_second": round(r.candidates / walls[i], 1),
+        "top1_probability": None if top is None else round(top.probability, 4),
+        "target_per_object_ms": SELECTION_TARGET_MS,
+        "meets": {"per_object": total <= SELECTION_TARGET_MS},
+    }
+
+
+def _bench_best_main(args: BenchPredictArgs) -> int:
+    r = bench_best(args)
+    st = r["stage_ms"]
+    lines = [
+        f"bench predict --best: {r['model']} ({r['checkpoint']}), {r['hand']}, mesh {r['mesh']}, "
+        f"torch threads {r['torch_threads']}",
+        f"  {r['proposals']} wrist proposals x ({r['hypotheses']} hypotheses + {r['prior']} prior pre-shapes"
+        f"{' + 2 constant poses' if r['constants'] else ''}) = {r['candidates']} candidates",
+        f"  mesh file to top-1: {r['per_object_ms']:.1f} ms per object (median of {args.best_repeats}; target <= "
+        f"{r['target_per_object_ms']:g} ms), {r['candidates_per_second']:.0f} candidates/s",
+        f"  stages: mesh load {r['mesh_load_ms']:.1f} ms, proposals {st['proposals']:.1f} ms, candidates "
+        f"(network + decode + placement check) {st['candidates']:.1f} ms, contact features {st['features']:.1f} ms, "
+        f"score + rank {st['score']:.1f} ms",
+        f"  top-1 predicted success: {r['top1_probability']}",
+        f"  target: {'met' if r['meets']['per_object'] else 'NOT met'}",
+    ]
+    _emit(r, args.json, lines)
+    return 0
+
+
 def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
     """Prediction latency, throughput and time from a mesh file, and the comparison with the oracle."""
     import torch
@@ -599,6 +699,8 @@ def bench_predict(args: BenchPredictArgs) -> dict[str, Any]:
 
 def bench_predict_main(argv: list[str]) -> int:
     args = tyro.cli(BenchPredictArgs, args=argv, prog="machagrasp bench predict")
+    if args.best:
+        return _bench_best_main(args)
     r = bench_predict(args)
     o, mo = r["oracle"], r["model_on_proposals"]
     missed = [k for k, ok in r["meets"].items() if not ok]
@@ -634,6 +736,7 @@ __all__ = [
     "BenchPredictArgs",
     "BenchProposalsArgs",
     "BenchSynthArgs",
+    "bench_best",
     "bench_hold",
     "bench_predict",
     "bench_proposals",

@@ -107,3 +107,23 @@ def test_bench_predict_with_fewer_poses_than_the_sixteen_it_cycles(capsys):
     """With --batch under 16, the batch-1 latency over the proposals cycles over the poses there are."""
     r = _run_json(capsys, "predict", "--repeats", "20", "--batch", "4", "--oracle-proposals", "2")
     assert r["latency_batch1_ms"] > 0 and r["throughput_grasps_per_second"] > 0
+
+
+def test_bench_predict_best_times_the_selection_per_stage(capsys):
+    """--best N: from the mesh file to the score's top-1 over N proposals x K hypotheses, per stage."""
+    r = _run_json(capsys, "predict", "--best", "4", "--k", "2", "--best-repeats", "1")
+    assert r["bench"] == "predict --best" and r["hypotheses"] == 2 and r["prior"] == 0
+    assert r["candidates"] == 2 * r["proposals"] and 0 < r["proposals"] <= 4
+    assert set(r["stage_ms"]) == {"proposals", "candidates", "features", "score"}
+    assert r["per_object_ms"] >= sum(r["stage_ms"].values()) - 0.5
+    assert r["meets"]["per_object"] == (r["per_object_ms"] <= r["target_per_object_ms"])
+    assert 0.0 <= r["top1_probability"] <= 1.0
+
+
+def test_bench_predict_best_needs_a_checkpoint_with_a_score(capsys):
+    from machagrasp.predict import checkpoints_dir
+
+    plain = checkpoints_dir() / "kal.safetensors"
+    assert main(["bench", "predict", "--best", "2", "--checkpoint", str(plain)]) != 0
+    err = capsys.readouterr().err
+    assert "score" in err and "train-score" in err

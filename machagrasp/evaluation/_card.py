@@ -8,7 +8,11 @@ Kinds (ARGS are result names in the evaluation folder, then options):
 * ``anchors RESULT [proposal]``: method x protocol x hand beside the published figures;
 * ``fewshot RESULT``: the few-shot hand under every protocol;
 * ``summary RESULT FEWSHOT``: the README's few-line table of the strict reproduction;
-* ``seeds RESULT``: KAL against MSE over seeds (mean ± std).
+* ``seeds RESULT``: KAL against MSE over seeds (mean ± std);
+* ``selection RESULT``: top-1 and top-5 precision of the learned ranker against the analytic ones, random
+  order and the ceiling, over every candidate (``machagrasp evaluate-selection``);
+* ``selection_pools RESULT``: the learned ranker's top-1 within each generator's candidates, with coverage;
+* ``selection_reproduction RESULT``: the score's top candidate at each stored wrist pose, per candidate set.
 
 Every protocol is named with the version the result ran (``strict/2``), so a result made before a protocol's
 version changed still says what it measured.
@@ -218,6 +222,79 @@ def seeds(out: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _top1(m: dict[str, Any], n: int) -> str:
+    """Top-1 with its 95 % Wilson interval over ``n`` objects (a random order's expected share has none)."""
+    from ..stats import wilson_interval
+
+    k = m["top1_successes"]
+    if abs(k - round(k)) > 1e-9:
+        return f"{100 * m['top1']:.1f} %"
+    lo, hi = wilson_interval(int(round(k)), n)
+    return f"{100 * m['top1']:.1f} % [{100 * lo:.0f}–{100 * hi:.0f}]"
+
+
+SELECTION_RANKERS = (
+    ("learned", "learned score"),
+    ("epsilon", "Ferrari–Canny ε"),
+    ("heuristic", "contact-count / penetration heuristic"),
+    ("learned, no placement check", "learned score, no placement check"),
+    ("random", "random order (mean proposal success)"),
+)
+
+
+def selection(out: dict[str, Any]) -> str:
+    hands = list(out["per_hand"])
+    tag = protocol_tag(out, "strict")
+    lines = [
+        f"| all candidates, {tag}: ranker | " + " | ".join(f"{h} top-1 | {h} top-5" for h in hands) + " |",
+        "|---|" + "---|---|" * len(hands),
+    ]
+    for key, label in SELECTION_RANKERS:
+        cells = []
+        for h in hands:
+            r = out["per_hand"][h]
+            m = r["methods"][f"all candidates / {key}"]
+            cells.append(f"{_top1(m, r['objects'])} | {100 * m['top5_precision']:.1f} %")
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    ceiling = [f"{100 * out['per_hand'][h]['ceiling_top1']:.1f} % | –" for h in hands]
+    lines.append("| ceiling (some candidate holds) | " + " | ".join(ceiling) + " |")
+    return "\n".join(lines)
+
+
+SELECTION_POOLS = ("network hypotheses", "prior pre-shapes", "constant poses", "closing oracle")
+
+
+def selection_pools(out: dict[str, Any]) -> str:
+    hands = list(out["per_hand"])
+    lines = [
+        "| candidates (learned score) | " + " | ".join(f"{h} top-1 | {h} coverage" for h in hands) + " |",
+        "|---|" + "---|---|" * len(hands),
+    ]
+    for pool in SELECTION_POOLS:
+        cells = []
+        for h in hands:
+            r = out["per_hand"][h]
+            m = r["methods"][f"{pool} / learned"]
+            cells.append(f"{_top1(m, r['objects'])} | {100 * m['coverage']:.1f} %")
+        lines.append(f"| {pool} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def selection_reproduction(out: dict[str, Any]) -> str:
+    hands = list(out["reproduction"])
+    lines = [
+        f"| reproduction with K, {protocol_tag(out, 'strict')} | " + " | ".join(hands) + " |",
+        "|---|" + "---|" * len(hands),
+    ]
+    for key, label in (
+        ("network", "top-scored of the network's hypotheses"),
+        ("prior", "top-scored of as many prior pre-shapes"),
+        ("both", "top-scored of both"),
+    ):
+        lines.append(f"| {label} | " + " | ".join(cell(out["reproduction"][h].get(key)) for h in hands) + " |")
+    return "\n".join(lines)
+
+
 Table = Callable[..., str]
 TABLES: dict[str, Table] = {
     "headline": headline,
@@ -225,6 +302,9 @@ TABLES: dict[str, Table] = {
     "fewshot": fewshot,
     "summary": summary,
     "seeds": seeds,
+    "selection": selection,
+    "selection_pools": selection_pools,
+    "selection_reproduction": selection_reproduction,
 }
 MARKER = re.compile(r"^<!-- table: (?P<spec>[^>]+?) -->\n(?P<body>.*?)^<!-- /table -->$", re.M | re.S)
 

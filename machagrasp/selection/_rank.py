@@ -174,11 +174,16 @@ def best(
     )
     ok = placement_ok(sc, c.T_object_wrist, c.q)
     t2 = time.perf_counter()
+    # the strict test fails the others at placement: they keep probability 0 and are not featurised
+    placed = np.flatnonzero(ok)
     fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
-    feats = contact_features(ContactRefiner(hand), c.T_object_wrist, c.q, fp, fn)
+    feats = contact_features(ContactRefiner(hand), c.T_object_wrist[placed], c.q[placed], fp, fn)
     t3 = time.perf_counter()
-    p, margin = score_candidates(model, hand, obj, c.T_object_wrist, c.q, feats)
-    p = np.where(ok, p, 0.0)  # the strict test fails these at placement
+    p, margin = np.zeros(len(c.q)), np.zeros(len(c.q))
+    if len(placed):
+        p[placed], margin[placed] = score_candidates(
+            model, hand, obj, c.T_object_wrist[placed], c.q[placed], feats
+        )
     chosen = rank(p, margin, c.proposal, top, max_per_pose)
     t4 = time.perf_counter()
     return Ranking(
