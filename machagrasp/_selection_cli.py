@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal
 
 import tyro
 
@@ -98,6 +99,9 @@ class EvaluateSelectionArgs:
     reproduction: int = 150
     """Stored wrist poses per hand (spread evenly) where the score's top candidate of the network's
     hypotheses, and of as many prior pre-shapes, is hold-tested (0: skip)."""
+    beside: tuple[Literal["paper", "dro"], ...] = ()
+    """Protocols every candidate is also hold-tested under, to judge the rankers on their verdicts beside
+    strict's (with ``--from-candidates``, only the verdicts the file lacks are made)."""
 
 
 def evaluate_selection_main(argv: list[str]) -> int:
@@ -107,6 +111,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
     from .data import read_manifest
     from .selection import (
         SelectionJob,
+        add_beside,
         check_score,
         load_candidates,
         render_selection,
@@ -126,11 +131,12 @@ def evaluate_selection_main(argv: list[str]) -> int:
         ids += [o for o in read_manifest(d)["object_ids"] if o not in ids]
     if len(ids) > args.max_objects:
         ids = [ids[i] for i in np.linspace(0, len(ids) - 1, args.max_objects).round().astype(int)]
-    job = SelectionJob(str(args.checkpoint), args.proposals, args.prior, args.seed)
+    job = SelectionJob(str(args.checkpoint), args.proposals, args.prior, args.seed, beside=tuple(args.beside))
     if args.from_candidates is not None:
         units = rescore(
             load_candidates(args.from_candidates), str(args.checkpoint), load_generator, workers=args.workers
         )
+        units = add_beside(units, args.beside, workers=args.workers)
     else:
         units = run_selection(job, {h: ids for h in args.hands}, load_generator, workers=args.workers)
     repro = run_reproduction(
@@ -139,8 +145,8 @@ def evaluate_selection_main(argv: list[str]) -> int:
     per_hand = summarise_selection(units)
     out = {
         "kind": "selection",
-        "protocols": ["strict"],
-        "protocol_versions": {"strict": PROTOCOL_VERSIONS["strict"]},
+        "protocols": ["strict", *args.beside],
+        "protocol_versions": {p: PROTOCOL_VERSIONS[p] for p in ("strict", *args.beside)},
         "checkpoint": str(args.checkpoint),
         "data": [str(d) for d in args.data],
         "objects_per_hand": len(ids),

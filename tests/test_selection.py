@@ -215,6 +215,43 @@ def test_evaluate_selection_judges_every_ranker_on_stored_verdicts(
     rep = res["reproduction"]["barrett"]
     assert rep["network"]["n"] == rep["prior"]["n"] == rep["both"]["n"] == 3
 
+    # protocols beside strict, on the stored candidates: only the missing verdicts are hold-tested
+    again_out = tmp_path / "beside.json"
+    assert (
+        main(
+            [
+                *argv,
+                "--workers",
+                "1",
+                "--from-candidates",
+                str(cand),
+                "--beside",
+                "paper",
+                "--out",
+                str(again_out),
+            ]
+        )
+        == 0
+    )
+    assert "Beside strict" in capsys.readouterr().out
+    b = json.loads(again_out.read_text())
+    assert b["protocols"] == ["strict", "paper"] and "paper" in b["protocol_versions"]
+    rb = b["per_hand"]["barrett"]
+    assert rb["methods"] == r["methods"]  # strict's verdicts are the stored ones
+    judged = rb["beside"]["paper"]["methods"]
+    assert set(judged) == {f"all candidates / {k}" for k in RANKERS}
+    from machagrasp.data import cached_object
+    from machagrasp.hand import cached_hand
+    from machagrasp.sim import HoldTester
+
+    tester = HoldTester(cached_hand("barrett"), cached_object(str(u["object_id"])))
+    paper = [tester.run(u["T_object_wrist"][i], u["q"][i], protocol="paper").success for i in range(3)]
+    from machagrasp.selection import add_beside
+
+    with_paper = add_beside({"barrett": units["barrett"][:1]}, ["paper"], workers=1, progress=False)
+    assert list(with_paper["barrett"][0]["success_paper"][:3]) == paper
+    assert any(row["protocol"] == "paper" for row in b["results"])
+
 
 def test_best_needs_a_score() -> None:
     from machagrasp.errors import ConfigError

@@ -229,7 +229,7 @@ def _top1(m: dict[str, Any], n: int) -> str:
     k = m["top1_successes"]
     if abs(k - round(k)) > 1e-9:
         return f"{100 * m['top1']:.1f} %"
-    lo, hi = wilson_interval(int(round(k)), n)
+    lo, hi = wilson_interval(round(k), n)
     return f"{100 * m['top1']:.1f} % [{100 * lo:.0f}–{100 * hi:.0f}]"
 
 
@@ -291,7 +291,9 @@ def selection_reproduction(out: dict[str, Any]) -> str:
         ("prior", "top-scored of as many prior pre-shapes"),
         ("both", "top-scored of both"),
     ):
-        lines.append(f"| {label} | " + " | ".join(cell(out["reproduction"][h].get(key)) for h in hands) + " |")
+        lines.append(
+            f"| {label} | " + " | ".join(cell(out["reproduction"][h].get(key)) for h in hands) + " |"
+        )
     return "\n".join(lines)
 
 

@@ -15,6 +15,7 @@ them, and the selection metric.
 from ._evaluate import METHODS as METHODS
 from ._evaluate import RANKERS as RANKERS
 from ._evaluate import SelectionJob as SelectionJob
+from ._evaluate import add_beside as add_beside
 from ._evaluate import judge as judge
 from ._evaluate import load_candidates as load_candidates
 from ._evaluate import rescore as rescore

@@ -36,6 +36,9 @@ class SelectionJob:
     prior: int = 8
     seed: int = 0
     protocols: tuple[str, ...] = ("strict",)
+    beside: tuple[str, ...] = ()
+    """Protocols every candidate is also hold-tested under (``paper``, ``dro``): the rankers are judged on
+    those verdicts too; the score still predicts the first protocol's."""
     """Every candidate is tested under the first; the others test each ranker's picks (see :func:`judge`)."""
 
 
@@ -107,7 +110,9 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
     a = analytic_quality(hand, q, T, pts, nrm)
     cfg = tester.config_for(job.protocols[0])
     results = [tester.run(T[i], q[i], protocol=job.protocols[0]) for i in range(len(q))]  # type: ignore[arg-type]
+    beside = {f"success_{b}": _verdicts(tester, T, q, b) for b in job.beside}
     return {
+        **beside,
         "n_proposals": np.array(P),
         "source": source.astype(np.int8),
         "proposal": proposal.astype(np.int16),
@@ -161,10 +166,13 @@ def _ranked(u: dict[str, np.ndarray], idx: np.ndarray, ranker: str, top: int, se
 
 
 def judge(
-    units: list[dict[str, np.ndarray]], methods: Mapping[str, tuple[Sequence[int], int | None]]
+    units: list[dict[str, np.ndarray]],
+    methods: Mapping[str, tuple[Sequence[int], int | None]],
+    verdict: str = "success",
 ) -> dict[str, Any]:
     """Top-1 success, top-5 precision and per-object time of every (candidate pool, ranker), the coverage of
-    every pool, and the ceiling, over the units (objects) of one hand.
+    every pool, and the ceiling, over the units (objects) of one hand, on the candidates' ``verdict`` (the
+    strict test's ``success``, or ``success_<protocol>`` of a protocol beside it).
 
     ``methods``: name -> (sources of the pool, members per source or None). Random order's figures are the
     expectation over 20 shuffles."""
@@ -176,15 +184,15 @@ def judge(
         for u in units:
             idx = _pool(u, sources, k)
             ok = np.zeros(int(u["n_proposals"]), dtype=bool)
-            np.logical_or.at(ok, u["proposal"][idx], u["success"][idx])
+            np.logical_or.at(ok, u["proposal"][idx], u[verdict][idx])
             cov.append(ok.mean())
         for ranker in RANKERS:
             top1, top5 = [], []
             for u in units:
                 idx = _pool(u, sources, k)
                 shuffles = range(20) if ranker == "random" else range(1)
-                t1 = [bool(u["success"][_ranked(u, idx, ranker, 1, s)].all()) for s in shuffles]
-                t5 = [float(u["success"][_ranked(u, idx, ranker, 5, s)].mean()) for s in shuffles]
+                t1 = [bool(u[verdict][_ranked(u, idx, ranker, 1, s)].all()) for s in shuffles]
+                t5 = [float(u[verdict][_ranked(u, idx, ranker, 5, s)].mean()) for s in shuffles]
                 top1.append(np.mean(t1))
                 top5.append(np.mean(t5))
             rows[f"{name} / {ranker}"] = {
@@ -194,7 +202,7 @@ def judge(
                 "coverage": float(np.mean(cov)) if cov else None,
             }
     out["methods"] = rows
-    out["ceiling_top1"] = float(np.mean([u["success"].any() for u in units])) if units else None
+    out["ceiling_top1"] = float(np.mean([u[verdict].any() for u in units])) if units else None
     return out
 
 
@@ -206,6 +214,54 @@ METHODS: dict[str, tuple[tuple[int, ...], int | None]] = {
     "closing oracle": ((ORACLE,), None),
 }
 """The candidate pools every ranker is judged on (sources by code, members per source)."""
+
+
+def _verdicts(tester: Any, T: np.ndarray, q: np.ndarray, protocol: str) -> np.ndarray:
+    return np.array([bool(tester.run(T[i], q[i], protocol=protocol).success) for i in range(len(q))])  # type: ignore[arg-type]
+
+
+def _beside_task(
+    item: tuple[str, dict[str, np.ndarray], tuple[str, ...]],
+) -> tuple[str, str, dict[str, np.ndarray]]:
+    from ..data import cached_object
+    from ..hand import cached_hand
+    from ..sim import HoldTester
+
+    hand_spec, u, protocols = item
+    tester = HoldTester(cached_hand(hand_spec), cached_object(str(u["object_id"])))
+    return (
+        hand_spec,
+        str(u["object_id"]),
+        {f"success_{b}": _verdicts(tester, u["T_object_wrist"], u["q"], b) for b in protocols},
+    )
+
+
+def add_beside(
+    units: dict[str, list[dict[str, np.ndarray]]],
+    protocols: Sequence[str],
+    *,
+    workers: int = 2,
+    progress: bool = True,
+) -> dict[str, list[dict[str, np.ndarray]]]:
+    """The units with every candidate's verdict under each of ``protocols`` too (``success_<protocol>``),
+    hold-testing only the ones a unit does not hold yet (an earlier run's candidates file keeps its own)."""
+    from tqdm import tqdm
+
+    from ..procs import map_unordered, single_thread_worker
+
+    tasks = []
+    for h, us in units.items():
+        for u in us:
+            missing = tuple(b for b in protocols if f"success_{b}" not in u)
+            if missing and int(u["n_proposals"]) > 0:
+                tasks.append((h, u, missing))
+    new: dict[tuple[str, str], dict[str, np.ndarray]] = {}
+    bar = tqdm(total=len(tasks), desc="protocols beside", unit="object", disable=not progress or not tasks)
+    for h, oid, v in map_unordered(_beside_task, tasks, workers, initializer=single_thread_worker):
+        new[(h, oid)] = v
+        bar.update(1)
+    bar.close()
+    return {h: [{**u, **new.get((h, str(u["object_id"])), {})} for u in us] for h, us in units.items()}
 
 
 def _unit_task(
@@ -250,6 +306,11 @@ def summarise_selection(units: dict[str, list[dict[str, np.ndarray]]]) -> dict[s
     for hand, us in units.items():
         us = [u for u in us if int(u["n_proposals"]) > 0]
         res = judge(us, METHODS)
+        beside = sorted({k[len("success_") :] for u in us for k in u if k.startswith("success_")})
+        res["beside"] = {
+            b: judge(us, {"all candidates": METHODS["all candidates"]}, verdict=f"success_{b}")
+            for b in beside
+        }
         p = np.concatenate([u["probability"] for u in us]) if us else np.zeros(0)
         y = np.concatenate([u["success"] for u in us]) if us else np.zeros(0, bool)
         src = np.concatenate([u["source"] for u in us]) if us else np.zeros(0, int)

@@ -48,6 +48,33 @@ def render_selection(out: dict[str, Any]) -> str:
             f"{1000 * s['features']:.0f}, score {1000 * s['score']:.0f}); the oracle's closing {1000 * s['oracle_closing']:.0f} ms.",
             "",
         ]
+    beside = sorted({b for r in out["per_hand"].values() for b in r.get("beside", {})})
+    if beside:
+        versions = out.get("protocol_versions", {})
+        tags = [f"{b}/{versions[b]}" if b in versions else b for b in ("strict", *beside)]
+        lines += [
+            "## Beside strict (every candidate, the same ranking)",
+            "",
+            "The rankers order the candidates as above (the score predicts strict); each top-1 is judged on "
+            "each protocol's verdicts.",
+            "",
+            "| hand | ranker | " + " | ".join(f"top-1 {t}" for t in tags) + " |",
+            "|---|---|" + "---|" * len(tags),
+        ]
+        for hand, r in out["per_hand"].items():
+            for ranker in RANKERS:
+                key = f"all candidates / {ranker}"
+                cells = [_pct(r["methods"][key]["top1"])]
+                cells += [
+                    _pct(r["beside"][b]["methods"][key]["top1"]) if b in r.get("beside", {}) else "–"
+                    for b in beside
+                ]
+                lines.append(f"| {hand} | {ranker} | " + " | ".join(cells) + " |")
+            ceil = [_pct(r["ceiling_top1"])] + [
+                _pct(r["beside"][b]["ceiling_top1"]) if b in r.get("beside", {}) else "–" for b in beside
+            ]
+            lines.append(f"| {hand} | ceiling | " + " | ".join(ceil) + " |")
+        lines.append("")
     repro = out.get("reproduction") or {}
     if repro:
         lines += [
@@ -79,6 +106,19 @@ def selection_rows(per_hand: dict[str, Any], reproduction: dict[str, Any]) -> li
         {**tag, "hand": hand, "metric": "selection", "method": name, **m}
         for hand, r in per_hand.items()
         for name, m in r["methods"].items()
+    ]
+    rows += [
+        {
+            "protocol": b,
+            "protocol_version": PROTOCOL_VERSIONS[b],
+            "hand": hand,
+            "metric": "selection",
+            "method": name,
+            **m,
+        }
+        for hand, r in per_hand.items()
+        for b, j in r.get("beside", {}).items()
+        for name, m in j["methods"].items()
     ]
     rows += [
         {**tag, "hand": hand, "metric": "reproduction with K", "method": pool, **v}
