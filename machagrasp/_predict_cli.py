@@ -15,7 +15,7 @@ import tyro
 from .errors import CheckpointError
 from .hand import HandModel, load_hand
 from .objects import ObjectModel, load_object
-from .predict import MachaGrasp, Prediction, default_checkpoints
+from .predict import MachaGrasp, Prediction, default_checkpoints, default_scored_checkpoints
 
 
 @dataclass(frozen=True)
@@ -30,7 +30,8 @@ class PredictArgs:
     proposals: int | None = None
     """Predict at N wrist poses from the proposal sampler instead."""
     checkpoint: Path | None = None
-    """Default: the bundled KAL checkpoint for the hand."""
+    """Default: the bundled KAL checkpoint for the hand (with ``--best``, the bundled KAL checkpoint with a
+    success score)."""
     scale: float = 1.0
     seed: int = 0
     json: Annotated[bool, tyro.conf.arg(name="json")] = False
@@ -54,7 +55,11 @@ def predict_main(argv: list[str]) -> int:
     args = tyro.cli(PredictArgs, args=argv, prog="machagrasp predict")
     hand = load_hand(args.hand)
     obj = load_object(args.object, scale=args.scale)
-    ckpt = args.checkpoint or default_checkpoints(hand.name)[0]
+    ckpt = args.checkpoint or (
+        default_scored_checkpoints(hand.name)[0]
+        if args.best is not None
+        else default_checkpoints(hand.name)[0]
+    )
     if not Path(ckpt).is_file():
         raise CheckpointError("no checkpoint", source=ckpt, fix="pass --checkpoint path/to/model.safetensors")
     model = MachaGrasp.from_checkpoint(ckpt)

@@ -443,7 +443,7 @@ class BenchPredictArgs:
     best: int = 0
     """Time the selection instead: N naive wrist proposals, the network's hypotheses at each, every candidate
     decoded and scored, from the mesh file to the top-1 (0: the prediction figures). Needs a checkpoint with
-    a success score (default: the bundled ``kal_select.safetensors``)."""
+    a success score (default: the bundled one for the hand, ``kal_select.safetensors`` or its own fine-tuned one)."""
     k: int | None = None
     """With ``--best``: hypotheses per proposal (default: all the network has)."""
     prior: int = 0
@@ -582,12 +582,12 @@ def bench_best(args: BenchPredictArgs) -> dict[str, Any]:
 
     from .hand import load_hand
     from .objects import demo_objects_dir, load_object
-    from .predict import MachaGrasp, checkpoints_dir
+    from .predict import MachaGrasp, default_scored_checkpoints
     from .selection import check_score
 
     torch.set_num_threads(max(1, args.threads))
     hand = load_hand(args.hand)
-    ckpt = args.checkpoint or checkpoints_dir() / "kal_select.safetensors"
+    ckpt = args.checkpoint or default_scored_checkpoints(hand.name)[0]
     model = MachaGrasp.from_checkpoint(ckpt)
     check_score(model)
     mesh = args.mesh or demo_objects_dir() / "mug.obj"

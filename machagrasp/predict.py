@@ -70,6 +70,16 @@ def default_checkpoints(hand_name: str) -> tuple[Path, Path, str]:
     )
 
 
+def default_scored_checkpoints(hand_name: str) -> tuple[Path, Path]:
+    """(KAL, MSE) checkpoints with several hypotheses and a success score, for :meth:`MachaGrasp.best`: the
+    hand's own fine-tuned pair where one ships, else the base pair."""
+    d = checkpoints_dir()
+    own = (d / f"{hand_name}_kal_select.safetensors", d / f"{hand_name}_mse_select.safetensors")
+    if own[0].is_file():
+        return own
+    return d / "kal_select.safetensors", d / "mse_select.safetensors"
+
+
 class MachaGrasp:
     """A trained MachaGrasp model with per-hand and per-object caches. Not thread-safe (use one per thread
     or guard calls with a lock)."""

@@ -17,6 +17,7 @@ HISTORY = re.compile(r"\bissue \d+|\d+(\.\d+)? ?%", re.IGNORECASE)
 ALLOWED: tuple[tuple[str, str], ...] = (
     ("machagrasp/adapt/_heldout.py", "95 % Wilson interval"),
     ("machagrasp/bench_hands.py", "95 % Wilson intervals"),
+    ("machagrasp/evaluation/_card.py", "95 % Wilson interval"),
     ("machagrasp/stats.py", "95 % Wilson score interval"),
     ("machagrasp/calibrate.py", "squeezes 10 % of each joint's range"),
     ("machagrasp/refine.py", "squeezes 10 % of each joint's range"),

@@ -337,3 +337,24 @@ def test_the_placement_check_sets_aside_grasps_that_cut_into_the_object() -> Non
         tester.run(Ts[i], qs[i]).reason not in ("penetration", "self_collision") for i in range(len(qs))
     ]
     assert ok.tolist() == verdict
+
+
+@pytest.mark.parametrize(
+    ("hand", "stem"),
+    [
+        ("robotiq3f", "robotiq3f_{}_select"),
+        ("allegro", "{}_select"),
+        ("unknown_hand", "{}_select"),
+    ],
+)
+def test_the_bundled_scored_pair_for_a_hand(hand: str, stem: str) -> None:
+    """``predict --best`` and ``bench predict --best`` default to the hand's own fine-tuned scored pair where
+    one ships, else the base pair; each is KAL or MSE as named, with K > 1 hypotheses and a success score."""
+    from machagrasp.predict import MachaGrasp, default_scored_checkpoints
+
+    pair = default_scored_checkpoints(hand)
+    assert [p.stem for p in pair] == [stem.format(x) for x in ("kal", "mse")]
+    for path, name in zip(pair, ("KAL", "MSE")):
+        m = MachaGrasp.from_checkpoint(path)
+        assert m.net.score is not None and m.net.cfg.amplitude.n_hypotheses == 8
+        assert m.name.startswith(f"{name}-K8")

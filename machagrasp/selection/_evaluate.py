@@ -217,7 +217,7 @@ METHODS: dict[str, tuple[tuple[int, ...], int | None]] = {
 
 
 def _verdicts(tester: Any, T: np.ndarray, q: np.ndarray, protocol: str) -> np.ndarray:
-    return np.array([bool(tester.run(T[i], q[i], protocol=protocol).success) for i in range(len(q))])  # type: ignore[arg-type]
+    return np.array([bool(tester.run(T[i], q[i], protocol=protocol).success) for i in range(len(q))])
 
 
 def _beside_task(

@@ -11,6 +11,62 @@ def _pct(x: float | None) -> str:
     return "–" if x is None else f"{100 * x:.1f} %"
 
 
+def _beside_section(out: dict[str, Any]) -> list[str]:
+    """Every ranker's top-1 judged on each anchor protocol's verdicts (empty without them)."""
+    lines: list[str] = []
+    beside = sorted({b for r in out["per_hand"].values() for b in r.get("beside", {})})
+    if beside:
+        versions = out.get("protocol_versions", {})
+        tags = [f"{b}/{versions[b]}" if b in versions else b for b in ("strict", *beside)]
+        lines += [
+            "## Beside strict (every candidate, the same ranking)",
+            "",
+            "The rankers order the candidates as above (the score predicts strict); each top-1 is judged on "
+            "each protocol's verdicts.",
+            "",
+            "| hand | ranker | " + " | ".join(f"top-1 {t}" for t in tags) + " |",
+            "|---|---|" + "---|" * len(tags),
+        ]
+        for hand, r in out["per_hand"].items():
+            for ranker in RANKERS:
+                key = f"all candidates / {ranker}"
+                cells = [_pct(r["methods"][key]["top1"])]
+                cells += [
+                    _pct(r["beside"][b]["methods"][key]["top1"]) if b in r.get("beside", {}) else "–"
+                    for b in beside
+                ]
+                lines.append(f"| {hand} | {ranker} | " + " | ".join(cells) + " |")
+            ceil = [_pct(r["ceiling_top1"])] + [
+                _pct(r["beside"][b]["ceiling_top1"]) if b in r.get("beside", {}) else "–" for b in beside
+            ]
+            lines.append(f"| {hand} | ceiling | " + " | ".join(ceil) + " |")
+        lines.append("")
+    return lines
+
+
+def _reproduction_section(repro: dict[str, Any]) -> list[str]:
+    """The score's top candidate at each stored wrist pose, per pool (empty without them)."""
+    lines: list[str] = []
+    if repro:
+        lines += [
+            "## Reproduction with K (stored wrist poses of the test sets)",
+            "",
+            "The score's top candidate at each stored wrist pose, hold-tested: among the network's hypotheses, "
+            "among as many prior pre-shapes, and among both.",
+            "",
+            "| hand | n | network hypotheses | prior pre-shapes | both |",
+            "|---|---|---|---|---|",
+        ]
+        for hand, r in repro.items():
+            cells = [
+                f"{_pct(r[p]['rate'])} [{100 * r[p]['ci95'][0]:.0f}–{100 * r[p]['ci95'][1]:.0f}]"
+                for p in ("network", "prior", "both")
+            ]
+            lines.append(f"| {hand} | {r['network']['n']} | " + " | ".join(cells) + " |")
+        lines.append("")
+    return lines
+
+
 def render_selection(out: dict[str, Any]) -> str:
     lines = [
         "# Selection (strict, unseen objects)",
@@ -48,51 +104,8 @@ def render_selection(out: dict[str, Any]) -> str:
             f"{1000 * s['features']:.0f}, score {1000 * s['score']:.0f}); the oracle's closing {1000 * s['oracle_closing']:.0f} ms.",
             "",
         ]
-    beside = sorted({b for r in out["per_hand"].values() for b in r.get("beside", {})})
-    if beside:
-        versions = out.get("protocol_versions", {})
-        tags = [f"{b}/{versions[b]}" if b in versions else b for b in ("strict", *beside)]
-        lines += [
-            "## Beside strict (every candidate, the same ranking)",
-            "",
-            "The rankers order the candidates as above (the score predicts strict); each top-1 is judged on "
-            "each protocol's verdicts.",
-            "",
-            "| hand | ranker | " + " | ".join(f"top-1 {t}" for t in tags) + " |",
-            "|---|---|" + "---|" * len(tags),
-        ]
-        for hand, r in out["per_hand"].items():
-            for ranker in RANKERS:
-                key = f"all candidates / {ranker}"
-                cells = [_pct(r["methods"][key]["top1"])]
-                cells += [
-                    _pct(r["beside"][b]["methods"][key]["top1"]) if b in r.get("beside", {}) else "–"
-                    for b in beside
-                ]
-                lines.append(f"| {hand} | {ranker} | " + " | ".join(cells) + " |")
-            ceil = [_pct(r["ceiling_top1"])] + [
-                _pct(r["beside"][b]["ceiling_top1"]) if b in r.get("beside", {}) else "–" for b in beside
-            ]
-            lines.append(f"| {hand} | ceiling | " + " | ".join(ceil) + " |")
-        lines.append("")
-    repro = out.get("reproduction") or {}
-    if repro:
-        lines += [
-            "## Reproduction with K (stored wrist poses of the test sets)",
-            "",
-            "The score's top candidate at each stored wrist pose, hold-tested: among the network's hypotheses, "
-            "among as many prior pre-shapes, and among both.",
-            "",
-            "| hand | n | network hypotheses | prior pre-shapes | both |",
-            "|---|---|---|---|---|",
-        ]
-        for hand, r in repro.items():
-            cells = [
-                f"{_pct(r[p]['rate'])} [{100 * r[p]['ci95'][0]:.0f}–{100 * r[p]['ci95'][1]:.0f}]"
-                for p in ("network", "prior", "both")
-            ]
-            lines.append(f"| {hand} | {r['network']['n']} | " + " | ".join(cells) + " |")
-        lines.append("")
+    lines += _beside_section(out)
+    lines += _reproduction_section(out.get("reproduction") or {})
     return "\n".join(lines)
 
 
