@@ -105,24 +105,42 @@ $(MH)/kal_noallegro/CALIBRATED: $(MH)/data/DONE
 	  --max-grasps-per-hand 150 --margins 0 --threads 2
 	touch $@
 
-# Generate and select: KAL with 8 hypotheses, the scored decodes on its training objects, its success score,
-# and the selection report (static_assets/checkpoints/kal_select.safetensors and eval/selection.*).
+# Generate and select: KAL and MSE with 8 hypotheses, the scored decodes on KAL's training objects, a success
+# score on each, the pair fine-tuned on robotiq3f with its own score, and the selection reports
+# (static_assets/checkpoints/*_select.safetensors and eval/selection*.*).
 K8 := $(RUNS)/k8
 SCORE_ARGS := --no-use-object --dropout 0.3 --weight-decay 0.001
-select: $(CKPT)/kal_select.safetensors
-	$(MG) evaluate-selection --checkpoint $< --max-objects 40 --proposals 32 --prior 8 --reproduction 150 --workers 2 \
-	  --out $(EVAL)/selection.json --candidates $(RUNS)/selection_candidates.npz --report $(EVAL)/selection.md
-$(K8)/kal_s0/CALIBRATED: | $(VENV)/.installed
-	$(MG) train --data $(DATA)/train --loss kal $(TRAIN_ARGS) --seed 0 --hypotheses 8 --out $(K8)/kal_s0 --name KAL-K8
-	$(MG) calibrate --checkpoint $(K8)/kal_s0/best.safetensors --data $(DATA)/train $(CALIBRATE)
+SELECT := --max-objects 40 --proposals 32 --prior 8 --reproduction 150 --beside paper dro --workers 2
+select: $(foreach m,kal_select mse_select robotiq3f_kal_select robotiq3f_mse_select,$(CKPT)/$(m).safetensors)
+	$(MG) evaluate-selection --checkpoint $(CKPT)/kal_select.safetensors $(SELECT) \
+	  --out $(EVAL)/selection.json --candidates $(EVAL)/selection_candidates.npz --report $(EVAL)/selection.md
+	$(MG) evaluate-selection --checkpoint $(CKPT)/robotiq3f_kal_select.safetensors --hands robotiq3f $(SELECT) \
+	  --out $(EVAL)/selection_robotiq3f.json --candidates $(RUNS)/selection_robotiq3f_candidates.npz \
+	  --report $(EVAL)/selection_robotiq3f.md
+LOSS_NAME = $(shell echo $(1) | tr a-z A-Z)
+$(K8)/%_s0/CALIBRATED: | $(VENV)/.installed
+	$(MG) train --data $(DATA)/train --loss $* $(TRAIN_ARGS) --seed 0 --hypotheses 8 --out $(K8)/$*_s0 \
+	  --name $(call LOSS_NAME,$*)-K8
+	$(MG) calibrate --checkpoint $(K8)/$*_s0/best.safetensors --data $(DATA)/train $(CALIBRATE)
 	touch $@
 $(K8)/SCORED: $(K8)/kal_s0/CALIBRATED
 	$(MG) synth-scored --out $(DATA)/scored_train --checkpoint $(K8)/kal_s0/best.safetensors --n-objects 150 \
 	  --proposals-per-object 8 --prior 8 --objects-per-shard 3 --workers 2
 	touch $@
-$(CKPT)/kal_select.safetensors: $(K8)/SCORED
-	$(MG) train-score --checkpoint $(K8)/kal_s0/best.safetensors --data $(DATA)/scored_train --out $(K8)/score $(SCORE_ARGS)
-	cp $(K8)/score/scored.safetensors $@
+$(CKPT)/%_select.safetensors: $(K8)/%_s0/CALIBRATED $(K8)/SCORED
+	$(MG) train-score --checkpoint $(K8)/$*_s0/best.safetensors --data $(DATA)/scored_train --out $(K8)/score_$* \
+	  $(SCORE_ARGS)
+	cp $(K8)/score_$*/scored.safetensors $@
+# The few-shot pair: each K8 run fine-tuned on the robotiq3f set and calibrated there; its score is trained on
+# the same scored decodes (the training hands' candidates).
+$(CKPT)/robotiq3f_%_select.safetensors: $(K8)/%_s0/CALIBRATED $(K8)/SCORED
+	$(MG) finetune --checkpoint $(K8)/$*_s0/best.safetensors --hand robotiq3f --data $(DATA)/fewshot_robotiq3f \
+	  --out $(K8)/ft_$* --threads 1 --name "$(call LOSS_NAME,$*)-K8 few-shot robotiq3f"
+	$(MG) calibrate --checkpoint $(K8)/ft_$*/best.safetensors --data $(DATA)/fewshot_robotiq3f \
+	  --max-grasps-per-hand 100 --margins 0 0.05
+	$(MG) train-score --checkpoint $(K8)/ft_$*/best.safetensors --data $(DATA)/scored_train --out $(K8)/ft_$*_score \
+	  $(SCORE_ARGS)
+	cp $(K8)/ft_$*_score/scored.safetensors $@
 
 # The reports in static_assets/checkpoints/eval (JSON, Markdown and plot), from the shipped checkpoints.
 EV := --workers 2 --no-progress

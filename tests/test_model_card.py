@@ -24,7 +24,7 @@ CARDS = [ROOT / "static_assets" / "checkpoints" / "MODEL_CARD.md", ROOT / "READM
 
 def test_the_card_and_readme_tables_are_made_from_the_shipped_results() -> None:
     updates = update_cards(CARDS, EVAL, check=True)
-    assert [u.tables for u in updates] == [6, 1]
+    assert [u.tables for u in updates] == [9, 1]
     assert not any(u.changed for u in updates), [str(u.path) for u in updates if u.changed]
     assert main(["card", "--check"]) == 0
 
@@ -82,3 +82,31 @@ def test_every_card_table_names_a_shipped_result() -> None:
     for card in CARDS:
         for m in MARKER.finditer(card.read_text()):
             assert (EVAL / f"{m['spec'].split()[1]}.json").is_file(), m["spec"]
+
+
+def test_the_selection_beside_table_judges_the_same_ranking_on_each_protocols_verdicts(
+    tmp_path: Path,
+) -> None:
+    out = json.loads((EVAL / "selection.json").read_text())
+    out["per_hand"] = {"allegro": out["per_hand"]["allegro"]}
+    r = out["per_hand"]["allegro"]
+    r.pop("beside", None)
+    (tmp_path / "sel.json").write_text(json.dumps(out))
+    with pytest.raises(ConfigError, match="no protocol beside strict"):
+        render_table("selection_beside sel", tmp_path)
+    lenient = json.loads(json.dumps({k: r[k] for k in ("methods", "ceiling_top1")}))
+    lenient["methods"]["all candidates / learned"].update(top1=1.0, top1_successes=r["objects"])
+    r["beside"] = {"paper": lenient}
+    out["protocol_versions"]["paper"] = PROTOCOL_VERSIONS["paper"]
+    (tmp_path / "sel.json").write_text(json.dumps(out))
+    lines = render_table("selection_beside sel", tmp_path).splitlines()
+    assert len(lines) == 4  # header, rule, strict, paper
+    strict, paper = lines[2].split(" | "), lines[3].split(" | ")
+    assert (
+        strict[1] == f"strict/{PROTOCOL_VERSIONS['strict']}"
+        and paper[1] == f"paper/{PROTOCOL_VERSIONS['paper']}"
+    )
+    assert paper[2].startswith("100.0 %") and strict[2].startswith(
+        f"{100 * r['methods']['all candidates / learned']['top1']:.1f} %"
+    )
+    assert strict[3:] == paper[3:]  # the other rankers' verdicts were left as strict's

@@ -12,7 +12,9 @@ Kinds (ARGS are result names in the evaluation folder, then options):
 * ``selection RESULT``: top-1 and top-5 precision of the learned ranker against the analytic ones, random
   order and the ceiling, over every candidate (``machagrasp evaluate-selection``);
 * ``selection_pools RESULT``: the learned ranker's top-1 within each generator's candidates, with coverage;
-* ``selection_reproduction RESULT``: the score's top candidate at each stored wrist pose, per candidate set.
+* ``selection_reproduction RESULT``: the score's top candidate at each stored wrist pose, per candidate set;
+* ``selection_beside RESULT``: each ranker's top-1 judged on strict's verdicts and on those of the protocols
+  beside it (``--beside``).
 
 Every protocol is named with the version the result ran (``strict/2``), so a result made before a protocol's
 version changed still says what it measured.
@@ -297,6 +299,30 @@ def selection_reproduction(out: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def selection_beside(out: dict[str, Any]) -> str:
+    """Each ranker's top-1 over every candidate judged on strict's verdicts and on each protocol's beside it
+    (the ranking is the same; only the verdicts change)."""
+    hands = list(out["per_hand"])
+    beside = sorted({b for h in hands for b in out["per_hand"][h].get("beside", {})})
+    if not beside:
+        raise ConfigError("this selection result has no protocol beside strict", fix="run it with --beside")
+    rankers = SELECTION_RANKERS[:3]
+    lines = [
+        "| hand | protocol | " + " | ".join(label for _, label in rankers) + " | ceiling |",
+        "|---|---|" + "---|" * (len(rankers) + 1),
+    ]
+    for h in hands:
+        r = out["per_hand"][h]
+        for protocol, judged in (("strict", r), *((b, r["beside"][b]) for b in beside if b in r["beside"])):
+            cells = [_top1(judged["methods"][f"all candidates / {key}"], r["objects"]) for key, _ in rankers]
+            lines.append(
+                f"| {h} | {protocol_tag(out, protocol)} | "
+                + " | ".join(cells)
+                + f" | {100 * judged['ceiling_top1']:.1f} % |"
+            )
+    return "\n".join(lines)
+
+
 Table = Callable[..., str]
 TABLES: dict[str, Table] = {
     "headline": headline,
@@ -307,6 +333,7 @@ TABLES: dict[str, Table] = {
     "selection": selection,
     "selection_pools": selection_pools,
     "selection_reproduction": selection_reproduction,
+    "selection_beside": selection_beside,
 }
 MARKER = re.compile(r"^<!-- table: (?P<spec>[^>]+?) -->\n(?P<body>.*?)^<!-- /table -->$", re.M | re.S)
 
