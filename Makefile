@@ -110,7 +110,7 @@ $(MH)/kal_noallegro/CALIBRATED: $(MH)/data/DONE
 # (static_assets/checkpoints/*_select.safetensors and eval/selection*.*).
 K8 := $(RUNS)/k8
 SCORE_ARGS := --no-use-object --dropout 0.3 --weight-decay 0.001
-SELECT := --max-objects 40 --proposals 32 --prior 8 --reproduction 150 --beside paper dro --workers 2
+SELECT := --max-objects 40 --proposals 32 --prior 8 --reproduction 150 --workers 2
 select: $(foreach m,kal_select mse_select robotiq3f_kal_select robotiq3f_mse_select,$(CKPT)/$(m).safetensors)
 	$(MG) evaluate-selection --checkpoint $(CKPT)/kal_select.safetensors $(SELECT) \
 	  --out $(EVAL)/selection.json --candidates $(EVAL)/selection_candidates.npz --report $(EVAL)/selection.md

@@ -91,6 +91,7 @@ def test_train_kal_writes_run_and_learns(tiny_data, tmp_path):
     assert summary["peak_rss_mb"] < 8000
     net, meta = load_checkpoint(run / "best.safetensors")
     assert meta["loss"] == "kal" and set(meta["hands"]) == {"barrett", "robotiq3f"}
+    assert meta["preset"] == "cpu"  # --preset auto, resolved for the CPU
     assert not net.training
 
 

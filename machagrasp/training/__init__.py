@@ -1,6 +1,7 @@
 """Training: ``machagrasp pretrain-objects`` (PointNet++ autoencoder, Chamfer), ``machagrasp train``
 (L = L_eig + L_KAL, or L_eig + L_MSE as the ablation) and ``machagrasp finetune`` (few-shot adaptation to a
-new hand), single process or DDP under ``torchrun`` (gloo).
+new hand), on the CPU or a CUDA GPU (``--device``), single process or DDP under ``torchrun`` (NCCL between
+GPUs, gloo between CPU processes).
 
 CPU efficiency without losing what the paper's recipe does:
 
@@ -19,6 +20,7 @@ The modules, in the order a run uses them:
 
 ==================  =====================================================================================
 ``config``          the options (:class:`RunOptions`, :class:`TrainConfig`) and the model presets
+``device``          the device, its process-group backend, mixed precision, the preset for the device
 ``distributed``     rank and world size under ``torchrun``; barriers
 ``network``         the network to train: fresh (with the pretrained object encoder) or from a checkpoint
 ``data``            the splits, the per-hand table (eigengrasps), KAL weights and batches

@@ -9,6 +9,7 @@ from typing import Literal
 
 from ..errors import ConfigError
 from ..model import ModelConfig
+from .device import DeviceChoice, Preset
 
 DEFAULT_AE = "pointnet_ae.safetensors"
 """File name of the bundled object-autoencoder checkpoint (under ``static_assets/checkpoints``)."""
@@ -51,6 +52,9 @@ class RunOptions:
     geometry_samples: int | None = None
     """Samples of each batch the two terms see (the first ones of its random order; default: all), which
     bounds their cost."""
+    device: DeviceChoice = "auto"
+    """Where to train: ``auto`` is a CUDA GPU where torch sees one (one per process under ``torchrun``), else
+    the CPU. On a GPU the network's forward pass runs in bfloat16 where the GPU supports it."""
     wta_relax: float = 0.05
     """For a network with several hypotheses: the share of the articulation loss spread over all of them
     (the rest is the best one's), so that none stops learning."""
@@ -63,10 +67,11 @@ class TrainConfig(RunOptions):
     # the options shared with fine-tuning are RunOptions'; these choose the model and the loss
 
     loss: Literal["kal", "mse"] = "kal"
-    preset: Literal["cpu", "paper", "paper-heads"] = "cpu"
+    preset: Preset = "auto"
     """``cpu``: scaled for 2 cores; ``paper``: the authors' sizes (needs a paper-sized autoencoder);
     ``paper-heads``: the authors' morphology encoder and amplitude predictor on the ``cpu`` object encoder, so
-    the bundled autoencoder and a ``cpu`` run's feature cache serve it."""
+    the bundled autoencoder and a ``cpu`` run's feature cache serve it; ``auto``: ``cpu`` on the CPU, the
+    paper's sizes on a GPU (``paper`` with ``--pretrained-objects``, else ``paper-heads``)."""
     n_points: int = 1024
     pretrained_objects: Path | None = None
     """Autoencoder checkpoint for the object encoder (default: the bundled one, else train from scratch)."""

@@ -1,4 +1,5 @@
-"""Distributed training helpers: ``torchrun`` sets ``RANK`` / ``WORLD_SIZE``; the backend is gloo (CPU)."""
+"""Distributed training helpers: ``torchrun`` sets ``RANK`` / ``WORLD_SIZE``; the processes talk over NCCL on
+GPUs and gloo on CPUs (:func:`~machagrasp.training.device.process_group_backend`)."""
 
 from __future__ import annotations
 
@@ -7,11 +8,14 @@ import os
 import torch
 
 
-def init_distributed() -> tuple[int, int]:
-    """(rank, world size), joining the process group when ``torchrun`` started more than one process."""
+def init_distributed(device: torch.device | None = None) -> tuple[int, int]:
+    """(rank, world size), joining the process group when ``torchrun`` started more than one process, over
+    the backend that suits ``device`` (default: the CPU)."""
+    from .device import process_group_backend
+
     world = int(os.environ.get("WORLD_SIZE", "1"))
     if world > 1 and not torch.distributed.is_initialized():
-        torch.distributed.init_process_group("gloo")
+        torch.distributed.init_process_group(process_group_backend(device or torch.device("cpu")))
     rank = torch.distributed.get_rank() if world > 1 else 0
     return rank, world
 

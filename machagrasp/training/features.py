@@ -37,7 +37,8 @@ def object_feature_cache(
     batch: int = 32,
     progress: bool = True,
 ) -> Tensor:
-    """(n_obj, A, F) features of the frozen object encoder for every object under every bank rotation."""
+    """(n_obj, A, F) features of the frozen object encoder for every object under every bank rotation (on the
+    CPU, computed on the encoder's device)."""
     from tqdm import tqdm
 
     n, A = len(points), len(bank)
@@ -45,6 +46,7 @@ def object_feature_cache(
     out = torch.zeros(n, A, net.cfg.pointnet.out_dim)
     pts = torch.from_numpy(points[:, :n_points].astype(np.float32))
     net.object_encoder.eval()
+    device = next(net.object_encoder.parameters()).device
     jobs = [(o, a) for o in range(n) for a in range(A)]
     for s in tqdm(range(0, len(jobs), batch), desc="object features", disable=not progress, unit="batch"):
         chunk = jobs[s : s + batch]
@@ -53,7 +55,7 @@ def object_feature_cache(
         clouds = augment_points(bank[a_idx], pts[o_idx], aug, g)
         # the identity entry is the clean cloud, as seen at validation and inference
         clouds = torch.where((a_idx == 0)[:, None, None], pts[o_idx], clouds)
-        out[o_idx, a_idx] = net.encode_object(clouds)
+        out[o_idx, a_idx] = net.encode_object(clouds.to(device)).float().cpu()
     return out
 
 

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import torch
 from torch import Tensor, nn
 
 from .data import BatchMaker
+from .device import to_device
 from .step import TrainStep
 
 
@@ -28,6 +29,8 @@ class Trainer:
     rank: int = 0
     world: int = 1
     log_every: int = 20
+    device: torch.device = field(default_factory=lambda: torch.device("cpu"))
+    """Where the step runs: each batch is moved there from the CPU tables."""
 
     def train_epoch(self, epoch: int, data: dict[str, Tensor], desc: str, progress: bool) -> dict[str, float]:
         """Train one epoch on this rank's share of a seeded permutation of ``data``; the mean ``loss``,
@@ -49,7 +52,7 @@ class Trainer:
             idx = per_rank[i * self.batch_size : (i + 1) * self.batch_size]
             if len(idx) == 0:
                 continue
-            loss, parts = self.model(*self.batches(data, idx, True))
+            loss, parts = self.model(*to_device(self.batches(data, idx, True), self.device))
             self.opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(self.params, 1.0)
@@ -73,7 +76,7 @@ class Trainer:
         n, total = 0, len(data["hand"])
         for s in range(0, total, 1024):
             idx = torch.arange(s, min(s + 1024, total))
-            loss, parts = self.step(*self.batches(data, idx, False))
+            loss, parts = self.step(*to_device(self.batches(data, idx, False), self.device))
             k = len(idx)
             sums["loss"] = sums.get("loss", 0.0) + float(loss) * k
             for key, v in parts.items():

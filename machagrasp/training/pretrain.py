@@ -21,6 +21,7 @@ from ..errors import CheckpointError, ConfigError
 from ..model import ModelConfig, PointAutoencoder, PointDecoderConfig, PointNet2Encoder, chamfer_distance
 from ..procs import peak_rss_mb
 from .config import DEFAULT_AE, preset_config
+from .device import DeviceChoice, resolve_device
 from .step import lr_factor
 
 FORMAT = "machagrasp-autoencoder"
@@ -38,7 +39,11 @@ class PretrainConfig:
     takes it; the training split is the same object-level split."""
     families: tuple[str, ...] | None = None
     out: Path = Path("static_assets/checkpoints") / DEFAULT_AE
-    preset: Literal["cpu", "paper"] = "cpu"
+    preset: Literal["auto", "cpu", "paper"] = "auto"
+    """``auto``: ``cpu`` on the CPU, ``paper`` on a GPU."""
+    device: DeviceChoice = "auto"
+    """Where to train: ``auto`` is a CUDA GPU where torch sees one, else the CPU (in float32 either way: the
+    Chamfer distance compares small differences of squared distances)."""
     epochs: int = 60
     batch_size: int = 32
     lr: float = 1e-3
@@ -57,7 +62,7 @@ def save_autoencoder(path: Path, ae: PointAutoencoder, meta: dict[str, str]) -> 
     """Write the autoencoder's weights with ``meta`` (string values) in the header, atomically."""
     from safetensors.torch import save
 
-    tensors = {k: v.contiguous() for k, v in ae.state_dict().items()}
+    tensors = {k: v.detach().contiguous().cpu() for k, v in ae.state_dict().items()}
     blob = save(tensors, metadata={"format": FORMAT, **meta})
     atomic_write(path, lambda f: f.write(blob))
 
@@ -121,6 +126,7 @@ def _train_epoch(
     from tqdm import tqdm
 
     ae.train()
+    device = next(ae.parameters()).device
     aug = AugmentConfig()
     steps = max(1, len(clouds) // cfg.batch_size)
     perm = torch.randperm(len(clouds), generator=gen)
@@ -128,7 +134,7 @@ def _train_epoch(
     for i in tqdm(range(steps), desc=desc, disable=not progress, leave=False):
         x = clouds[perm[i * cfg.batch_size : (i + 1) * cfg.batch_size]]
         R = rotation_bank(len(x), 180.0, seed=int(torch.randint(0, 2**31, (1,), generator=gen)))
-        x = augment_points(R, x, aug, gen)
+        x = augment_points(R, x, aug, gen).to(device)
         recon, _ = ae(x)
         loss = chamfer_distance(recon, x).mean()
         opt.zero_grad(set_to_none=True)
@@ -142,7 +148,10 @@ def _train_epoch(
 @torch.no_grad()
 def _val_chamfer(ae: PointAutoencoder, clouds: Tensor) -> float:
     ae.eval()
-    return float(chamfer_distance(ae(clouds)[0], clouds).mean()) if len(clouds) else float("nan")
+    if not len(clouds):
+        return float("nan")
+    clouds = clouds.to(next(ae.parameters()).device)
+    return float(chamfer_distance(ae(clouds)[0], clouds).mean())
 
 
 def pretrain(cfg: PretrainConfig, progress: bool = True) -> dict[str, Any]:
@@ -150,13 +159,15 @@ def pretrain(cfg: PretrainConfig, progress: bool = True) -> dict[str, Any]:
     a summary (objects, the last epoch's Chamfer distances, seconds, peak memory)."""
     from ..data import object_split
 
+    device = resolve_device(cfg.device)
+    preset = "cpu" if cfg.preset == "cpu" or (cfg.preset == "auto" and device.type != "cuda") else "paper"
     torch.set_num_threads(cfg.threads or os.cpu_count() or 2)
     torch.manual_seed(cfg.seed)
     ids, clouds = _object_clouds(cfg, progress)
     split = np.array([object_split(o, cfg.split_seed) for o in ids])
     pts_all = torch.from_numpy(clouds[:, : cfg.n_points].astype(np.float32))
     tr, va = pts_all[split == "train"], pts_all[split == "val"]
-    ae = PointAutoencoder(preset_config(cfg.preset).pointnet, _decoder_config(cfg.preset))
+    ae = PointAutoencoder(preset_config(preset).pointnet, _decoder_config(preset)).to(device)
     opt = torch.optim.AdamW(ae.parameters(), lr=cfg.lr, weight_decay=1e-5)
     steps = max(1, len(tr) // cfg.batch_size)
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: lr_factor(s, steps, steps * cfg.epochs))
@@ -171,7 +182,7 @@ def pretrain(cfg: PretrainConfig, progress: bool = True) -> dict[str, Any]:
         if progress:
             print(f"{desc}  chamfer train {train_chamfer:.2e}  val {val:.2e}", flush=True)
     meta = {
-        "preset": cfg.preset,
+        "preset": preset,
         "n_points": str(cfg.n_points),
         "history": json.dumps(history),
         "objects": str(len(tr)),

@@ -18,6 +18,7 @@ from ..model import (
     winner_takes_all,
 )
 from .data import HandGeometry
+from .device import autocast
 
 
 class TrainStep(nn.Module):
@@ -63,12 +64,15 @@ class TrainStep(nn.Module):
         With the penetration or contact term: ``hand_ids`` (H,) the batch's hands in the hand table and
         ``geometry_points`` (B, Pg, 3) the surface points they test (object frame). The logged ``mae`` is the
         best hypothesis's mean absolute joint error; ``pen`` and ``gap`` are the two terms (m)."""
-        morph = self.net.encode_hand(
-            hands.tokens, hands.pad_mask, hands.spd, hands.anc, hands.dof_index, hands.dof
-        )
-        l_eig = eigengrasp_loss(morph.E, E_star, morph.dof_mask)
-        per = type(morph)(m=morph.m[hand_idx], E=morph.E[hand_idx], dof_mask=morph.dof_mask[hand_idx])
-        a = self.net.predict_hypotheses(per, f_obj, t, R, points)  # (B, H, K)
+        with autocast(t.device):  # the network in mixed precision where it is safe; the losses in float32
+            morph = self.net.encode_hand(
+                hands.tokens, hands.pad_mask, hands.spd, hands.anc, hands.dof_index, hands.dof
+            )
+            per = type(morph)(m=morph.m[hand_idx], E=morph.E[hand_idx], dof_mask=morph.dof_mask[hand_idx])
+            a = self.net.predict_hypotheses(per, f_obj, t, R, points)  # (B, H, K)
+        a = a.float()
+        per = type(morph)(m=per.m.float(), E=per.E.float(), dof_mask=per.dof_mask)
+        l_eig = eigengrasp_loss(morph.E.float(), E_star, morph.dof_mask)
         q_pred = (a[..., None] * per.E[:, None]).sum(dim=2)  # (B, H, D)
         kal = articulation_errors(q_pred, q, w, per.dof_mask)  # (B, H)
         mse = articulation_errors(q_pred, q, torch.ones_like(w), per.dof_mask)
@@ -111,6 +115,10 @@ class TrainStep(nn.Module):
         """(mean penetration over samples and hypotheses, mean gap of the winning hypotheses at the label's
         contacts), hand by hand through the differentiable kinematics."""
         assert self.geometry is not None
+        if q_pred.device.type != "cpu":  # the hands' kinematics live on the CPU; autograd crosses back
+            args = (q_pred, q, winner, hand_idx, hand_ids, t, R, points)
+            pen, gap = self._geometry_terms(*(x.cpu() for x in args))
+            return pen.to(q_pred.device), gap.to(q_pred.device)
         B, H, _ = q_pred.shape
         pw = torch.einsum("bji,bnj->bni", R, points - t[:, None])  # wrist frame: R^T (p - t)
         pen_sum = q_pred.new_zeros(())

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import time
@@ -16,6 +17,7 @@ from ..model import MachaGraspNet
 from ..procs import peak_rss_mb
 from .config import TrainConfig
 from .data import BatchMaker, HandTable, build_hand_table, hand_geometry, load_splits, split_tensors
+from .device import Preset, resolve_device, resolve_preset
 from .distributed import barrier, init_distributed
 from .features import CACHE_NAME, ensure_feature_cache
 from .loop import Trainer
@@ -30,13 +32,18 @@ def train(cfg: TrainConfig, progress: bool = True) -> dict[str, Any]:
     A run resumed (``resume``) after its last epoch trains nothing and keeps the summary it wrote, or
     rebuilds it from the saved state when that file is gone.
     """
-    rank, world = init_distributed()
+    device = resolve_device(cfg.device)
+    if device.type == "cuda":
+        torch.cuda.set_device(device)
+    rank, world = init_distributed(device)
+    cfg = dataclasses.replace(cfg, preset=_run_preset(cfg, device))
     torch.set_num_threads(cfg.threads or max(1, (os.cpu_count() or 2) // world))
     torch.manual_seed(cfg.seed)
     run = RunFolder(cfg.out)
     run.prepare(cfg.resume, rank, world)
     grasps, train_set, val_set = load_splits(cfg)
     net, meta_init = build_network(cfg)
+    net.to(device)
     trainer, hands = _trainer(cfg, net, grasps, train_set, rank, world, progress)
     start_epoch, best = 0, math.inf
     if cfg.resume and run.state.exists():
@@ -73,6 +80,19 @@ def train(cfg: TrainConfig, progress: bool = True) -> dict[str, Any]:
         run.write_summary(summary)
     barrier(world)
     return summary
+
+
+def _run_preset(cfg: TrainConfig, device: torch.device) -> Preset:
+    """The preset the run records: ``--preset`` as given, ``auto`` resolved for ``device`` (for a fine-tuning
+    run, the base checkpoint's)."""
+    if cfg.preset != "auto":
+        return cfg.preset
+    if cfg.init_checkpoint:
+        from ..checkpoint import read_meta
+
+        preset: Preset = read_meta(cfg.init_checkpoint).get("preset", "cpu")
+        return preset
+    return resolve_preset(cfg.preset, device, cfg.pretrained_objects)
 
 
 def _trainer(
@@ -121,8 +141,13 @@ def _trainer(
         cfg.geometry_samples,
     )
     model: nn.Module = step
+    device = next(net.parameters()).device
     if world > 1:
-        model = nn.parallel.DistributedDataParallel(step, find_unused_parameters=cfg.freeze_morphology)
+        model = nn.parallel.DistributedDataParallel(
+            step,
+            device_ids=[device.index] if device.type == "cuda" else None,
+            find_unused_parameters=cfg.freeze_morphology,
+        )
     steps_per_epoch = max(1, len(train_set) // (cfg.batch_size * world))
     params, opt, sched = make_optimizer(
         net, cfg.lr, cfg.weight_decay, cfg.warmup_epochs * steps_per_epoch, steps_per_epoch * cfg.epochs
@@ -149,6 +174,7 @@ def _trainer(
         rank=rank,
         world=world,
         log_every=cfg.log_every,
+        device=device,
     )
     return trainer, hands
 
