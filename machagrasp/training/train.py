@@ -140,14 +140,8 @@ def _trainer(
         cfg.contact_weight,
         cfg.geometry_samples,
     )
-    model: nn.Module = step
     device = next(net.parameters()).device
-    if world > 1:
-        model = nn.parallel.DistributedDataParallel(
-            step,
-            device_ids=[device.index] if device.type == "cuda" else None,
-            find_unused_parameters=cfg.freeze_morphology,
-        )
+    model = _data_parallel(step, device, world, cfg.freeze_morphology)
     steps_per_epoch = max(1, len(train_set) // (cfg.batch_size * world))
     params, opt, sched = make_optimizer(
         net, cfg.lr, cfg.weight_decay, cfg.warmup_epochs * steps_per_epoch, steps_per_epoch * cfg.epochs
@@ -177,6 +171,17 @@ def _trainer(
         device=device,
     )
     return trainer, hands
+
+
+def _data_parallel(step: TrainStep, device: torch.device, world: int, frozen_parts: bool) -> nn.Module:
+    """``step`` itself in a single process, else its DDP wrapper (on this process's GPU, on a GPU)."""
+    if world == 1:
+        return step
+    return nn.parallel.DistributedDataParallel(
+        step,
+        device_ids=[device.index] if device.type == "cuda" else None,
+        find_unused_parameters=frozen_parts,
+    )
 
 
 def _geometry_points(grasps: GraspSet, n: int) -> torch.Tensor:
