@@ -115,7 +115,7 @@ select: $(foreach m,kal_select mse_select robotiq3f_kal_select robotiq3f_mse_sel
 	$(MG) evaluate-selection --checkpoint $(CKPT)/kal_select.safetensors $(SELECT) \
 	  --out $(EVAL)/selection.json --candidates $(EVAL)/selection_candidates.npz --report $(EVAL)/selection.md
 	$(MG) evaluate-selection --checkpoint $(CKPT)/robotiq3f_kal_select.safetensors --hands robotiq3f $(SELECT) \
-	  --out $(EVAL)/selection_robotiq3f.json --candidates $(RUNS)/selection_robotiq3f_candidates.npz \
+	  --out $(EVAL)/selection_robotiq3f.json --candidates $(EVAL)/selection_robotiq3f_candidates.npz \
 	  --report $(EVAL)/selection_robotiq3f.md
 LOSS_NAME = $(shell echo $(1) | tr a-z A-Z)
 $(K8)/%_s0/CALIBRATED: | $(VENV)/.installed
