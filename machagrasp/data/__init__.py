@@ -22,6 +22,7 @@ from ._schema import list_shards as list_shards
 from ._schema import read_manifest as read_manifest
 from ._schema import read_shard as read_shard
 from ._schema import shard_name as shard_name
+from ._schema import strict_label_version as strict_label_version
 from ._schema import write_manifest as write_manifest
 from ._schema import write_shard as write_shard
 from ._synth import SynthConfig as SynthConfig

@@ -17,7 +17,6 @@ import numpy as np
 import tyro
 
 from .._io import even_subsample
-from ..errors import DataError
 
 if TYPE_CHECKING:
     from ..sim import SimConfig
@@ -30,8 +29,9 @@ class HoldtestArgs:
     limit: int | None = None
     """Replay at most this many stable grasps per hand (evenly spread over the data set)."""
     protocol: Literal["strict", "paper", "dro", "all"] = "strict"
-    """Hold-test protocol; ``all`` replays under each. ``strict`` needs a data set labelled by the current
-    strict version (its manifest's ``protocol_version``)."""
+    """Hold-test protocol; ``all`` replays under each. ``strict`` needs a data set whose labels the current
+    strict version gives (its manifest's ``protocol_version``, or an earlier one that differs only on
+    prismatic joints when no hand of the set has one)."""
     perturb: bool = False
     """Also replay with 1 mm / 1 deg wrist and 0.01 rad joint noise and report that rate."""
     seed: int = 0
@@ -102,22 +102,26 @@ def replay(
     workers: int = 1,
 ) -> dict:
     """Re-run the hold test on a data set's stored stable grasps; per-hand success rates and reasons.
-    ``workers`` > 1 replays the (hand, object) groups in that many processes (same figures)."""
+    ``workers`` > 1 replays the (hand, object) groups in that many processes (same figures). A strict replay
+    refuses a set whose labels the current strict version would not give
+    (:func:`~machagrasp.data.strict_label_version`): a strict 2 set of hands without prismatic joints
+    replays under strict 3, one with a prismatic hand must be relabelled first."""
     from tqdm import tqdm
 
     from ..procs import map_unordered
     from ..sim import PROTOCOL_VERSIONS, SimConfig, check_protocol
     from ._dataset import load_grasps
-    from ._schema import read_manifest
+    from ._schema import read_manifest, strict_label_version
 
     grasps = load_grasps(data)
-    labelled_with = int(read_manifest(data, check_versions=False).get("protocol_version", 1))
-    if protocol == "strict" and labelled_with != PROTOCOL_VERSIONS["strict"]:
-        raise DataError(
-            f"the data set was labelled by strict/{labelled_with}; this machagrasp runs "
-            f"strict/{PROTOCOL_VERSIONS['strict']}, so its labels cannot be replayed",
-            source=data,
-            fix="re-synthesise it with `machagrasp synth`, or replay it with the machagrasp version that made it",
+    manifest = read_manifest(data, check_versions=False)
+    labelled_with = int(manifest.get("protocol_version", 1))
+    if protocol == "strict":
+        strict_label_version(
+            manifest,
+            data,
+            fix="relabel it: re-synthesise it with `machagrasp synth` into a new folder (then replay that with "
+            "`machagrasp holdtest`), or replay it with the machagrasp version that made it",
         )
     version = PROTOCOL_VERSIONS[check_protocol(protocol)]
     cfg = SimConfig(protocol=protocol)  # type: ignore[arg-type]

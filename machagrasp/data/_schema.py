@@ -122,5 +122,34 @@ def read_manifest(data_dir: Path, *, check_versions: bool = True) -> dict[str, A
     return manifest
 
 
+def strict_label_version(manifest: dict[str, Any], source: Path, *, fix: str) -> int:
+    """The strict version that labelled the data set of ``manifest`` (1 where none is recorded), or a
+    :class:`~machagrasp.errors.DataError` with ``fix`` if the current strict test would give other labels.
+
+    A label of an earlier strict version is accepted where that version differs from the current one only on
+    prismatic joints and none of the set's hands has one (:func:`~machagrasp.sim.strict_label_holds`): the
+    compiled scenes are the same, and so is every verdict. A set labelled by another protocol than strict is
+    not checked here."""
+    from ..hand import load_hand
+    from ..sim import PROTOCOL_VERSIONS, has_prismatic, strict_label_holds
+
+    version = int(manifest.get("protocol_version", 1))
+    if (
+        manifest.get("config", {}).get("protocol", "strict") != "strict"
+        or version == PROTOCOL_VERSIONS["strict"]
+    ):
+        return version
+    sliding = [h["name"] for h in manifest["hands"] if has_prismatic(load_hand(h["source"]))]
+    if not strict_label_holds(version, bool(sliding)):
+        why = f" and its hands {sliding} have prismatic joints, which" if sliding else ", which"
+        raise DataError(
+            f"the data set was labelled by strict/{version}{why} strict/{PROTOCOL_VERSIONS['strict']} "
+            "tests otherwise",
+            source=source,
+            fix=fix,
+        )
+    return version
+
+
 def list_shards(data_dir: Path) -> list[Path]:
     return sorted((Path(data_dir) / "shards").glob("shard-*.npz"))

@@ -32,6 +32,7 @@ from ._schema import (
     read_manifest,
     read_shard,
     shard_name,
+    strict_label_version,
     write_manifest,
     write_shard,
 )
@@ -121,7 +122,8 @@ def _hand_entry(spec: str) -> dict[str, Any]:
 
 
 def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
-    """Create or check the data set's manifest; returns it. A resumed run must use the same options."""
+    """Create or check the data set's manifest; returns it. A resumed run must use the same options, and the
+    current strict version must give the labels the set already holds (:func:`strict_label_version`)."""
     unknown = [p for p in cfg.anchor_checks if p not in PROTOCOL_VERSIONS or p == cfg.protocol]
     if unknown:
         raise DataError(
@@ -142,6 +144,9 @@ def prepare(cfg: SynthConfig, out: Path) -> dict[str, Any]:
                 source=out,
                 fix="resume with the same options, or write to a new --out folder",
             )
+        strict_label_version(
+            manifest, out, fix="write to a new --out folder: its shards would mix two strict versions' labels"
+        )
         return manifest
     manifest = {
         "schema_version": SCHEMA_VERSION,

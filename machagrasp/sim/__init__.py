@@ -2,6 +2,8 @@
 
 from ._config import PROTOCOL_VERSIONS as PROTOCOL_VERSIONS
 from ._config import PROTOCOLS as PROTOCOLS
+from ._config import STRICT_SAME_WITHOUT_PRISMATIC as STRICT_SAME_WITHOUT_PRISMATIC
+from ._config import Drive as Drive
 from ._config import DroConfig as DroConfig
 from ._config import PaperConfig as PaperConfig
 from ._config import Physics as Physics
@@ -11,6 +13,7 @@ from ._config import SimConfig as SimConfig
 from ._config import StrictConfig as StrictConfig
 from ._config import check_protocol as check_protocol
 from ._config import protocol_label as protocol_label
+from ._config import strict_label_holds as strict_label_holds
 from ._hold import HoldTester as HoldTester
 from ._hold import hold_test as hold_test
 from ._hold import placement as placement
@@ -34,4 +37,5 @@ from ._result import Placement as Placement
 from ._result import hold_margin as hold_margin
 from ._scene import Scene as Scene
 from ._scene import build_scene as build_scene
+from ._scene import has_prismatic as has_prismatic
 from ._scene import scene_and_spec as scene_and_spec

@@ -19,6 +19,18 @@ PROTOCOLS: tuple[Protocol, ...] = ("strict", "paper", "dro")
 
 
 @dataclass(frozen=True)
+class Drive:
+    """One joint's drive: the position actuator and the joint's own damping and armature, in the joint's
+    units (N·m and rad for a revolute joint, N and m for a prismatic one)."""
+
+    kp: float
+    kv: float
+    force_limit: float
+    damping: float
+    armature: float
+
+
+@dataclass(frozen=True)
 class Physics:
     """What a compiled scene needs. The defaults are the ``strict`` protocol's."""
 
@@ -53,12 +65,38 @@ class Physics:
     kv: float = 0.0
     """Position actuator damping (N·m·s/rad), inside the force limit (unlike ``joint_damping``)."""
     force_limit: float = 1.0
-    """Actuator force limit (N·m; N for prismatic joints)."""
+    """Actuator force limit (N·m; for a prismatic joint see :attr:`slide_lever_arm`)."""
     urdf_effort: bool = False
     """Take each actuator's force limit from its joint's URDF ``effort`` where one is given (else
     ``force_limit``), as Isaac Gym does unless told otherwise."""
     gravity: tuple[float, float, float] = (0.0, 0.0, 0.0)
     """m/s^2 in the object (world) frame. It acts on the hand's links too, which their drives hold."""
+    slide_lever_arm: float | None = 0.05
+    """m; a prismatic joint is driven as the fingertip of a revolute finger this long would be under the
+    revolute numbers above (:meth:`drive`). A fixed reference rather than a length measured on the hand: a
+    jaw has no revolute finger to measure, and a fixed length gives every hand's sliding joint one force
+    budget, that of the tip of a human-scale finger (the distance from a knuckle to where the finger presses).
+    None: a prismatic joint takes the revolute numbers as they are, read as N/m, N, N·s/m and kg."""
+
+    def drive(self, prismatic: bool) -> Drive:
+        """The drive of a revolute joint, or of a prismatic one (``prismatic``).
+
+        A prismatic joint, with a lever arm ``r`` (:attr:`slide_lever_arm`), gets what a revolute finger's
+        tip at distance ``r`` from its joint gets: a torque ``tau`` there is a force ``tau / r``, an angle
+        ``theta`` a displacement ``r theta``, so the force limit is ``force_limit / r``, and the stiffness,
+        both dampings and the armature are the revolute ones over ``r^2``. A squeeze then presses as the
+        revolute finger's tip presses after the same displacement, and the closing keeps the revolute
+        joint's time constant and damping ratio. Revolute joints take the numbers as they are."""
+        r = self.slide_lever_arm
+        if not prismatic or r is None:
+            return Drive(self.kp, self.kv, self.force_limit, self.joint_damping, self.joint_armature)
+        return Drive(
+            self.kp / r**2,
+            self.kv / r**2,
+            self.force_limit / r,
+            self.joint_damping / r**2,
+            self.joint_armature / r**2,
+        )
 
     @property
     def solimp5(self) -> list[float]:
@@ -77,8 +115,10 @@ class StrictConfig(Physics):
     """``strict``: penetration check, pre-shape + squeeze with the object held, release, six 1 g pulls."""
 
     name: ClassVar[Protocol] = "strict"
-    version: ClassVar[int] = 2
-    """Bumped whenever the procedure changes; every result and manifest records it (CHANGELOG.md)."""
+    version: ClassVar[int] = 3
+    """Bumped whenever the procedure changes; every result and manifest records it (CHANGELOG.md). Version 3
+    drives prismatic joints through :attr:`~Physics.slide_lever_arm`; on a hand without one it compiles the
+    same scene as version 2 (:func:`strict_label_holds`)."""
 
     penetration_limit: float = 0.005
     """m; hand-object penetration at the placed pose beyond this fails (``penetration``)."""
@@ -162,6 +202,8 @@ class PaperConfig(Physics):
     gravity: tuple[float, float, float] = (0.0, -9.8, 0.0)
     """The authors' validator pulls along the world's -y with the object at the origin; our world is the
     object frame."""
+    slide_lever_arm: float | None = None
+    """Isaac Gym gives a prismatic joint's drive the same numbers, in N/m and N."""
     steps: int = 200
     """The authors' steps of :attr:`step` s (each two physics substeps)."""
     step: float = 1.0 / 60.0
@@ -204,6 +246,8 @@ class DroConfig(Physics):
     joint_damping: float = 0.0
     force_limit: float = 100.0
     urdf_effort: bool = True
+    slide_lever_arm: float | None = None
+    """Isaac Gym gives a prismatic joint's drive the same numbers, in N/m and N."""
     open: float = 0.25
     """The start lies this far from q toward the opening limits."""
     close: float = 0.15
@@ -243,6 +287,17 @@ _Limited = TypeVar("_Limited", StrictConfig, DroConfig)
 
 PROTOCOL_VERSIONS: dict[str, int] = {c.name: c.version for c in (StrictConfig, PaperConfig, DroConfig)}
 """Each protocol's current version; every result and manifest records the one it ran."""
+
+
+STRICT_SAME_WITHOUT_PRISMATIC: frozenset[int] = frozenset({2})
+"""Earlier strict versions that differ from the current one only in how prismatic joints are driven."""
+
+
+def strict_label_holds(version: int, prismatic: bool) -> bool:
+    """Whether a strict label made by strict ``version`` is the one the current strict test gives, on hands
+    with a prismatic joint (``prismatic``) or without: the same version, or one that differs from it only on
+    prismatic joints when no hand has one (the compiled scene and so every result are the same)."""
+    return version == StrictConfig.version or (not prismatic and version in STRICT_SAME_WITHOUT_PRISMATIC)
 
 
 def protocol_label(protocol: str, version: int | None = None) -> str:

@@ -205,6 +205,11 @@ def _add_geom(body: mujoco.MjsBody, spec: mujoco.MjSpec, g: Geometry, name: str,
         body.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=f"{name}_mesh", **kw)
 
 
+def has_prismatic(hand: HandModel) -> bool:
+    """Whether ``hand`` has a prismatic joint (which the strict versions drive differently)."""
+    return any(j.type == "prismatic" for j in hand.joints)
+
+
 def build_scene(hand: HandModel, obj: ObjectModel, config: Physics | None = None) -> Scene:
     """Compile the MuJoCo model of ``hand`` around ``obj`` (:func:`scene_and_spec` without the spec)."""
     return scene_and_spec(hand, obj, config)[0]
@@ -307,12 +312,13 @@ def _add_joint(body: mujoco.MjsBody, j: Joint, cfg: Physics) -> None:
     """The hinge or slide joint of the movable URDF joint ``j`` at ``body``'s origin (limited unless
     continuous)."""
     jt = mujoco.mjtJoint.mjJNT_SLIDE if j.type == "prismatic" else mujoco.mjtJoint.mjJNT_HINGE
+    drive = cfg.drive(j.type == "prismatic")
     joint = body.add_joint(
         name=j.name,
         type=jt,
         axis=j.axis,
-        damping=[cfg.joint_damping, 0, 0],
-        armature=cfg.joint_armature,
+        damping=[drive.damping, 0, 0],
+        armature=drive.armature,
     )
     if j.type != "continuous":
         joint.range = [j.lower, j.upper]
@@ -355,13 +361,16 @@ def _add_equalities(spec: mujoco.MjSpec, hand: HandModel, cfg: Physics) -> None:
 
 def _add_actuators(spec: mujoco.MjSpec, hand: HandModel, cfg: Physics) -> None:
     """One force-limited position actuator ``act_<dof>`` per independent DoF, its control range the limits;
-    its force ``kp (target - q) - kv q'`` is clamped as a whole, as an Isaac Gym PD drive's is."""
+    its force ``kp (target - q) - kv q'`` is clamped as a whole, as an Isaac Gym PD drive's is. The gains and
+    the limit are the joint's :meth:`~machagrasp.sim.Physics.drive` (a prismatic joint's through the lever
+    arm), or its URDF ``effort`` where the settings take it."""
     for d, name in enumerate(hand.dof_names):
+        drive = cfg.drive(hand.joint(name).type == "prismatic")
         act = spec.add_actuator(name=f"act_{name}", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        act.set_to_position(kp=cfg.kp, kv=cfg.kv)
+        act.set_to_position(kp=drive.kp, kv=drive.kv)
         act.ctrlrange = [hand.lower[d], hand.upper[d]]
         act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
-        limit = cfg.force_limit
+        limit = drive.force_limit
         if cfg.urdf_effort and hand.joint(name).effort > 0:
             limit = hand.joint(name).effort
         act.forcerange = [-limit, limit]
