@@ -6,9 +6,9 @@ proposals (:func:`~machagrasp.sim.propose_wrist_poses`), the closing oracle, the
 *yields* when at least one of its grasps holds. The summary gives the analysis accuracy and the yield per
 layout, with their 95 % Wilson intervals.
 
-Parallel-jaw grippers are counted apart: with the simulator's position actuators (kp 8, 1 N force limit, the
-same numbers for a prismatic joint as for a revolute one) a jaw squeezes with well under 1 N, and no jaw
-grasp survives the strict pulls of 1 N; the Panda gripper gets 0 of 24 as well.
+Parallel-jaw grippers are counted apart, in their own layout row and outside the fingered hands' yield, so
+that the fingered figure measures hands with fingers alone. A jaw's sliding joints are driven as the strict
+test drives every prismatic joint (:meth:`~machagrasp.sim.Physics.drive`).
 """
 
 from __future__ import annotations

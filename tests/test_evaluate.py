@@ -154,7 +154,7 @@ def test_stored_grasps_reproduce_and_the_oracle_recloses_them(strict_run, setup)
     prop = out["per_hand"]["barrett"]["proposal"]
     assert len({prop[m]["strict"]["n"] for m in ("U", "oracle", *starts, *decoded)}) == 1
     assert "stored" not in prop
-    assert out["decode_budget"] == 1.0 and out["protocol_versions"]["strict"] == 2
+    assert out["decode_budget"] == 1.0 and out["protocol_versions"]["strict"] == PROTOCOL_VERSIONS["strict"]
     assert out["methods"][:2] == ["U", "U alone"] and out["methods"][-1] == "stored"
 
 

@@ -16,9 +16,8 @@ import pytest
 from _support import get_hand
 
 from machagrasp.cli import main
-from machagrasp.data import prepare, read_manifest, strict_label_version
+from machagrasp.data import SynthConfig, prepare, read_manifest, strict_label_version
 from machagrasp.data._replay_cli import replay
-from machagrasp.data._synth import SynthConfig
 from machagrasp.errors import DataError
 from machagrasp.hand import HandModel, load_hand, load_hand_from_string
 from machagrasp.hand.procedural import generate_hand
@@ -156,9 +155,10 @@ def test_a_revolute_hand_compiles_and_holds_exactly_as_under_strict_2(name: str)
 def test_the_comparison_sees_a_sliding_joint() -> None:
     """The check above can fail: on a jaw the two drives compile other scenes."""
     obj = procedural.generate("box", 3)
-    assert scene_and_spec(_jaw(), obj, StrictConfig())[1].to_xml() != scene_and_spec(_jaw(), obj, STRICT_2)[
-        1
-    ].to_xml()
+    assert (
+        scene_and_spec(_jaw(), obj, StrictConfig())[1].to_xml()
+        != scene_and_spec(_jaw(), obj, STRICT_2)[1].to_xml()
+    )
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -242,3 +242,37 @@ def test_a_strict_2_data_set_with_a_prismatic_hand_must_be_relabelled(tmp_path, 
         prepare(SynthConfig.from_manifest(read_manifest(data)), data)
     # another protocol's replay does not depend on the strict label
     assert replay(data, protocol="paper", progress=False)["protocol"] == "paper"
+
+
+@pytest.mark.parametrize(
+    "data", sorted(p.parent for p in Path("static_assets/data").glob("*/manifest.json")), ids=lambda p: p.name
+)
+def test_every_shipped_data_set_keeps_its_label_under_strict_3(data: Path) -> None:
+    """No shipped set has a hand with a prismatic joint, so each stands as it was labelled (a scored-decode
+    set records no version: it was made by strict 2)."""
+    manifest = read_manifest(data)
+    assert not any(has_prismatic(load_hand(h["spec"])) for h in manifest["hands"])
+    assert strict_label_holds(int(manifest.get("protocol_version", 2)), prismatic=False)
+    if "protocol_version" in manifest:
+        assert strict_label_version(manifest, data, fix="-") == manifest["protocol_version"] == 2
+
+
+def test_a_scored_decode_set_resumes_only_where_its_verdicts_stand(tmp_path, jaw_urdf) -> None:
+    """The manifest records the strict version; one that records none was made by strict 2."""
+    from machagrasp.selection import ScoredConfig
+    from machagrasp.selection._scored import prepare_scored
+
+    checkpoint = tmp_path / "any.safetensors"
+    checkpoint.write_bytes(b"hashed, not read")
+    for hand, stands in (("barrett", True), (str(jaw_urdf), False)):
+        cfg = ScoredConfig(checkpoint=checkpoint, hands=(hand,), n_objects=2)
+        out = tmp_path / Path(hand).stem
+        assert prepare_scored(cfg, out)["protocol_version"] == PROTOCOL_VERSIONS["strict"]
+        manifest = json.loads((out / "manifest.json").read_text())
+        del manifest["protocol_version"]
+        (out / "manifest.json").write_text(json.dumps(manifest))
+        if stands:
+            assert "protocol_version" not in prepare_scored(cfg, out)
+        else:
+            with pytest.raises(DataError, match="strict/2"):
+                prepare_scored(cfg, out)

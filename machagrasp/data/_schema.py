@@ -139,7 +139,7 @@ def strict_label_version(manifest: dict[str, Any], source: Path, *, fix: str) ->
         or version == PROTOCOL_VERSIONS["strict"]
     ):
         return version
-    sliding = [h["name"] for h in manifest["hands"] if has_prismatic(load_hand(h["source"]))]
+    sliding = [h["name"] for h in manifest["hands"] if has_prismatic(load_hand(_hand_file(h)))]
     if not strict_label_holds(version, bool(sliding)):
         why = f" and its hands {sliding} have prismatic joints, which" if sliding else ", which"
         raise DataError(
@@ -149,6 +149,12 @@ def strict_label_version(manifest: dict[str, Any], source: Path, *, fix: str) ->
             fix=fix,
         )
     return version
+
+
+def _hand_file(entry: dict[str, Any]) -> str:
+    """Where a manifest's hand entry loads from: its recorded source, or its spec (a bundled hand's name)
+    where the set was made in another checkout."""
+    return entry["source"] if Path(entry["source"]).is_file() else entry["spec"]
 
 
 def list_shards(data_dir: Path) -> list[Path]:

@@ -99,8 +99,11 @@ def file_sha1(path: Path) -> str:
 
 
 def prepare_scored(cfg: ScoredConfig, out: Path) -> dict[str, Any]:
-    """Create or check the set's manifest (a resumed run must use the same options and checkpoint)."""
+    """Create or check the set's manifest (a resumed run must use the same options and checkpoint, and the
+    current strict version must give the verdicts the set already holds: a set that records no version was
+    made by strict 2, which the current strict version equals on hands without prismatic joints)."""
     from ..hand import load_hand
+    from ..sim import PROTOCOL_VERSIONS, has_prismatic, strict_label_holds
 
     if not Path(cfg.checkpoint).is_file():
         raise DataError("no generator checkpoint", source=cfg.checkpoint, fix="pass --checkpoint FILE")
@@ -122,6 +125,14 @@ def prepare_scored(cfg: ScoredConfig, out: Path) -> dict[str, Any]:
                 source=out,
                 fix="resume with the same options and checkpoint, or write to a new --out folder",
             )
+        version = int(manifest.get("protocol_version", 2))
+        if not strict_label_holds(version, any(has_prismatic(h) for h in hands)):
+            raise DataError(
+                f"the set's verdicts were made by strict/{version}, which strict/{PROTOCOL_VERSIONS['strict']} "
+                "does not give on its hands",
+                source=out,
+                fix="write to a new --out folder: its shards would mix two strict versions' verdicts",
+            )
         return manifest
     ids = training_objects(cfg)
     manifest = {
@@ -131,6 +142,7 @@ def prepare_scored(cfg: ScoredConfig, out: Path) -> dict[str, Any]:
         "config": cfg.to_json(),
         "checkpoint_sha1": sha,
         "versions": package_versions(),
+        "protocol_version": PROTOCOL_VERSIONS["strict"],
         "hands": entries,
         "object_ids": ids,
         "n_shards": (len(ids) + cfg.objects_per_shard - 1) // cfg.objects_per_shard,
