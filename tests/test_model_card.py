@@ -54,7 +54,7 @@ def test_a_result_names_the_protocol_versions_it_ran_in_its_tables(tmp_path: Pat
     shutil.copytree(EVAL, tmp_path / "eval")
     (tmp_path / "eval" / "base_reproduction.json").write_text(json.dumps(out))
     table = render_table("anchors base_reproduction", tmp_path / "eval")
-    assert "| paper/1 |" in table and f"| strict/{PROTOCOL_VERSIONS['strict']} |" in table
+    assert "| paper/1 |" in table and f"| strict/{out['protocol_versions']['strict']} |" in table
 
 
 @pytest.mark.parametrize("path", sorted(EVAL.glob("*.json")), ids=lambda p: p.stem)
@@ -103,7 +103,7 @@ def test_the_selection_beside_table_judges_the_same_ranking_on_each_protocols_ve
     assert len(lines) == 4  # header, rule, strict, paper
     strict, paper = lines[2].split(" | "), lines[3].split(" | ")
     assert (
-        strict[1] == f"strict/{PROTOCOL_VERSIONS['strict']}"
+        strict[1] == f"strict/{out['protocol_versions']['strict']}"
         and paper[1] == f"paper/{PROTOCOL_VERSIONS['paper']}"
     )
     assert paper[2].startswith("100.0 %") and strict[2].startswith(

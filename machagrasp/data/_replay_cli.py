@@ -91,6 +91,13 @@ def _replay_task(task: _Task) -> _Part:
     return _Part(task.hand_index, len(task.q), ok, ok_p, reasons, time.perf_counter() - t0)
 
 
+RELABEL = (
+    "relabel it: re-synthesise it with `machagrasp synth` into a new folder (then replay that with "
+    "`machagrasp holdtest`), or replay it with the machagrasp version that made it"
+)
+"""What to do with a data set whose strict labels the current strict version would not give."""
+
+
 def replay(
     data: Path,
     *,
@@ -117,12 +124,7 @@ def replay(
     manifest = read_manifest(data, check_versions=False)
     labelled_with = int(manifest.get("protocol_version", 1))
     if protocol == "strict":
-        strict_label_version(
-            manifest,
-            data,
-            fix="relabel it: re-synthesise it with `machagrasp synth` into a new folder (then replay that with "
-            "`machagrasp holdtest`), or replay it with the machagrasp version that made it",
-        )
+        strict_label_version(manifest, data, fix=RELABEL)
     version = PROTOCOL_VERSIONS[check_protocol(protocol)]
     cfg = SimConfig(protocol=protocol)  # type: ignore[arg-type]
     tasks = []
