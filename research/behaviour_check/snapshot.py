@@ -56,6 +56,11 @@ def _result(res) -> dict:
     }
 
 
+def _scored(data: Path) -> bool:
+    """A scored-decode set (``machagrasp synth-scored``): candidates, not stored grasps to replay."""
+    return "schema" in json.loads((data / "manifest.json").read_text())
+
+
 def _sample(data: Path, per_hand: int):
     g = load_grasps(data)
     for h, entry in enumerate(g.hands):
@@ -65,7 +70,7 @@ def _sample(data: Path, per_hand: int):
 
 def hold_tests(per_hand: int) -> dict:
     out: dict = {}
-    for data in sorted(p for p in DATA.iterdir() if p.is_dir()):
+    for data in sorted(p for p in DATA.iterdir() if p.is_dir() and not _scored(p)):
         rows = []
         for entry, g, idx in _sample(data, per_hand):
             hand = load_hand(entry["spec"])
