@@ -33,6 +33,9 @@ class SynthScoredArgs:
     workers: int = 2
     shard: str | None = None
     """``I/N``: only shards with index % N == I."""
+    ray: str | None = None
+    """``auto`` or a Ray cluster's ADDRESS (host:6379): run the shards on that cluster (``--workers`` is then
+    unused), with the checkpoint's, hands' and objects' files sent along; this process writes them."""
 
 
 def synth_scored_main(argv: list[str]) -> int:
@@ -48,7 +51,9 @@ def synth_scored_main(argv: list[str]) -> int:
         shard = (i, n)
     print(
         json.dumps(
-            synthesise_scored(args.config, args.out, load_generator, workers=args.workers, shard=shard)
+            synthesise_scored(
+                args.config, args.out, load_generator, workers=args.workers, shard=shard, ray=args.ray
+            )
         )
     )
     return 0

@@ -280,6 +280,10 @@ class BenchSynthArgs:
     single-pre-shape oracle (N = 1) on the same objects."""
     tilt_deg: float = 20.0
     """The best-of-N generator's proposal tilt (the shipped train set's 20 deg)."""
+    ray: str | None = None
+    """``auto`` or a Ray cluster's ADDRESS: instead of the per-hand rates, synthesise the hands' objects (the
+    single-pre-shape oracle) once on that cluster and once in a local pool with as many workers as the
+    cluster has CPUs, and compare their wall-clock throughput and their stable grasps, bit for bit."""
     json: JsonFlag = False
 
 
@@ -339,8 +343,108 @@ def bench_synth(args: BenchSynthArgs) -> dict[str, Any]:
     }
 
 
+def _timed_synthesis(cfg: Any, out: Path, workers: int, ray: str | None) -> dict[str, Any]:
+    """One whole synthesis into ``out`` (the local pool, or the cluster at ``ray``): its wall seconds, stable
+    grasps and their rate, and the shards each node made."""
+    from .data import pending_shards, prepare, run_shards
+
+    manifest = prepare(cfg, out)
+    t = time.perf_counter()
+    s = run_shards(
+        out, manifest, pending_shards(out, manifest, None), workers=workers, progress=False, ray=ray
+    )
+    wall = time.perf_counter() - t
+    return {
+        "wall_seconds": round(wall, 2),
+        "stable": s["stable"],
+        "attempts": s["attempts"],
+        "stable_per_wall_second": round(s["stable"] / wall, 3),
+        "shards_per_node": {n: c["shards"] for n, c in s.get("per_node", {}).items()},
+    }
+
+
+def _same_shards(a: Path, b: Path) -> tuple[int, int]:
+    """(shards whose every array but the timings is the same bytes in both sets, shards in ``a``)."""
+    from .data import list_shards, read_shard
+
+    same = 0
+    shards = list_shards(a)
+    for p in shards:
+        other = b / "shards" / p.name
+        if not other.is_file():
+            continue
+        x, y = read_shard(p), read_shard(other)
+        keys = sorted(set(x) - {"seconds"})
+        same += int(
+            keys == sorted(set(y) - {"seconds"})
+            and all(
+                x[k].dtype == y[k].dtype and x[k].shape == y[k].shape and x[k].tobytes() == y[k].tobytes()
+                for k in keys
+            )
+        )
+    return same, len(shards)
+
+
+def bench_synth_cluster(args: BenchSynthArgs) -> dict[str, Any]:
+    """The cluster against the local pool with the same CPUs, on the same synthesis (see ``--ray``)."""
+    from .cluster import connect
+    from .data import SynthConfig
+
+    assert args.ray is not None
+    t = time.perf_counter()
+    ray = connect(args.ray)
+    connect_seconds = time.perf_counter() - t
+    cpus = int(ray.cluster_resources().get("CPU", 1))
+    nodes = sum(1 for n in ray.nodes() if n.get("Alive"))
+    cfg = SynthConfig(
+        hands=args.hands,
+        objects=args.objects,
+        proposals_per_object=args.proposals,
+        objects_per_shard=args.objects_per_shard,
+    )
+    with tempfile.TemporaryDirectory(prefix="machagrasp-bench-synth-") as tmp:
+        local = _timed_synthesis(cfg, Path(tmp) / "local", cpus, None)
+        cluster = _timed_synthesis(cfg, Path(tmp) / "cluster", cpus, args.ray)
+        same, shards = _same_shards(Path(tmp) / "local", Path(tmp) / "cluster")
+    return {
+        "peak_rss_workers_mb": peak_rss_mb(children=True) or None,
+        "bench": "synth",
+        "objects": args.objects,
+        "proposals_per_object": args.proposals,
+        "hands": list(args.hands),
+        "cluster": {**cluster, "address": args.ray, "cpus": cpus, "nodes": nodes},
+        "connect_seconds": round(connect_seconds, 2),
+        "local": {**local, "workers": cpus},
+        "throughput_ratio": round(cluster["stable_per_wall_second"] / local["stable_per_wall_second"], 3)
+        if local["stable_per_wall_second"]
+        else None,
+        "identical_shards": same,
+        "shards": shards,
+        "bit_identical": same == shards and cluster["stable"] == local["stable"],
+    }
+
+
+def _cluster_lines(r: dict[str, Any]) -> list[str]:
+    c, lo = r["cluster"], r["local"]
+    return [
+        f"bench synth --ray {c['address']}: {r['objects']} x {', '.join(r['hands'])}, "
+        f"{r['proposals_per_object']} proposals per object, strict, single pre-shape",
+        f"  cluster ({c['nodes']} nodes, {c['cpus']} CPUs): {c['stable']} stable in {c['wall_seconds']} s, "
+        f"{c['stable_per_wall_second']} stable/s, shards per node {c['shards_per_node']} "
+        f"(joining the cluster: {r['connect_seconds']} s)",
+        f"  local pool ({lo['workers']} workers): {lo['stable']} stable in {lo['wall_seconds']} s, "
+        f"{lo['stable_per_wall_second']} stable/s",
+        f"  throughput cluster / local: {r['throughput_ratio']}x; shards identical bit for bit: "
+        f"{r['identical_shards']}/{r['shards']}",
+    ]
+
+
 def bench_synth_main(argv: list[str]) -> int:
     args = tyro.cli(BenchSynthArgs, args=argv, prog="machagrasp bench synth")
+    if args.ray is not None:
+        r = bench_synth_cluster(args)
+        _emit(r, args.json, _cluster_lines(r))
+        return 0
     r = bench_synth(args)
     lines = [f"bench synth: {r['objects']}, {r['proposals_per_object']} proposals per object, strict"]
     for gen, hands in r["per_generator"].items():

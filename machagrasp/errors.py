@@ -120,6 +120,10 @@ class ConfigError(MachaGraspError):
     """A run configuration is inconsistent."""
 
 
+class ClusterError(MachaGraspError):
+    """A Ray cluster (``--ray auto|ADDRESS``) cannot be reached or used."""
+
+
 class ArrayShapeError(MachaGraspError, ValueError):
     """An array handed to a public API has the wrong shape (e.g. a joint vector whose length is not the hand's
     DoF count). Also a ``ValueError``, what Python code expects for a bad argument."""

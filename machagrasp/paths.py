@@ -2,13 +2,28 @@
 
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
+import tempfile
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from pathlib import Path
 
 PACKAGE_ROOT = Path(__file__).resolve().parent
 PROJECT_ROOT = PACKAGE_ROOT.parent
 
-__all__ = ["PACKAGE_ROOT", "PROJECT_ROOT", "cache_dir", "shared_assets", "static_assets"]
+__all__ = [
+    "PACKAGE_ROOT",
+    "PROJECT_ROOT",
+    "PackedFiles",
+    "cache_dir",
+    "install_packed",
+    "local_file",
+    "packed_path",
+    "shared_assets",
+    "static_assets",
+]
 
 
 def static_assets() -> Path:
@@ -34,3 +49,65 @@ def cache_dir() -> Path:
     path = Path(env) if env else Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "machagrasp"
     path.mkdir(parents=True, exist_ok=True)
     return path
+
+
+# ---------------------------------------------------------------------------------------------------
+# Packed files: what a cluster worker receives instead of the driver's paths
+# ---------------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PackedFiles:
+    """Files a driver sends to cluster workers, whose disks do not hold the driver's paths.
+
+    ``files`` maps a key (the driver's absolute path, or a path as an object id writes it, such as
+    ``$SHARED/objects/...``) to the file's bytes; ``aliases`` maps other spellings of a file (a bundled hand's
+    name, a relative path as given on the command line) to its key. A worker unpacks them under a folder of
+    its own that mirrors the keys' layout, so a URDF's relative mesh references still resolve there."""
+
+    files: dict[str, bytes] = field(default_factory=dict)
+    aliases: dict[str, str] = field(default_factory=dict)
+
+    def merged(self, *others: PackedFiles) -> PackedFiles:
+        files, aliases = dict(self.files), dict(self.aliases)
+        for o in others:
+            files.update(o.files)
+            aliases.update(o.aliases)
+        return PackedFiles(files, aliases)
+
+    @classmethod
+    def of(cls, paths: Mapping[str, Path], aliases: Mapping[str, str] | None = None) -> PackedFiles:
+        """Read ``paths`` (key -> file on this machine) into a pack."""
+        return cls({k: Path(p).read_bytes() for k, p in paths.items()}, dict(aliases or {}))
+
+
+_PACKED: dict[str, Path] = {}
+"""This process's unpacked files by key and alias (empty except on cluster workers)."""
+
+
+def _relative(key: str) -> Path:
+    parts = [p for p in Path(key.replace("$", "_")).parts if p not in ("/", "", ".")]
+    return Path(*[("_up" if p == ".." else p) for p in parts])
+
+
+def install_packed(packed: PackedFiles) -> Path:
+    """Unpack ``packed`` into a fresh temporary folder (removed when the process exits) and make
+    :func:`packed_path` find its files; returns the folder."""
+    root = Path(tempfile.mkdtemp(prefix="machagrasp-packed-"))
+    atexit.register(shutil.rmtree, root, True)
+    for key, data in packed.files.items():
+        dest = root / _relative(key)
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        dest.write_bytes(data)
+        _PACKED[key] = dest
+    for alias, key in packed.aliases.items():
+        _PACKED[alias] = _PACKED[key]
+    return root
+
+
+def packed_path(key: str | Path) -> Path | None:
+    """Where the file the driver packed under ``key`` lies in this process, or ``None`` (not packed)."""
+    return _PACKED.get(str(key)) if _PACKED else None
+
+
+def local_file(path: str | Path) -> Path:
+    """``path``, or this process's unpacked copy of it where the driver packed it."""
+    return packed_path(path) or Path(path)

@@ -1,15 +1,19 @@
-"""Process helpers every command shares: peak memory, and "run here or in a spawned pool"."""
+"""Process helpers every command shares: peak memory, and "run here, in a spawned pool or on a Ray cluster"."""
 
 from __future__ import annotations
 
 import resource
+import socket
 from collections.abc import Callable, Iterable, Iterator
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
+
+if TYPE_CHECKING:
+    from .paths import PackedFiles
 
 T = TypeVar("T")
 R = TypeVar("R")
 
-__all__ = ["map_unordered", "peak_rss_mb", "single_thread_worker"]
+__all__ = ["map_on_nodes", "map_unordered", "peak_rss_mb", "single_thread_worker"]
 
 
 def peak_rss_mb(children: bool = False) -> float:
@@ -45,19 +49,66 @@ def map_unordered(
     initializer: Callable[..., None] | None = single_thread_worker,
     initargs: tuple[Any, ...] = (),
     maxtasksperchild: int | None = None,
+    ray: str | None = None,
+    files: PackedFiles | None = None,
 ) -> Iterator[R]:
-    """Yield ``fn(task)`` for every task, in completion order.
+    """Yield ``fn(task)`` for every task, in completion order (:func:`map_on_nodes` without the nodes)."""
+    for _node, result in map_on_nodes(
+        fn,
+        tasks,
+        workers,
+        initializer=initializer,
+        initargs=initargs,
+        maxtasksperchild=maxtasksperchild,
+        ray=ray,
+        files=files,
+    ):
+        yield result
 
-    One worker (or fewer than two tasks) runs here, in order, after calling the initialiser once, so there is
-    no process start-up to wait for; more run in ``workers`` spawned processes (spawn, never fork: torch and
-    MuJoCo hold threads). ``fn`` and the tasks must pickle in the second case.
+
+def map_on_nodes(
+    fn: Callable[[T], R],
+    tasks: Iterable[T],
+    workers: int,
+    *,
+    initializer: Callable[..., None] | None = single_thread_worker,
+    initargs: tuple[Any, ...] = (),
+    maxtasksperchild: int | None = None,
+    ray: str | None = None,
+    files: PackedFiles | None = None,
+) -> Iterator[tuple[str, R]]:
+    """Yield ``(node, fn(task))`` for every task, in completion order; ``node`` names the machine it ran on.
+
+    Without ``ray``: one worker (or fewer than two tasks) runs here, in order, after calling the initialiser
+    once, so there is no process start-up to wait for; more run in ``workers`` spawned processes (spawn, never
+    fork: torch and MuJoCo hold threads), and ``node`` is this host. ``fn`` and the tasks must pickle in the
+    second case.
+
+    With ``ray`` (``auto`` or a cluster's address): every task runs on one CPU of that Ray cluster
+    (:func:`machagrasp.cluster.ray_map`), whatever ``workers`` says; each worker process unpacks ``files``
+    (the hands', objects' and checkpoints' files the tasks name by their paths here) and calls the
+    initialiser before its first task, and a task whose worker dies is retried.
     """
+    if ray is not None:
+        from .cluster import ray_map
+
+        yield from ray_map(
+            ray,
+            fn,
+            tasks,
+            initializer=initializer,
+            initargs=initargs,
+            maxtasksperchild=maxtasksperchild,
+            files=files,
+        )
+        return
+    host = socket.gethostname()
     tasks = list(tasks)
     if workers <= 1 or len(tasks) <= 1:
         if initializer is not None:
             initializer(*initargs)
         for task in tasks:
-            yield fn(task)
+            yield host, fn(task)
         return
     import multiprocessing as mp
 
@@ -68,4 +119,5 @@ def map_unordered(
         initargs=initargs,
         maxtasksperchild=maxtasksperchild,
     ) as pool:
-        yield from pool.imap_unordered(fn, tasks)
+        for result in pool.imap_unordered(fn, tasks):
+            yield host, result

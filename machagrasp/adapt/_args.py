@@ -87,6 +87,9 @@ class AdaptArgs:
     seed: int = 0
     workers: int = 2
     """Processes for the synthesis and the held-out evaluation."""
+    ray: str | None = None
+    """``auto`` or a Ray cluster's ADDRESS (host:6379): run the synthesis's shards and the held-out objects on
+    that cluster (``--workers`` is then unused for them). Default: local processes."""
     threads: int = 1
     """Torch threads of the fine-tuning (1: the cores are shared with the synthesis's workers or other jobs,
     and oversubscribed torch threads slow an epoch down severalfold)."""
@@ -106,7 +109,7 @@ def base_checkpoint(args: AdaptArgs) -> Path:
 
 def stage_options(args: AdaptArgs, hand_hash: str, base_sha: str) -> dict[str, dict[str, Any]]:
     """stage -> the options its output depends on. A resumed run must match every stage already done; the
-    options that only change speed or display (workers, threads, json, progress, progress_file) are not
+    options that only change speed or display (workers, ray, threads, json, progress, progress_file) are not
     among them."""
     return {
         "synthesis": {

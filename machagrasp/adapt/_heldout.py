@@ -38,9 +38,10 @@ class ObjectTask:
 
 @functools.lru_cache(maxsize=4)
 def _model(path: str):  # -> MachaGrasp
+    from ..paths import local_file
     from ..predict import MachaGrasp
 
-    return MachaGrasp.from_checkpoint(path)
+    return MachaGrasp.from_checkpoint(local_file(path))
 
 
 def evaluate_object(task: ObjectTask) -> dict[str, Any]:
@@ -81,9 +82,12 @@ def run_heldout(
     desc: str,
     progress: bool,
     on_object: Callable[[int], None] | None = None,
+    *,
+    ray: str | None = None,
 ) -> list[dict[str, Any]]:
     """Every object's results, in the order of ``tasks``, with a progress bar over the objects (and
-    ``on_object(objects done)`` at the start and after each one)."""
+    ``on_object(objects done)`` at the start and after each one); on the Ray cluster at ``ray`` when given,
+    with the hand's, objects' and checkpoints' files sent along."""
     from tqdm import tqdm
 
     from ..procs import map_unordered, single_thread_worker
@@ -94,8 +98,9 @@ def run_heldout(
     if on_object is not None:
         on_object(0)
     try:
-        init = single_thread_worker if workers > 1 else None
-        for res in map_unordered(evaluate_object, tasks, workers, initializer=init):
+        init = single_thread_worker if workers > 1 or ray is not None else None
+        files = _pack_tasks(tasks) if ray is not None else None
+        for res in map_unordered(evaluate_object, tasks, workers, initializer=init, ray=ray, files=files):
             results[res["object"]] = res
             tally["n"] += res["poses"]
             for m in ("before", "after"):
@@ -139,3 +144,16 @@ def summarise(per_object: list[dict[str, Any]]) -> dict[str, Any]:
             "lost": int((ok["before"] & ~ok["after"]).sum()),
         }
     return {"objects": len(per_object), "poses": n, "methods": methods, "paired": paired}
+
+
+def _pack_tasks(tasks: list[ObjectTask]):  # -> PackedFiles
+    """The hands', objects' and checkpoints' files the tasks name by their paths on this machine."""
+    from pathlib import Path
+
+    from ..hand import pack_hands
+    from ..objects import pack_objects
+    from ..paths import PackedFiles
+
+    checkpoints = PackedFiles.of({p: Path(p) for t in tasks for p in (t.before, t.after)})
+    hands = pack_hands(dict.fromkeys(t.hand for t in tasks))
+    return checkpoints.merged(hands, pack_objects(t.object_id for t in tasks))

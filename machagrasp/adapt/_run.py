@@ -267,6 +267,7 @@ def _evaluation(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) -
                 args.workers,
                 "evaluation",
                 args.progress,
+                ray=args.ray,
                 on_object=lambda n: report_progress(
                     args.progress_file, "evaluation", n, len(tasks), "object"
                 ),

@@ -53,7 +53,8 @@ def synthesis_pending(folder: AdaptFolder, cfg: SynthConfig) -> list[int]:
 
 
 def run_synthesis(args: AdaptArgs, folder: AdaptFolder, cfg: SynthConfig, desc: str) -> None:
-    """Synthesise the pending shards (``workers`` processes), one progress step per shard (on the bar and in
+    """Synthesise the pending shards (``workers`` processes, or the Ray cluster at ``--ray``), one progress
+    step per shard (on the bar and in
     ``--progress-file``), with the counts stored in the manifest as ``machagrasp synth`` does."""
     from ..data import pending_shards, prepare, run_shards
 
@@ -66,6 +67,7 @@ def run_synthesis(args: AdaptArgs, folder: AdaptFolder, cfg: SynthConfig, desc: 
         workers=args.workers,
         progress=args.progress,
         desc=desc,
+        ray=args.ray,
         on_shard=lambda done, total: report_progress(args.progress_file, "synthesis", done, total, "shard"),
     )
 

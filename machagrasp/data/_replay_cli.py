@@ -37,6 +37,9 @@ class HoldtestArgs:
     seed: int = 0
     workers: int = 1
     """Processes replaying objects in parallel; the rates do not depend on it."""
+    ray: str | None = None
+    """``auto`` or a Ray cluster's ADDRESS (host:6379): replay the (hand, object) groups on that cluster
+    (``--workers`` is then unused). Default: local processes."""
     json: Annotated[bool, tyro.conf.arg(name="json")] = False
 
 
@@ -100,9 +103,11 @@ def replay(
     seed: int = 0,
     progress: bool = True,
     workers: int = 1,
+    ray: str | None = None,
 ) -> dict:
     """Re-run the hold test on a data set's stored stable grasps; per-hand success rates and reasons.
-    ``workers`` > 1 replays the (hand, object) groups in that many processes (same figures)."""
+    ``workers`` > 1 replays the (hand, object) groups in that many processes, ``ray`` on the Ray cluster at
+    that address, with the hands' and objects' files sent along (same figures)."""
     from tqdm import tqdm
 
     from ..procs import map_unordered
@@ -141,7 +146,15 @@ def replay(
             )
     parts: list[_Part] = []
     bar = tqdm(total=sum(len(t.q) for t in tasks), disable=not progress, unit="grasp", desc=protocol)
-    for part in map_unordered(_replay_task, tasks, workers):
+    files = None
+    if ray is not None:
+        from ..hand import pack_hands
+        from ..objects import pack_objects
+
+        files = pack_hands(h["source"] for h in grasps.hands).merged(
+            pack_objects(str(o) for o in grasps.object_ids)
+        )
+    for part in map_unordered(_replay_task, tasks, workers, ray=ray, files=files):
         parts.append(part)
         bar.update(part.n)
     bar.close()
@@ -185,6 +198,7 @@ def holdtest_main(argv: list[str]) -> int:
             seed=args.seed,
             progress=not args.json,
             workers=args.workers,
+            ray=args.ray,
         )
         for p in protocols
     }

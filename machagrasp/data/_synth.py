@@ -19,7 +19,8 @@ import tyro
 from .._io import jsonable
 from .._versions import package_versions
 from ..errors import DataError
-from ..procs import map_unordered, single_thread_worker
+from ..paths import PackedFiles
+from ..procs import map_on_nodes, single_thread_worker
 from ..sim import PROTOCOL_VERSIONS
 from ._objects import cached_object, object_ids_for
 from ._schema import (
@@ -320,8 +321,8 @@ def _shard_arrays(
     }
 
 
-def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]:
-    """Synthesise one shard and write it; returns its counts."""
+def synthesise_shard(manifest: dict[str, Any], index: int) -> dict[str, np.ndarray]:
+    """Synthesise one shard; returns the arrays :func:`write_shard` stores (nothing is written)."""
     from ..sim import HoldTester, SimConfig
 
     cfg = SynthConfig.from_manifest(manifest)
@@ -340,15 +341,25 @@ def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]
             tester = HoldTester(hand, obj, sim_cfg)
             _synthesise_pair(tester, pts, nrm, np.random.default_rng(key), cfg, rows, (hi, oi), key)
     seconds = [time.perf_counter() - t_wall, time.process_time() - t_cpu]
-    arrays = _shard_arrays(rows, ids, points, cfg.n_points, seconds)
-    write_shard(out / "shards" / shard_name(index), arrays)
+    return _shard_arrays(rows, ids, points, cfg.n_points, seconds)
+
+
+def shard_counts(arrays: dict[str, np.ndarray], index: int, n_hands: int) -> dict[str, Any]:
+    """A written shard's counts, as :func:`iter_synthesis` yields them."""
     return {
         "index": index,
         "attempts": len(arrays["success"]),
         "stable": int(arrays["success"].sum()),
-        "per_hand": [int(arrays["success"][arrays["hand_index"] == h].sum()) for h in range(len(hands))],
+        "per_hand": [int(arrays["success"][arrays["hand_index"] == h].sum()) for h in range(n_hands)],
         "cpu_seconds": float(arrays["seconds"][1]),
     }
+
+
+def run_shard(out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]:
+    """Synthesise one shard and write it; returns its counts."""
+    arrays = synthesise_shard(manifest, index)
+    write_shard(out / "shards" / shard_name(index), arrays)
+    return shard_counts(arrays, index, len(manifest["hands"]))
 
 
 def resolve_scale(object_id: str) -> float:
@@ -377,18 +388,56 @@ def _run(args: tuple[str, dict[str, Any], int]) -> dict[str, Any]:
     return run_shard(Path(out), manifest, index)
 
 
+def _synthesise(args: tuple[dict[str, Any], int]) -> tuple[int, dict[str, np.ndarray]]:
+    manifest, index = args
+    return index, synthesise_shard(manifest, index)
+
+
+def pack_synthesis(manifest: dict[str, Any]) -> PackedFiles:
+    """The files a cluster worker needs for the data set's shards: its hands' URDFs and meshes, and the mesh
+    files of its objects (the manifest names both by paths on this machine)."""
+    from ..hand import pack_hands
+    from ..objects import pack_objects
+
+    return pack_hands(h["source"] for h in manifest["hands"]).merged(pack_objects(manifest["object_ids"]))
+
+
 def iter_synthesis(
-    out: Path, manifest: dict[str, Any], todo: Sequence[int], workers: int
+    out: Path, manifest: dict[str, Any], todo: Sequence[int], workers: int, *, ray: str | None = None
 ) -> Iterator[dict[str, Any]]:
-    """Run the pending shards (here, or in ``workers`` spawned processes), yielding each one's counts as it
-    finishes. Run here, this process's torch threads stay as they are."""
-    yield from map_unordered(
-        _run,
-        [(str(out), manifest, i) for i in todo],
+    """Run the pending shards (here, in ``workers`` spawned processes, or on the Ray cluster at ``ray``),
+    yielding each one's counts, with the ``node`` that made it, as it finishes. Run here, this process's torch
+    threads stay as they are. On a cluster the workers send the shards back and this process writes them,
+    atomically, where a local run would: the data set is the same file for file."""
+    if ray is None:
+        for node, res in map_on_nodes(
+            _run,
+            [(str(out), manifest, i) for i in todo],
+            workers,
+            initializer=single_thread_worker if workers > 1 else None,
+            maxtasksperchild=50,
+        ):
+            yield {**res, "node": node}
+        return
+    for node, (index, arrays) in map_on_nodes(
+        _synthesise,
+        [(manifest, i) for i in todo],
         workers,
-        initializer=single_thread_worker if workers > 1 else None,
+        initializer=single_thread_worker,
         maxtasksperchild=50,
-    )
+        ray=ray,
+        files=pack_synthesis(manifest),
+    ):
+        write_shard(out / "shards" / shard_name(index), arrays)
+        yield {**shard_counts(arrays, index, len(manifest["hands"])), "node": node}
+
+
+def _record_nodes(out: Path, nodes: dict[str, str]) -> None:
+    """Add ``{shard name: node}`` to the manifest's record of which node made each shard."""
+    stored = read_manifest(out, check_versions=False)
+    stored.setdefault("nodes", {}).update(nodes)
+    stored["nodes"] = dict(sorted(stored["nodes"].items()))
+    write_manifest(out, stored)
 
 
 def run_shards(
@@ -400,11 +449,13 @@ def run_shards(
     progress: bool = True,
     desc: str = "synth",
     on_shard: Callable[[int, int], None] | None = None,
+    ray: str | None = None,
 ) -> dict[str, Any]:
-    """Run the pending shards ``todo`` of the data set in ``out`` (``workers`` processes), with a progress
-    bar (shards, stable grasps, yield, rate and ETA) and ``on_shard(shards done, shards in all)`` before the
-    first and after each one. The manifest's counts are brought up to date at the end, also when interrupted;
-    returns them (:func:`summarise`)."""
+    """Run the pending shards ``todo`` of the data set in ``out`` (``workers`` processes, or the Ray cluster
+    at ``ray``), with a progress bar (shards, stable grasps, yield, rate and ETA) and ``on_shard(shards done,
+    shards in all)`` before the first and after each one. The manifest records the node that made each shard
+    as it is written; its counts are brought up to date at the end, also when interrupted; returns them
+    (:func:`summarise`)."""
     from tqdm import tqdm
 
     total = manifest["n_shards"]
@@ -415,7 +466,8 @@ def run_shards(
     if on_shard is not None:
         on_shard(done, total)
     try:
-        for res in iter_synthesis(out, manifest, todo, workers):
+        for res in iter_synthesis(out, manifest, todo, workers, ray=ray):
+            _record_nodes(out, {shard_name(res["index"]): res["node"]})
             stable, attempts, done = stable + res["stable"], attempts + res["attempts"], done + 1
             rate = stable / max(time.perf_counter() - t0, 1e-9)
             bar.set_postfix(stable=stable, yield_=f"{stable / max(attempts, 1):.0%}", per_s=f"{rate:.1f}")
@@ -443,8 +495,12 @@ def summarise(out: Path) -> dict[str, Any]:
     n_objects = 0
     from ._schema import REASONS
 
+    nodes: dict[str, str] = manifest.get("nodes", {})
+    per_node: dict[str, dict[str, Any]] = {}
     for path in shards:
         s = read_shard(path)
+        if path.name in nodes:
+            _count_node(per_node.setdefault(nodes[path.name], {}), s)
         n_objects += len(s["object_ids"])
         cpu += float(s["seconds"][1])
         wall += float(s["seconds"][0])
@@ -482,7 +538,20 @@ def summarise(out: Path) -> dict[str, Any]:
         "cpu_seconds": round(cpu, 1),
         "worker_wall_seconds": round(wall, 1),
         "stable_per_cpu_hour": round(total / cpu * 3600, 1) if cpu > 0 else None,
+        **({"per_node": per_node} if per_node else {}),
     }
+
+
+def _count_node(entry: dict[str, Any], shard: dict[str, np.ndarray]) -> None:
+    """Add one shard to its node's counts: shards, stable grasps, worker wall seconds, and the stable grasps
+    per worker-hour they make."""
+    entry["shards"] = entry.get("shards", 0) + 1
+    entry["stable"] = entry.get("stable", 0) + int(shard["success"].sum())
+    entry["worker_wall_seconds"] = round(
+        entry.get("worker_wall_seconds", 0.0) + float(shard["seconds"][0]), 1
+    )
+    wall = entry["worker_wall_seconds"]
+    entry["stable_per_worker_hour"] = round(entry["stable"] / wall * 3600, 1) if wall > 0 else None
 
 
 def _family(object_id: str) -> str:

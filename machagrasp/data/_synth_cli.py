@@ -25,6 +25,9 @@ class SynthArgs:
     workers: int = 2
     shard: str | None = None
     """``I/N``: only shards with index % N == I (spread one synthesis over N machines or array jobs)."""
+    ray: str | None = None
+    """``auto`` or a Ray cluster's ADDRESS (host:6379): run the shards on that cluster (``--workers`` is then
+    unused); this process writes them. Default: local processes."""
 
 
 def _parse_shard(text: str | None) -> tuple[int, int] | None:
@@ -49,7 +52,11 @@ def synth_main(argv: list[str]) -> int:
         f"synth: {len(manifest['object_ids'])} objects x {n_hands} hands in {manifest['n_shards']} shards "
         f"({done_before} done, {len(todo)} to run here) -> {args.out}"
     )
-    summary = run_shards(args.out, manifest, todo, workers=args.workers)
+    if args.ray is not None and todo:
+        from ..cluster import connect
+
+        connect(args.ray)  # an unreachable cluster fails here, before the progress bar
+    summary = run_shards(args.out, manifest, todo, workers=args.workers, ray=args.ray)
     keys = ("shards_done", "shards_total", "stable", "attempts", "stable_per_cpu_hour")
     print(json.dumps({k: summary[k] for k in keys}))
     return 0
@@ -89,4 +96,9 @@ def stats_main(argv: list[str]) -> int:
     print(
         "  reasons: " + ", ".join(f"{k} {v}" for k, v in sorted(s["reasons"].items(), key=lambda kv: -kv[1]))
     )
+    for node, c in sorted(s.get("per_node", {}).items()):
+        print(
+            f"  node {node}: {c['shards']} shards, {c['stable']} stable in {c['worker_wall_seconds']:.0f} "
+            f"worker-seconds ({c['stable_per_worker_hour']} stable per worker-hour)"
+        )
     return 0

@@ -59,6 +59,9 @@ class EvaluateArgs:
     """Bar chart of success per hand and method (PNG)."""
     workers: int = 1
     """Processes for the (hand, object) units."""
+    ray: str | None = None
+    """``auto`` or a Ray cluster's ADDRESS (host:6379): evaluate the units on that cluster (``--workers`` is
+    then unused), with the checkpoints', hands' and objects' files sent along. Default: local processes."""
     threads: int = 1
     """Torch threads per process (1 keeps model timings comparable with the single-threaded simulator)."""
     seed: int = 0

@@ -24,7 +24,7 @@ def _run_units(job: Job, units: list[Unit], args: EvaluateArgs) -> list[dict[str
     bar = tqdm(total=len(units), desc="evaluate", unit="pair", disable=not args.progress, dynamic_ncols=True)
     tests = 0
     try:
-        for res in iter_units(job, units, args.workers):
+        for res in iter_units(job, units, args.workers, ray=args.ray):
             results.append(res)
             tests += sum(len(r["success"]) for r in res["records"]) + sum(
                 len(r["success"]) for r in res["sweep"]

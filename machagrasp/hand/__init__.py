@@ -15,6 +15,7 @@ from ._model import cached_hand as cached_hand
 from ._model import load_hand as load_hand
 from ._model import load_hand_from_string as load_hand_from_string
 from ._model import resolve_hand_path as resolve_hand_path
+from ._pack import pack_hands as pack_hands
 from ._tokens import D_MAX as D_MAX
 from ._tokens import TOKEN_DIM as TOKEN_DIM
 from ._tokens import HandBatch as HandBatch

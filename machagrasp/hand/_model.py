@@ -226,8 +226,11 @@ def cached_hand(spec: str) -> HandModel:
 
 
 def resolve_hand_path(hand: str | Path) -> Path:
+    from ..paths import packed_path
     from ._bundled import bundled_hands
 
+    if (packed := packed_path(str(hand))) is not None:  # a cluster worker's copy of the driver's URDF
+        return packed
     p = Path(hand)
     if p.is_file():
         return p

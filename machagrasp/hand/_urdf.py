@@ -25,6 +25,7 @@ from ..errors import (
     URDFStructureError,
 )
 from ..geometry import xyz_rpy_to_transform
+from ..paths import local_file
 from ._meshes import load_mesh_arrays
 from ._primitives import fit_primitive
 from ._types import Geometry, GeometryKind, Inertial, Joint, JointType, Link, Mimic, frozen_array
@@ -122,7 +123,7 @@ def resolve_mesh_path(filename: str, urdf_dir: Path | None) -> list[Path]:
         cands += [anc / rel for anc in [base, *list(base.parents)[:3]]]
         return cands
     p = Path(filename)
-    return [p] if p.is_absolute() else [base / p]
+    return [local_file(p)] if p.is_absolute() else [base / p]
 
 
 def _geometry(

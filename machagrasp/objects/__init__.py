@@ -25,6 +25,7 @@ from ._ids import resolve_mesh_path as resolve_mesh_path
 from ._loading import load_object_bytes as load_object_bytes
 from ._model import ObjectModel as ObjectModel
 from ._model import surface_centroid as surface_centroid
+from ._pack import pack_objects as pack_objects
 from ._resolve import load_object as load_object
 from ._resolve import object_from_id as object_from_id
 from ._resolve import resolve_object as resolve_object

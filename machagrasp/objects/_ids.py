@@ -17,7 +17,7 @@ import math
 from pathlib import Path, PurePath
 
 from ..errors import ObjectError, ObjectLoadError
-from ..paths import shared_assets
+from ..paths import packed_path, shared_assets
 
 PROCEDURAL_PREFIX = "procedural:"
 MESH_PREFIX = "mesh:"
@@ -100,6 +100,8 @@ def resolve_mesh_path(path: str, root: Path | None) -> Path:
     Raises:
         ObjectLoadError: a ``$SHARED/`` path while the shared test data is absent.
     """
+    if (packed := packed_path(path)) is not None:  # a cluster worker's copy of the driver's file
+        return packed
     if path.startswith(f"{SHARED_TOKEN}/"):
         shared = shared_assets()
         if shared is None:

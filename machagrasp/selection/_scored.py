@@ -21,7 +21,7 @@ from __future__ import annotations
 import hashlib
 import time
 import zlib
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -148,17 +148,41 @@ function, so that worker processes can receive it."""
 _MODEL: dict[str, Any] = {}
 
 
+def _generator(loader: Loader, manifest: dict[str, Any]) -> Any:
+    """The set's generator, loaded once per process (from this process's copy of the checkpoint on a cluster
+    worker)."""
+    from ..paths import local_file
+
+    path = manifest["config"]["checkpoint"]
+    if path not in _MODEL:
+        _MODEL.clear()
+        _MODEL[path] = loader(str(local_file(path)))
+    return _MODEL[path]
+
+
 def _shard_task(args: tuple[Loader, str, dict[str, Any], int]) -> dict[str, Any]:
     loader, out, manifest, index = args
-    path = manifest["config"]["checkpoint"]
-    if path not in _MODEL:  # the generator, loaded once per process
-        _MODEL.clear()
-        _MODEL[path] = loader(path)
-    return run_scored_shard(_MODEL[path], Path(out), manifest, index)
+    return run_scored_shard(_generator(loader, manifest), Path(out), manifest, index)
+
+
+def _arrays_task(args: tuple[Loader, dict[str, Any], int]) -> tuple[int, dict[str, np.ndarray]]:
+    loader, manifest, index = args
+    return index, scored_shard_arrays(_generator(loader, manifest), manifest, index)
+
+
+def _shard_counts(index: int, arrays: dict[str, np.ndarray]) -> dict[str, Any]:
+    return {"index": index, "candidates": len(arrays["success"]), "holds": int(arrays["success"].sum())}
 
 
 def run_scored_shard(model: Any, out: Path, manifest: dict[str, Any], index: int) -> dict[str, Any]:
     """Make and hold-test one shard's candidates with the generator ``model``, and write the shard."""
+    arrays = scored_shard_arrays(model, manifest, index)
+    write_shard(out / "shards" / shard_name(index), arrays)
+    return _shard_counts(index, arrays)
+
+
+def scored_shard_arrays(model: Any, manifest: dict[str, Any], index: int) -> dict[str, np.ndarray]:
+    """Make and hold-test one shard's candidates with the generator ``model``; the shard's arrays."""
     from ..data import cached_object
     from ..geometry import matrix_to_quat_wxyz
     from ..hand import cached_hand
@@ -208,8 +232,7 @@ def run_scored_shard(model: Any, out: Path, manifest: dict[str, Any], index: int
     arrays = {key: np.concatenate(v) for key, v in cols.items()} if cols else _empty_columns()
     arrays["object_ids"] = np.array(ids, dtype=str)
     arrays["seconds"] = np.array([time.perf_counter() - t_wall, time.process_time() - t_cpu])
-    write_shard(out / "shards" / shard_name(index), arrays)
-    return {"index": index, "candidates": len(arrays["success"]), "holds": int(arrays["success"].sum())}
+    return arrays
 
 
 def _empty_columns() -> dict[str, np.ndarray]:
@@ -247,26 +270,51 @@ def synthesise_scored(
     workers: int = 2,
     shard: tuple[int, int] | None = None,
     progress: bool = True,
+    ray: str | None = None,
 ) -> dict[str, Any]:
     """Make (or resume) the set in ``out``: the pending shards in ``workers`` processes (each loads the
-    generator with ``loader``), with a progress bar; returns :func:`scored_summary`."""
+    generator with ``loader``), or on the Ray cluster at ``ray`` (which sends the shards back for this process
+    to write), with a progress bar; returns :func:`scored_summary`."""
     from tqdm import tqdm
-
-    from ..procs import map_unordered, single_thread_worker
 
     manifest = prepare_scored(cfg, out)
     todo = pending_scored(out, manifest, shard)
     bar = tqdm(total=len(todo), desc="scored decodes", unit="shard", dynamic_ncols=True, disable=not progress)
     n = holds = 0
     try:
-        tasks = [(loader, str(out), manifest, i) for i in todo]
-        for res in map_unordered(_shard_task, tasks, workers, initializer=single_thread_worker):
+        for res in _iter_shards(loader, out, manifest, todo, workers, ray):
             n, holds = n + res["candidates"], holds + res["holds"]
             bar.set_postfix(candidates=n, hold=f"{holds / max(n, 1):.0%}")
             bar.update(1)
     finally:
         bar.close()
     return scored_summary(out)
+
+
+def _iter_shards(
+    loader: Loader, out: Path, manifest: dict[str, Any], todo: list[int], workers: int, ray: str | None
+) -> Iterator[dict[str, Any]]:
+    """Each pending shard's counts as it is written: by the workers here, by this process on a cluster."""
+    from ..procs import map_unordered, single_thread_worker
+
+    if ray is None:
+        tasks = [(loader, str(out), manifest, i) for i in todo]
+        yield from map_unordered(_shard_task, tasks, workers, initializer=single_thread_worker)
+        return
+    from ..hand import pack_hands
+    from ..objects import pack_objects
+    from ..paths import PackedFiles
+
+    checkpoint = manifest["config"]["checkpoint"]
+    files = PackedFiles.of({checkpoint: Path(checkpoint)}).merged(
+        pack_hands(h["spec"] for h in manifest["hands"]), pack_objects(manifest["object_ids"])
+    )
+    tasks_ = [(loader, manifest, i) for i in todo]
+    for index, arrays in map_unordered(
+        _arrays_task, tasks_, workers, initializer=single_thread_worker, ray=ray, files=files
+    ):
+        write_shard(out / "shards" / shard_name(index), arrays)
+        yield _shard_counts(index, arrays)
 
 
 def load_scored(dirs: Sequence[Path] | Path) -> dict[str, Any]:

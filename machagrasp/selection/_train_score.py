@@ -57,6 +57,9 @@ class ScoreTrainConfig:
     sets the others aside by that check, which needs no physics, so the score learns what decides the rest."""
     workers: int = 2
     """Processes computing the contact features."""
+    ray: str | None = None
+    """``auto`` or a Ray cluster's ADDRESS (host:6379): compute the contact features on that cluster
+    (``workers`` is then unused), with the hands' and objects' files sent along. Default: local processes."""
     threads: int = 2
 
 
@@ -87,8 +90,11 @@ def _poses(pos: np.ndarray, quat: np.ndarray) -> np.ndarray:
     return T
 
 
-def candidate_features(s: dict[str, Any], workers: int, progress: bool = True) -> np.ndarray:
-    """(C, N_FEATURES) contact features of every candidate of a loaded scored set, by (hand, object)."""
+def candidate_features(
+    s: dict[str, Any], workers: int, progress: bool = True, *, ray: str | None = None
+) -> np.ndarray:
+    """(C, N_FEATURES) contact features of every candidate of a loaded scored set, by (hand, object); on the
+    Ray cluster at ``ray`` when given."""
     from tqdm import tqdm
 
     from ..procs import map_unordered, single_thread_worker
@@ -101,10 +107,22 @@ def candidate_features(s: dict[str, Any], workers: int, progress: bool = True) -
         for g in groups
     ]
     out = np.zeros((len(T), N_FEATURES), dtype=np.float32)
+    files = None
+    if ray is not None:
+        from ..hand import pack_hands
+        from ..objects import pack_objects
+
+        specs = dict.fromkeys(t[0] for t in tasks)
+        files = pack_hands(specs).merged(pack_objects(dict.fromkeys(t[1] for t in tasks)))
     results = list(
         tqdm(
             map_unordered(
-                _indexed_features, list(enumerate(tasks)), workers, initializer=single_thread_worker
+                _indexed_features,
+                list(enumerate(tasks)),
+                workers,
+                initializer=single_thread_worker,
+                ray=ray,
+                files=files,
             ),
             total=len(tasks),
             desc="contact features",
@@ -190,7 +208,7 @@ def train_score(cfg: ScoreTrainConfig, model: Any, progress: bool = True) -> dic
     if cache.is_file() and str(np.load(cache)["key"]) == key:
         feats = np.load(cache)["features"]
     else:
-        feats = candidate_features(s, cfg.workers, progress)
+        feats = candidate_features(s, cfg.workers, progress, ray=cfg.ray)
         np.savez(cache, features=feats, key=key)
     if cfg.placed_only:
         placed = ~np.isin(s["reason"], [REASON_CODE["penetration"], REASON_CODE["self_collision"]])
