@@ -26,13 +26,16 @@ __all__ = ["TASK_RETRIES", "connect", "node_label", "ray_map"]
 TASK_RETRIES = 3
 """Times a task whose worker process or node died is run again before the job fails."""
 
+_JOINED: str | None = None
+"""The address this process joined a cluster at."""
+
 _APPLIED: str | None = None
 """The job whose setup this worker process has applied."""
 
 
 def connect(address: str) -> Any:
     """Join the Ray cluster at ``address`` (``auto``: the one started on this machine with ``ray start``);
-    returns the ``ray`` module. Joining twice is a no-op."""
+    returns the ``ray`` module. Joining the same address twice is a no-op."""
     try:
         import ray
     except ImportError:
@@ -40,8 +43,13 @@ def connect(address: str) -> Any:
             "--ray needs the ray package, which is not installed",
             fix="pip install 'machagrasp[ray]' (on the driver and on every node)",
         ) from None
+    global _JOINED
     if ray.is_initialized():
-        return ray
+        if _JOINED == address:
+            return ray
+        ray.shutdown()  # joined to another cluster before: leave it for this one
+    if address != "auto":
+        _check_reachable(address)
     try:
         ray.init(address=address, logging_level=logging.WARNING, log_to_driver=False)
     except (ConnectionError, RuntimeError, ValueError) as e:
@@ -49,7 +57,22 @@ def connect(address: str) -> Any:
             f"cannot reach a Ray cluster at {address!r} ({str(e).strip().splitlines()[0]})",
             fix="start one with `ray start --head` and pass --ray auto, or give the head's ADDRESS (host:6379)",
         ) from None
+    _JOINED = address
     return ray
+
+
+def _check_reachable(address: str, timeout: float = 5.0) -> None:
+    """Refuse an ADDRESS whose port nothing answers on (Ray itself would wait on it for minutes)."""
+    host, _, port = address.removeprefix("ray://").rpartition(":")
+    fix = "start the head with `ray start --head` and give its address (host:6379), or --ray auto there"
+    try:
+        socket.create_connection((host or "127.0.0.1", int(port)), timeout=timeout).close()
+    except ValueError:
+        raise ClusterError(f"bad --ray address {address!r}", fix="write auto or HOST:PORT") from None
+    except OSError as e:
+        raise ClusterError(
+            f"cannot reach a Ray cluster at {address!r} ({e.strerror or e})", fix=fix
+        ) from None
 
 
 def node_label() -> str:

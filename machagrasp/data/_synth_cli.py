@@ -44,6 +44,10 @@ def _parse_shard(text: str | None) -> tuple[int, int] | None:
 
 def synth_main(argv: list[str]) -> int:
     args = tyro.cli(SynthArgs, args=argv, prog="machagrasp synth")
+    if args.ray is not None:
+        from ..cluster import connect
+
+        connect(args.ray)  # an unreachable cluster fails here, before the data set's folder is made
     manifest = prepare(args.data, args.out)
     todo = pending_shards(args.out, manifest, _parse_shard(args.shard))
     n_hands = len(manifest["hands"])
@@ -52,10 +56,6 @@ def synth_main(argv: list[str]) -> int:
         f"synth: {len(manifest['object_ids'])} objects x {n_hands} hands in {manifest['n_shards']} shards "
         f"({done_before} done, {len(todo)} to run here) -> {args.out}"
     )
-    if args.ray is not None and todo:
-        from ..cluster import connect
-
-        connect(args.ray)  # an unreachable cluster fails here, before the progress bar
     summary = run_shards(args.out, manifest, todo, workers=args.workers, ray=args.ray)
     keys = ("shards_done", "shards_total", "stable", "attempts", "stable_per_cpu_hour")
     print(json.dumps({k: summary[k] for k in keys}))

@@ -1,0 +1,274 @@
+"""The Ray backend (``--ray auto|ADDRESS``): no Ray without the flag; packed files instead of the driver's
+paths; and, on a local two-node cluster started here, a synthesis that matches the local one bit for bit,
+survives a worker killed mid-task and a driver killed mid-run, and records both nodes at work."""
+
+from __future__ import annotations
+
+import os
+import pickle
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from machagrasp.cli import main
+from machagrasp.data import list_shards, read_manifest, read_shard, summarise
+
+REPO = Path(__file__).resolve().parent.parent
+BIN = Path(sys.executable).parent
+SYNTH = [
+    *("--hands", "barrett", "allegro"),
+    *("--objects", "procedural:4,7"),
+    *("--proposals-per-object", "3"),
+    *("--objects-per-shard", "1"),
+    *("--points", "256"),
+]
+
+
+def _run_python(code: str, **env: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+        env={**os.environ, **env},
+        timeout=300,
+    )
+
+
+# ---------------------------------------------------------------------------------------------------
+# Without --ray: nothing of Ray
+# ---------------------------------------------------------------------------------------------------
+def test_help_predict_and_the_parallel_jobs_import_no_ray() -> None:
+    """``machagrasp --help``, a prediction, and every module whose jobs have a Ray backend load no Ray."""
+    code = (
+        "import sys\n"
+        "from machagrasp.cli import main\n"
+        "assert main(['--help']) == 0\n"
+        "import machagrasp.procs, machagrasp.data, machagrasp.evaluation, machagrasp.adapt\n"
+        "import machagrasp.selection, machagrasp.bench, machagrasp._selection_cli\n"
+        "assert main(['predict', '--hand', 'barrett', '--object', 'procedural:box:3', '--json']) == 0\n"
+        "print('RAY', sorted(m for m in sys.modules if m == 'ray' or m.startswith('ray.')))\n"
+    )
+    res = _run_python(code)
+    assert res.returncode == 0, res.stderr[-2000:]
+    assert "RAY []" in res.stdout, res.stdout[-500:]
+
+
+def test_an_unreachable_cluster_is_a_clear_error_and_makes_no_folder(tmp_path: Path, capsys) -> None:
+    port = _free_port()  # nothing listens there
+    out = tmp_path / "x"
+    assert main(["synth", "--out", str(out), *SYNTH, "--ray", f"127.0.0.1:{port}"]) == 2
+    err = capsys.readouterr().err
+    assert "cannot reach a Ray cluster" in err and "ray start --head" in err
+    assert not out.exists()
+    assert main(["synth", "--out", str(out), *SYNTH, "--ray", "no-port"]) == 2
+    assert "bad --ray address" in capsys.readouterr().err
+
+
+def test_packed_hands_and_objects_load_without_the_drivers_files(tmp_path: Path) -> None:
+    """A worker that unpacks the pack rebuilds the same hand (by its spec) and the same object (by its id)
+    with the bundled assets, the shared test data and the mesh's folder all out of reach."""
+    from machagrasp.hand import load_hand, pack_hands
+    from machagrasp.objects import mesh_id, pack_objects, procedural, resolve_object
+
+    mesh = tmp_path / "meshes" / "cup.obj"
+    mesh.parent.mkdir()
+    procedural.generate("mug", 3).mesh.export(mesh)
+    oid = mesh_id(str(mesh))
+    packed = pack_hands(["barrett", "shadowhand"]).merged(pack_objects([oid, "procedural:box:3"]))
+    assert oid.removeprefix("mesh:") in packed.files and "barrett" in packed.aliases
+    want = {h: load_hand(h).urdf_hash for h in ("barrett", "shadowhand")}
+    obj = resolve_object(oid)
+    pack_file = tmp_path / "pack.pickle"
+    pack_file.write_bytes(pickle.dumps(packed))
+    shutil.rmtree(mesh.parent)
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    code = (
+        "import pickle\n"
+        "from machagrasp.paths import install_packed\n"
+        "from machagrasp.hand import load_hand\n"
+        "from machagrasp.objects import resolve_object\n"
+        f"install_packed(pickle.loads(open({str(pack_file)!r}, 'rb').read()))\n"
+        "h = {n: load_hand(n) for n in ('barrett', 'shadowhand')}\n"
+        f"o = resolve_object({oid!r})\n"
+        "print('HANDS', {n: x.urdf_hash for n, x in h.items()}, [x.name for x in h.values()])\n"
+        "print('OBJECT', o.object_id, o.name, o.mesh.vertices.tobytes().hex()[:64], len(o.mesh.faces))\n"
+    )
+    res = _run_python(code, MACHAGRASP_ASSETS=str(empty), MACHAGRASP_SHARED_ASSETS=str(empty))
+    assert res.returncode == 0, res.stderr[-2000:]
+    assert f"HANDS {want} ['barrett', 'shadowhand']" in res.stdout
+    assert (
+        f"OBJECT {oid} {obj.name} {obj.mesh.vertices.tobytes().hex()[:64]} {len(obj.mesh.faces)}"
+        in res.stdout
+    )
+    res = _run_python(
+        "from machagrasp.hand import load_hand; load_hand('barrett')", MACHAGRASP_ASSETS=str(empty)
+    )
+    assert res.returncode != 0, "the check above proves nothing if the hand loads without the pack"
+
+
+# ---------------------------------------------------------------------------------------------------
+# A local two-node cluster
+# ---------------------------------------------------------------------------------------------------
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@pytest.fixture(scope="module")
+def cluster(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    """``ray start --head`` and a second ``ray start --address`` here, one CPU each with a resource of its
+    own; the second starts in a folder of its own with empty bundled and shared assets. Stopped afterwards,
+    also on failure."""
+    pytest.importorskip("ray")
+    ray_bin = BIN / "ray"
+    if not ray_bin.is_file():
+        pytest.skip("the ray command is not installed beside this Python")
+    root = tmp_path_factory.mktemp("cluster")
+    (root / "node2").mkdir()
+    (root / "empty").mkdir()
+    address = f"127.0.0.1:{_free_port()}"
+    common = ["--num-cpus", "1", "--disable-usage-stats"]
+    env = {**os.environ, "PATH": f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}"}
+    try:
+        head = [str(ray_bin), "start", "--head", "--port", address.split(":")[1], "--include-dashboard=false"]
+        subprocess.run(
+            [*head, *common, "--resources", '{"head": 1}'],
+            check=True,
+            capture_output=True,
+            env=env,
+            timeout=120,
+        )
+        node_env = {
+            **env,
+            "MACHAGRASP_SHARED_ASSETS": str(root / "empty"),
+            "MACHAGRASP_ASSETS": str(root / "empty"),
+        }
+        subprocess.run(
+            [str(ray_bin), "start", "--address", address, *common, "--resources", '{"second": 1}'],
+            check=True,
+            capture_output=True,
+            env=node_env,
+            cwd=root / "node2",
+            timeout=120,
+        )
+        yield address
+    finally:
+        subprocess.run([str(ray_bin), "stop", "--force"], capture_output=True, env=env, timeout=120)
+
+
+@pytest.fixture(scope="module")
+def local_set(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The reference: the same synthesis in local processes."""
+    out = tmp_path_factory.mktemp("local") / "set"
+    assert main(["synth", "--out", str(out), *SYNTH, "--workers", "1"]) == 0
+    return out
+
+
+def _synth_process(out: Path, address: str) -> subprocess.Popen[str]:
+    return subprocess.Popen(
+        [str(BIN / "machagrasp"), "synth", "--out", str(out), *SYNTH, "--ray", address],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        cwd=REPO,
+    )
+
+
+def _task_pids() -> list[int]:
+    """Pids of the Ray worker processes running a task of this backend (their title names the task)."""
+    ps = subprocess.run(["ps", "-eo", "pid=,args="], capture_output=True, text=True, check=True).stdout
+    rows = [line.strip().split(None, 1) for line in ps.splitlines()]
+    return [int(r[0]) for r in rows if len(r) == 2 and r[1].startswith("ray::_run_task")]
+
+
+def _wait_for(what, timeout: float, proc: subprocess.Popen[str]):
+    t = time.monotonic()
+    while time.monotonic() - t < timeout:
+        if (got := what()) or proc.poll() is not None:
+            return got
+        time.sleep(0.02)
+    return what()
+
+
+def _assert_same_set(ray_set: Path, local: Path) -> None:
+    """Shard for shard the same arrays, byte for byte (all but the timings), each written once, and no
+    (hand, object, proposal) key twice."""
+    names = [p.name for p in list_shards(ray_set)]
+    assert names == [p.name for p in list_shards(local)]
+    assert len(names) == read_manifest(ray_set)["n_shards"] == len(set(names))
+    assert not [p for p in (ray_set / "shards").iterdir() if p.suffix != ".npz"], "a half-written shard"
+    keys = []
+    for name in names:
+        a, b = read_shard(ray_set / "shards" / name), read_shard(local / "shards" / name)
+        assert sorted(a) == sorted(b)
+        for k in a:
+            if k != "seconds":
+                assert a[k].dtype == b[k].dtype and a[k].shape == b[k].shape, (name, k)
+                assert a[k].tobytes() == b[k].tobytes(), (name, k)
+        pair = a["hand_index"].astype(np.int64) * 1000 + a["object_index"]
+        nth = [int((pair[:i] == p).sum()) for i, p in enumerate(pair)]  # the proposal's number in its pair
+        keys += [
+            (int(h), str(a["object_ids"][o]), n) for h, o, n in zip(a["hand_index"], a["object_index"], nth)
+        ]
+    assert len(keys) == len(set(keys)) == summarise(local)["attempts"]
+
+
+@pytest.mark.slow
+def test_a_worker_killed_mid_task_is_retried_and_the_set_matches_the_local_one(
+    cluster: str, local_set: Path, tmp_path: Path
+) -> None:
+    out = tmp_path / "ray"
+    proc = _synth_process(out, cluster)
+    try:
+        pids = _wait_for(_task_pids, 90, proc)
+        assert pids, "no task ran on the cluster"
+        os.kill(pids[0], signal.SIGKILL)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+    assert proc.returncode == 0, err[-3000:]
+    _assert_same_set(out, local_set)
+    manifest = read_manifest(out)
+    nodes = manifest["nodes"]
+    assert sorted(nodes) == [p.name for p in list_shards(out)]
+    assert len(set(nodes.values())) == 2, f"both nodes should have made shards: {nodes}"
+    per_node = summarise(out)["per_node"]
+    assert sum(c["shards"] for c in per_node.values()) == manifest["n_shards"]
+    assert sum(c["stable"] for c in per_node.values()) == summarise(local_set)["stable"]
+
+
+@pytest.mark.slow
+def test_a_driver_killed_mid_run_resumes(cluster: str, local_set: Path, tmp_path: Path, capsys) -> None:
+    out = tmp_path / "ray"
+    proc = _synth_process(out, cluster)
+    try:
+        first = _wait_for(lambda: list_shards(out) if (out / "shards").is_dir() else [], 90, proc)
+        assert first and proc.poll() is None, "the run should still be going after its first shard"
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=30)
+    finally:
+        proc.kill()
+    written = len(list_shards(out))
+    assert 0 < written < read_manifest(out)["n_shards"]
+    resumed = _synth_process(out, cluster)
+    stdout, stderr = resumed.communicate(timeout=120)
+    assert resumed.returncode == 0, stderr[-3000:]
+    assert f"({written} done, {4 - written} to run here)" in stdout
+    _assert_same_set(out, local_set)
+    assert sorted(read_manifest(out)["nodes"]) == [p.name for p in list_shards(out)]
+    assert main(["stats", str(out)]) == 0
+    assert capsys.readouterr().out.count("stable per worker-hour") == len(
+        set(read_manifest(out)["nodes"].values())
+    )
+    assert read_manifest(out)["counts"]["shards_done"] == 4
