@@ -45,7 +45,7 @@ def connect(address: str) -> Any:
         ) from None
     global _JOINED
     if ray.is_initialized():
-        if _JOINED == address:
+        if address == _JOINED:
             return ray
         ray.shutdown()  # joined to another cluster before: leave it for this one
     if address != "auto":
