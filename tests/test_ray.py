@@ -4,6 +4,7 @@ survives a worker killed mid-task and a driver killed mid-run, and records both 
 
 from __future__ import annotations
 
+import json
 import os
 import pickle
 import shutil
@@ -164,6 +165,9 @@ def cluster(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
         )
         yield address
     finally:
+        import ray
+
+        ray.shutdown()  # this process's job, where a test joined the cluster from here
         subprocess.run([str(ray_bin), "stop", "--force"], capture_output=True, env=env, timeout=120)
 
 
@@ -261,10 +265,8 @@ def test_a_driver_killed_mid_run_resumes(cluster: str, local_set: Path, tmp_path
         proc.kill()
     written = len(list_shards(out))
     assert 0 < written < read_manifest(out)["n_shards"]
-    resumed = _synth_process(out, cluster)
-    stdout, stderr = resumed.communicate(timeout=120)
-    assert resumed.returncode == 0, stderr[-3000:]
-    assert f"({written} done, {4 - written} to run here)" in stdout
+    assert main(["synth", "--out", str(out), *SYNTH, "--ray", cluster]) == 0  # here: the next test's job too
+    assert f"({written} done, {4 - written} to run here)" in capsys.readouterr().out
     _assert_same_set(out, local_set)
     assert sorted(read_manifest(out)["nodes"]) == [p.name for p in list_shards(out)]
     assert main(["stats", str(out)]) == 0
@@ -272,3 +274,40 @@ def test_a_driver_killed_mid_run_resumes(cluster: str, local_set: Path, tmp_path
         set(read_manifest(out)["nodes"].values())
     )
     assert read_manifest(out)["counts"]["shards_done"] == 4
+
+
+@pytest.mark.slow
+def test_holdtest_and_evaluate_on_the_cluster_give_the_local_figures(
+    cluster: str, local_set: Path, tmp_path: Path, capsys
+) -> None:
+    """Both in this process, so that they share one Ray job (and its warm workers) with the resumed
+    synthesis before."""
+    from machagrasp.checkpoint import save_checkpoint
+    from machagrasp.predict import MachaGrasp
+
+    ckpt = tmp_path / "untrained.safetensors"
+    save_checkpoint(ckpt, MachaGrasp.untrained().net, {"name": "U", "n_points": 1024})
+    holdtest = ["holdtest", "--data", str(local_set), "--perturb", "--json"]
+    evaluate = [
+        *("evaluate", "--checkpoint", str(ckpt), "--data", str(local_set), "--hands", "barrett", "allegro"),
+        *("--proposals-per-object", "1", "--baselines", "stored", "--max-grasps-per-hand", "3"),
+        *("--no-progress", "--json"),
+    ]
+    results = {}
+    for where in ("local", "ray"):
+        flag = ["--ray", cluster] if where == "ray" else []
+        assert main([*holdtest, *flag]) == 0
+        replayed = json.loads(capsys.readouterr().out)
+        assert main([*evaluate, *flag]) == 0
+        evaluated = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+        results[where] = (replayed, evaluated)
+    (hl, el), (hr, er) = (_untimed(r) for r in results["local"]), (_untimed(r) for r in results["ray"])
+    assert hl == hr and hl["replayed"] > 0
+    assert el["per_hand"] == er["per_hand"] and el["per_hand"]["allegro"]["reproduction"]
+
+
+def _untimed(x):
+    """``x`` without its timings (every key that names seconds)."""
+    if isinstance(x, dict):
+        return {k: _untimed(v) for k, v in x.items() if "seconds" not in k}
+    return [_untimed(v) for v in x] if isinstance(x, list) else x
