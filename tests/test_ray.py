@@ -1,13 +1,12 @@
-"""The Ray backend (``--ray auto|ADDRESS``): no Ray without the flag; packed files instead of the driver's
-paths; and, on a local two-node cluster started here, a synthesis that matches the local one bit for bit,
-survives a worker killed mid-task and a driver killed mid-run, and records both nodes at work."""
+"""The Ray backend (``--ray auto|ADDRESS``) on a local two-node cluster started here: a synthesis that matches
+the local one bit for bit, survives a worker killed mid-task and a driver killed mid-run, and records both
+nodes at work; hold tests and an evaluation with the local figures; an unreachable address. (No Ray without
+the flag, and the packed files, are tested in test_shared_helpers.py.)"""
 
 from __future__ import annotations
 
 import json
 import os
-import pickle
-import shutil
 import signal
 import socket
 import subprocess
@@ -33,37 +32,8 @@ SYNTH = [
 ]
 
 
-def _run_python(code: str, **env: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-c", code],
-        capture_output=True,
-        text=True,
-        cwd=REPO,
-        env={**os.environ, **env},
-        timeout=300,
-    )
-
-
-# ---------------------------------------------------------------------------------------------------
-# Without --ray: nothing of Ray
-# ---------------------------------------------------------------------------------------------------
-def test_help_predict_and_the_parallel_jobs_import_no_ray() -> None:
-    """``machagrasp --help``, a prediction, and every module whose jobs have a Ray backend load no Ray."""
-    code = (
-        "import sys\n"
-        "from machagrasp.cli import main\n"
-        "assert main(['--help']) == 0\n"
-        "import machagrasp.procs, machagrasp.data, machagrasp.evaluation, machagrasp.adapt\n"
-        "import machagrasp.selection, machagrasp.bench, machagrasp._selection_cli\n"
-        "assert main(['predict', '--hand', 'barrett', '--object', 'procedural:box:3', '--json']) == 0\n"
-        "print('RAY', sorted(m for m in sys.modules if m == 'ray' or m.startswith('ray.')))\n"
-    )
-    res = _run_python(code)
-    assert res.returncode == 0, res.stderr[-2000:]
-    assert "RAY []" in res.stdout, res.stdout[-500:]
-
-
 def test_an_unreachable_cluster_is_a_clear_error_and_makes_no_folder(tmp_path: Path, capsys) -> None:
+    pytest.importorskip("ray")
     port = _free_port()  # nothing listens there
     out = tmp_path / "x"
     assert main(["synth", "--out", str(out), *SYNTH, "--ray", f"127.0.0.1:{port}"]) == 2
@@ -74,52 +44,6 @@ def test_an_unreachable_cluster_is_a_clear_error_and_makes_no_folder(tmp_path: P
     assert "bad --ray address" in capsys.readouterr().err
 
 
-def test_packed_hands_and_objects_load_without_the_drivers_files(tmp_path: Path) -> None:
-    """A worker that unpacks the pack rebuilds the same hand (by its spec) and the same object (by its id)
-    with the bundled assets, the shared test data and the mesh's folder all out of reach."""
-    from machagrasp.hand import load_hand, pack_hands
-    from machagrasp.objects import mesh_id, pack_objects, procedural, resolve_object
-
-    mesh = tmp_path / "meshes" / "cup.obj"
-    mesh.parent.mkdir()
-    procedural.generate("mug", 3).mesh.export(mesh)
-    oid = mesh_id(str(mesh))
-    packed = pack_hands(["barrett", "shadowhand"]).merged(pack_objects([oid, "procedural:box:3"]))
-    assert oid.removeprefix("mesh:") in packed.files and "barrett" in packed.aliases
-    want = {h: load_hand(h).urdf_hash for h in ("barrett", "shadowhand")}
-    obj = resolve_object(oid)
-    pack_file = tmp_path / "pack.pickle"
-    pack_file.write_bytes(pickle.dumps(packed))
-    shutil.rmtree(mesh.parent)
-    empty = tmp_path / "empty"
-    empty.mkdir()
-    code = (
-        "import pickle\n"
-        "from machagrasp.paths import install_packed\n"
-        "from machagrasp.hand import load_hand\n"
-        "from machagrasp.objects import resolve_object\n"
-        f"install_packed(pickle.loads(open({str(pack_file)!r}, 'rb').read()))\n"
-        "h = {n: load_hand(n) for n in ('barrett', 'shadowhand')}\n"
-        f"o = resolve_object({oid!r})\n"
-        "print('HANDS', {n: x.urdf_hash for n, x in h.items()}, [x.name for x in h.values()])\n"
-        "print('OBJECT', o.object_id, o.name, o.mesh.vertices.tobytes().hex()[:64], len(o.mesh.faces))\n"
-    )
-    res = _run_python(code, MACHAGRASP_ASSETS=str(empty), MACHAGRASP_SHARED_ASSETS=str(empty))
-    assert res.returncode == 0, res.stderr[-2000:]
-    assert f"HANDS {want} ['barrett', 'shadowhand']" in res.stdout
-    assert (
-        f"OBJECT {oid} {obj.name} {obj.mesh.vertices.tobytes().hex()[:64]} {len(obj.mesh.faces)}"
-        in res.stdout
-    )
-    res = _run_python(
-        "from machagrasp.hand import load_hand; load_hand('barrett')", MACHAGRASP_ASSETS=str(empty)
-    )
-    assert res.returncode != 0, "the check above proves nothing if the hand loads without the pack"
-
-
-# ---------------------------------------------------------------------------------------------------
-# A local two-node cluster
-# ---------------------------------------------------------------------------------------------------
 def _free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
