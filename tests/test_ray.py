@@ -19,7 +19,9 @@ import numpy as np
 import pytest
 
 from machagrasp.cli import main
-from machagrasp.data import list_shards, read_manifest, read_shard, summarise
+from machagrasp.data import cached_object, list_shards, read_manifest, read_shard, summarise
+from machagrasp.errors import ObjectError
+from machagrasp.procs import map_unordered
 
 REPO = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
@@ -225,6 +227,8 @@ def test_holdtest_and_evaluate_on_the_cluster_give_the_local_figures(
         assert main([*evaluate, *flag]) == 0
         evaluated = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
         results[where] = (replayed, evaluated)
+    with pytest.raises(ObjectError, match="nosuchfamily"):  # a task's own error comes back as itself
+        list(map_unordered(cached_object, ["procedural:nosuchfamily:1"], 1, ray=cluster))
     (hl, el), (hr, er) = (_untimed(r) for r in results["local"]), (_untimed(r) for r in results["ray"])
     assert hl == hr and hl["replayed"] > 0
     assert el["per_hand"] == er["per_hand"] and el["per_hand"]["allegro"]["reproduction"]
