@@ -11,7 +11,7 @@ import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 import numpy as np
 import tyro
@@ -20,6 +20,7 @@ from .._io import even_subsample
 from ..errors import DataError
 
 if TYPE_CHECKING:
+    from ..paths import PackedFiles
     from ..sim import SimConfig
 
 
@@ -126,34 +127,10 @@ def replay(
         )
     version = PROTOCOL_VERSIONS[check_protocol(protocol)]
     cfg = SimConfig(protocol=protocol)  # type: ignore[arg-type]
-    tasks = []
-    for h, entry in enumerate(grasps.hands):
-        idx = even_subsample(np.nonzero(grasps.hand_index == h)[0], limit)
-        for o in dict.fromkeys(int(x) for x in grasps.object_index[idx]):  # objects in first-seen order
-            sel = idx[grasps.object_index[idx] == o]
-            tasks.append(
-                _Task(
-                    h,
-                    entry["source"],
-                    o,
-                    str(grasps.object_ids[o]),
-                    grasps.T_object_wrist[sel],
-                    grasps.q[sel],
-                    cfg,
-                    perturb,
-                    seed,
-                )
-            )
+    tasks = _replay_tasks(grasps, limit, cfg, perturb, seed)
     parts: list[_Part] = []
     bar = tqdm(total=sum(len(t.q) for t in tasks), disable=not progress, unit="grasp", desc=protocol)
-    files = None
-    if ray is not None:
-        from ..hand import pack_hands
-        from ..objects import pack_objects
-
-        files = pack_hands(h["source"] for h in grasps.hands).merged(
-            pack_objects(str(o) for o in grasps.object_ids)
-        )
+    files = _pack_replay(grasps) if ray is not None else None
     for part in map_unordered(_replay_task, tasks, workers, ray=ray, files=files):
         parts.append(part)
         bar.update(part.n)
@@ -182,6 +159,40 @@ def replay(
     out["replayed"] = total
     out["success_rate"] = sum(p.ok for p in parts) / total if total else None
     return out
+
+
+def _replay_tasks(grasps: Any, limit: int | None, cfg: SimConfig, perturb: bool, seed: int) -> list[_Task]:
+    """One task per (hand, object) of the loaded grasps, with at most ``limit`` stable grasps per hand spread
+    evenly over the set."""
+    tasks: list[_Task] = []
+    for h, entry in enumerate(grasps.hands):
+        idx = even_subsample(np.nonzero(grasps.hand_index == h)[0], limit)
+        for o in dict.fromkeys(int(x) for x in grasps.object_index[idx]):  # objects in first-seen order
+            sel = idx[grasps.object_index[idx] == o]
+            tasks.append(
+                _Task(
+                    h,
+                    entry["source"],
+                    o,
+                    str(grasps.object_ids[o]),
+                    grasps.T_object_wrist[sel],
+                    grasps.q[sel],
+                    cfg,
+                    perturb,
+                    seed,
+                )
+            )
+    return tasks
+
+
+def _pack_replay(grasps: Any) -> PackedFiles:
+    """The hands' and objects' files cluster workers need to replay the loaded grasps."""
+    from ..hand import pack_hands
+    from ..objects import pack_objects
+
+    return pack_hands(h["source"] for h in grasps.hands).merged(
+        pack_objects(str(o) for o in grasps.object_ids)
+    )
 
 
 def holdtest_main(argv: list[str]) -> int:
