@@ -408,7 +408,7 @@ def iter_synthesis(
     """Run the pending shards (here, in ``workers`` spawned processes, or on the Ray cluster at ``ray``),
     yielding each one's counts, with the ``node`` that made it, as it finishes. Run here, this process's torch
     threads stay as they are. On a cluster the workers send the shards back and this process writes them,
-    atomically, where a local run would: the data set is the same file for file."""
+    atomically, where a local run would: the same shards, array for array (all but their timings)."""
     if ray is None:
         for node, res in map_on_nodes(
             _run,
