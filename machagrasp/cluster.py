@@ -131,7 +131,11 @@ def ray_map(
     try:
         while pending:
             ready, pending = ray.wait(pending, num_returns=1)
-            yield _result(ray, ready[0])
+            if pending:  # and every other one finished meanwhile, in one call
+                more, pending = ray.wait(pending, num_returns=len(pending), timeout=0)
+                ready += more
+            for ref in ready:
+                yield _result(ray, ref)
     finally:
         for ref in pending:  # an interrupted or failed driver leaves no task running
             ray.cancel(ref, force=True)

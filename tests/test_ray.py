@@ -137,7 +137,8 @@ def _assert_same_set(ray_set: Path, local: Path) -> None:
     names = [p.name for p in list_shards(ray_set)]
     assert names == [p.name for p in list_shards(local)]
     assert len(names) == read_manifest(ray_set)["n_shards"] == len(set(names))
-    assert not [p for p in (ray_set / "shards").iterdir() if p.suffix != ".npz"], "a half-written shard"
+    # A driver killed while writing leaves its hidden temporary file, never a visible half shard.
+    assert all(p.suffix == ".npz" or p.name.startswith(".shard-") for p in (ray_set / "shards").iterdir())
     keys = []
     for name in names:
         a, b = read_shard(ray_set / "shards" / name), read_shard(local / "shards" / name)
@@ -194,7 +195,9 @@ def test_a_driver_killed_mid_run_resumes(cluster: str, local_set: Path, tmp_path
     assert main(["synth", "--out", str(out), *SYNTH, "--ray", cluster]) == 0  # here: the next test's job too
     assert f"({written} done, {4 - written} to run here)" in capsys.readouterr().out
     _assert_same_set(out, local_set)
-    assert sorted(read_manifest(out)["nodes"]) == [p.name for p in list_shards(out)]
+    assert sorted(read_manifest(out)["nodes"]) == [p.name for p in list_shards(out)], (
+        "a shard without its node"
+    )
     assert main(["stats", str(out)]) == 0
     assert capsys.readouterr().out.count("stable per worker-hour") == len(
         set(read_manifest(out)["nodes"].values())

@@ -406,9 +406,11 @@ def iter_synthesis(
     out: Path, manifest: dict[str, Any], todo: Sequence[int], workers: int, *, ray: str | None = None
 ) -> Iterator[dict[str, Any]]:
     """Run the pending shards (here, in ``workers`` spawned processes, or on the Ray cluster at ``ray``),
-    yielding each one's counts, with the ``node`` that made it, as it finishes. Run here, this process's torch
-    threads stay as they are. On a cluster the workers send the shards back and this process writes them,
-    atomically, where a local run would: the same shards, array for array (all but their timings)."""
+    yielding each one's counts, with the ``node`` that made it, as it finishes. Run here, this process's
+    torch threads stay as they are. On a cluster the workers send the shards back and this process writes
+    them, atomically, where a local run would: the same shards, array for array (all but their timings).
+    Each shard's node goes into the manifest, on a cluster before the shard is written, so that a driver
+    killed in between leaves no shard on disk without its node."""
     if ray is None:
         for node, res in map_on_nodes(
             _run,
@@ -417,6 +419,7 @@ def iter_synthesis(
             initializer=single_thread_worker if workers > 1 else None,
             maxtasksperchild=50,
         ):
+            _record_nodes(out, {shard_name(res["index"]): node})
             yield {**res, "node": node}
         return
     for node, (index, arrays) in map_on_nodes(
@@ -428,12 +431,14 @@ def iter_synthesis(
         ray=ray,
         files=pack_synthesis(manifest),
     ):
+        _record_nodes(out, {shard_name(index): node})  # first: a shard on disk always has its node
         write_shard(out / "shards" / shard_name(index), arrays)
         yield {**shard_counts(arrays, index, len(manifest["hands"])), "node": node}
 
 
 def _record_nodes(out: Path, nodes: dict[str, str]) -> None:
-    """Add ``{shard name: node}`` to the manifest's record of which node made each shard."""
+    """Add ``{shard name: node}`` to the manifest's record of which node made each shard (a rerun shard's
+    node replaces the one before; :func:`summarise` reads the records of the shards on disk only)."""
     stored = read_manifest(out, check_versions=False)
     stored.setdefault("nodes", {}).update(nodes)
     stored["nodes"] = dict(sorted(stored["nodes"].items()))
@@ -454,7 +459,7 @@ def run_shards(
     """Run the pending shards ``todo`` of the data set in ``out`` (``workers`` processes, or the Ray cluster
     at ``ray``), with a progress bar (shards, stable grasps, yield, rate and ETA) and ``on_shard(shards done,
     shards in all)`` before the first and after each one. The manifest records the node that made each shard
-    as it is written; its counts are brought up to date at the end, also when interrupted; returns them
+    (:func:`iter_synthesis`); its counts are brought up to date at the end, also when interrupted; returns them
     (:func:`summarise`)."""
     from tqdm import tqdm
 
@@ -467,7 +472,6 @@ def run_shards(
         on_shard(done, total)
     try:
         for res in iter_synthesis(out, manifest, todo, workers, ray=ray):
-            _record_nodes(out, {shard_name(res["index"]): res["node"]})
             stable, attempts, done = stable + res["stable"], attempts + res["attempts"], done + 1
             rate = stable / max(time.perf_counter() - t0, 1e-9)
             bar.set_postfix(stable=stable, yield_=f"{stable / max(attempts, 1):.0%}", per_s=f"{rate:.1f}")
