@@ -11,7 +11,7 @@ import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 import numpy as np
 import tyro
@@ -19,6 +19,7 @@ import tyro
 from .._io import even_subsample
 
 if TYPE_CHECKING:
+    from ..paths import PackedFiles
     from ..sim import SimConfig
 
 
@@ -37,6 +38,9 @@ class HoldtestArgs:
     seed: int = 0
     workers: int = 1
     """Processes replaying objects in parallel; the rates do not depend on it."""
+    ray: str | None = None
+    """``auto`` or a Ray cluster's ADDRESS (host:6379): replay the (hand, object) groups on that cluster
+    (``--workers`` is then unused). Default: local processes."""
     json: Annotated[bool, tyro.conf.arg(name="json")] = False
 
 
@@ -107,12 +111,14 @@ def replay(
     seed: int = 0,
     progress: bool = True,
     workers: int = 1,
+    ray: str | None = None,
 ) -> dict:
     """Re-run the hold test on a data set's stored stable grasps; per-hand success rates and reasons.
-    ``workers`` > 1 replays the (hand, object) groups in that many processes (same figures). A strict replay
-    refuses a set whose labels the current strict version would not give
-    (:func:`~machagrasp.data.strict_label_version`): a strict 2 set of hands without prismatic joints
-    replays under strict 3, one with a prismatic hand must be relabelled first."""
+    ``workers`` > 1 replays the (hand, object) groups in that many processes, ``ray`` on the Ray cluster at
+    that address, with the hands' and objects' files sent along (same figures). A strict replay refuses a set
+    whose labels the current strict version would not give (:func:`~machagrasp.data.strict_label_version`):
+    a strict 2 set of hands without prismatic joints replays under strict 3, one with a prismatic hand must be
+    relabelled first."""
     from tqdm import tqdm
 
     from ..procs import map_unordered
@@ -127,27 +133,11 @@ def replay(
         strict_label_version(manifest, data, fix=RELABEL)
     version = PROTOCOL_VERSIONS[check_protocol(protocol)]
     cfg = SimConfig(protocol=protocol)  # type: ignore[arg-type]
-    tasks = []
-    for h, entry in enumerate(grasps.hands):
-        idx = even_subsample(np.nonzero(grasps.hand_index == h)[0], limit)
-        for o in dict.fromkeys(int(x) for x in grasps.object_index[idx]):  # objects in first-seen order
-            sel = idx[grasps.object_index[idx] == o]
-            tasks.append(
-                _Task(
-                    h,
-                    entry["source"],
-                    o,
-                    str(grasps.object_ids[o]),
-                    grasps.T_object_wrist[sel],
-                    grasps.q[sel],
-                    cfg,
-                    perturb,
-                    seed,
-                )
-            )
+    tasks = _replay_tasks(grasps, limit, cfg, perturb, seed)
     parts: list[_Part] = []
     bar = tqdm(total=sum(len(t.q) for t in tasks), disable=not progress, unit="grasp", desc=protocol)
-    for part in map_unordered(_replay_task, tasks, workers):
+    files = _pack_replay(grasps) if ray is not None else None
+    for part in map_unordered(_replay_task, tasks, workers, ray=ray, files=files):
         parts.append(part)
         bar.update(part.n)
     bar.close()
@@ -177,6 +167,40 @@ def replay(
     return out
 
 
+def _replay_tasks(grasps: Any, limit: int | None, cfg: SimConfig, perturb: bool, seed: int) -> list[_Task]:
+    """One task per (hand, object) of the loaded grasps, with at most ``limit`` stable grasps per hand spread
+    evenly over the set."""
+    tasks: list[_Task] = []
+    for h, entry in enumerate(grasps.hands):
+        idx = even_subsample(np.nonzero(grasps.hand_index == h)[0], limit)
+        for o in dict.fromkeys(int(x) for x in grasps.object_index[idx]):  # objects in first-seen order
+            sel = idx[grasps.object_index[idx] == o]
+            tasks.append(
+                _Task(
+                    h,
+                    entry["source"],
+                    o,
+                    str(grasps.object_ids[o]),
+                    grasps.T_object_wrist[sel],
+                    grasps.q[sel],
+                    cfg,
+                    perturb,
+                    seed,
+                )
+            )
+    return tasks
+
+
+def _pack_replay(grasps: Any) -> PackedFiles:
+    """The hands' and objects' files cluster workers need to replay the loaded grasps."""
+    from ..hand import pack_hands
+    from ..objects import pack_objects
+
+    return pack_hands(h["source"] for h in grasps.hands).merged(
+        pack_objects(str(o) for o in grasps.object_ids)
+    )
+
+
 def holdtest_main(argv: list[str]) -> int:
     from ..sim import PROTOCOLS
 
@@ -191,6 +215,7 @@ def holdtest_main(argv: list[str]) -> int:
             seed=args.seed,
             progress=not args.json,
             workers=args.workers,
+            ray=args.ray,
         )
         for p in protocols
     }
