@@ -16,8 +16,11 @@ from .selection import ScoredConfig, synthesise_scored
 
 
 def load_generator(path: str) -> MachaGrasp:
-    """The grasp network of a checkpoint (what the scored synthesis's workers call)."""
-    return MachaGrasp.from_checkpoint(path)
+    """The grasp network of a checkpoint (what the scored synthesis's and the selection's workers call; on a
+    Ray worker, from its copy of the driver's file)."""
+    from .paths import local_file
+
+    return MachaGrasp.from_checkpoint(local_file(path))
 
 
 @dataclass(frozen=True)
@@ -107,6 +110,9 @@ class EvaluateSelectionArgs:
     beside: tuple[Literal["paper", "dro"], ...] = ()
     """Protocols every candidate is also hold-tested under, to judge the rankers on their verdicts beside
     strict's (with ``--from-candidates``, only the verdicts the file lacks are made)."""
+    ray: str | None = None
+    """``auto`` or a Ray cluster's ADDRESS (host:6379): run the units on that cluster (``--workers`` is then
+    unused), with the checkpoint's, hands' and objects' files sent along."""
 
 
 def evaluate_selection_main(argv: list[str]) -> int:
@@ -139,13 +145,19 @@ def evaluate_selection_main(argv: list[str]) -> int:
     job = SelectionJob(str(args.checkpoint), args.proposals, args.prior, args.seed, beside=tuple(args.beside))
     if args.from_candidates is not None:
         units = rescore(
-            load_candidates(args.from_candidates), str(args.checkpoint), load_generator, workers=args.workers
+            load_candidates(args.from_candidates),
+            str(args.checkpoint),
+            load_generator,
+            workers=args.workers,
+            ray=args.ray,
         )
-        units = add_beside(units, args.beside, workers=args.workers)
+        units = add_beside(units, args.beside, workers=args.workers, ray=args.ray)
     else:
-        units = run_selection(job, {h: ids for h in args.hands}, load_generator, workers=args.workers)
+        units = run_selection(
+            job, {h: ids for h in args.hands}, load_generator, workers=args.workers, ray=args.ray
+        )
     repro = run_reproduction(
-        job, args.data, args.hands, args.reproduction, load_generator, workers=args.workers
+        job, args.data, args.hands, args.reproduction, load_generator, workers=args.workers, ray=args.ray
     )
     per_hand = summarise_selection(units)
     out = {

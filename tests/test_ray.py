@@ -1,7 +1,7 @@
 """The Ray backend (``--ray auto|ADDRESS``) on a local two-node cluster started here: a synthesis that matches
 the local one bit for bit, survives a worker killed mid-task and a driver killed mid-run, and records both
-nodes at work; hold tests and an evaluation with the local figures; an unreachable address. (No Ray without
-the flag, and the packed files, are tested in test_shared_helpers.py.)"""
+nodes at work; hold tests, an evaluation and the selection metric with the local figures; an unreachable
+address. (No Ray without the flag, and the packed files, are tested in test_shared_helpers.py.)"""
 
 from __future__ import annotations
 
@@ -242,3 +242,41 @@ def _untimed(x):
     if isinstance(x, dict):
         return {k: _untimed(v) for k, v in x.items() if "seconds" not in k}
     return [_untimed(v) for v in x] if isinstance(x, list) else x
+
+
+@pytest.mark.slow
+def test_the_selection_metric_on_the_cluster_gives_the_local_figures(
+    cluster: str, local_set: Path, tmp_path: Path
+) -> None:
+    """``evaluate-selection --ray``: the same candidates, verdicts, rankings and reproduction with K as in
+    local processes (an untrained network with two hypotheses and an untrained score)."""
+    import dataclasses
+
+    import torch
+
+    from machagrasp.checkpoint import save_checkpoint
+    from machagrasp.model import MachaGraspNet, ModelConfig, ScoreConfig, SuccessScore
+    from machagrasp.selection import FEATURE_NAMES
+
+    torch.manual_seed(0)
+    cfg = ModelConfig.cpu()
+    cfg = dataclasses.replace(cfg, amplitude=dataclasses.replace(cfg.amplitude, n_hypotheses=2))
+    net = MachaGraspNet(cfg)
+    net.cfg = dataclasses.replace(cfg, score=ScoreConfig(len(FEATURE_NAMES)))
+    net.score = SuccessScore(
+        net.cfg.score, morph_dim=cfg.morphology.morph_dim, obj_dim=cfg.pointnet.out_dim, d_max=24
+    )
+    ckpt = tmp_path / "scored.safetensors"
+    save_checkpoint(ckpt, net, {"name": "K2", "loss": "kal", "n_points": 1024})
+    args = [
+        *("evaluate-selection", "--checkpoint", str(ckpt), "--data", str(local_set), "--hands", "barrett"),
+        *("--max-objects", "1", "--proposals", "2", "--prior", "1", "--reproduction", "2", "--workers", "1"),
+    ]
+    out = {}
+    for where in ("local", "ray"):
+        flag = ["--ray", cluster] if where == "ray" else []
+        assert main([*args, "--out", str(tmp_path / f"{where}.json"), *flag]) == 0
+        out[where] = _untimed(json.loads((tmp_path / f"{where}.json").read_text()))
+    for key in ("per_hand", "reproduction"):
+        assert out["local"][key] == out["ray"][key], key
+    assert out["local"]["reproduction"]["barrett"]["network"]["n"] == 2

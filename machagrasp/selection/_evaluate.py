@@ -13,8 +13,9 @@ from __future__ import annotations
 
 import time
 import zlib
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -216,6 +217,17 @@ METHODS: dict[str, tuple[tuple[int, ...], int | None]] = {
 """The candidate pools every ranker is judged on (sources by code, members per source)."""
 
 
+def cluster_files(checkpoint: str | None, hands: Iterable[str], object_ids: Iterable[str]) -> Any:
+    """What a Ray cluster's workers need of a selection job: the checkpoint's, the hands' and the objects'
+    files (a :class:`~machagrasp.paths.PackedFiles`), so that no task reads a path of this machine."""
+    from ..hand import pack_hands
+    from ..objects import pack_objects
+    from ..paths import PackedFiles
+
+    own = PackedFiles.of({checkpoint: Path(checkpoint)}) if checkpoint else PackedFiles()
+    return own.merged(pack_hands(dict.fromkeys(hands)), pack_objects(dict.fromkeys(object_ids)))
+
+
 def _verdicts(tester: Any, T: np.ndarray, q: np.ndarray, protocol: str) -> np.ndarray:
     return np.array([bool(tester.run(T[i], q[i], protocol=protocol).success) for i in range(len(q))])
 
@@ -242,9 +254,11 @@ def add_beside(
     *,
     workers: int = 2,
     progress: bool = True,
+    ray: str | None = None,
 ) -> dict[str, list[dict[str, np.ndarray]]]:
     """The units with every candidate's verdict under each of ``protocols`` too (``success_<protocol>``),
-    hold-testing only the ones a unit does not hold yet (an earlier run's candidates file keeps its own)."""
+    hold-testing only the ones a unit does not hold yet (an earlier run's candidates file keeps its own);
+    in ``workers`` processes, or on the Ray cluster at ``ray``."""
     from tqdm import tqdm
 
     from ..procs import map_unordered, single_thread_worker
@@ -257,7 +271,12 @@ def add_beside(
                 tasks.append((h, u, missing))
     new: dict[tuple[str, str], dict[str, np.ndarray]] = {}
     bar = tqdm(total=len(tasks), desc="protocols beside", unit="object", disable=not progress or not tasks)
-    for h, oid, v in map_unordered(_beside_task, tasks, workers, initializer=single_thread_worker):
+    files = (
+        cluster_files(None, (t[0] for t in tasks), (str(t[1]["object_id"]) for t in tasks)) if ray else None
+    )
+    for h, oid, v in map_unordered(
+        _beside_task, tasks, workers, initializer=single_thread_worker, ray=ray, files=files
+    ):
         new[(h, oid)] = v
         bar.update(1)
     bar.close()
@@ -278,8 +297,10 @@ def run_selection(
     *,
     workers: int = 2,
     progress: bool = True,
+    ray: str | None = None,
 ) -> dict[str, list[dict[str, np.ndarray]]]:
-    """Every (hand, object) unit of ``objects`` (hand spec -> object ids), in ``workers`` processes."""
+    """Every (hand, object) unit of ``objects`` (hand spec -> object ids), in ``workers`` processes or on the
+    Ray cluster at ``ray``."""
     from tqdm import tqdm
 
     from ..procs import map_unordered, single_thread_worker
@@ -287,7 +308,12 @@ def run_selection(
     tasks = [(SelectionTask(job, h, o), loader) for h, ids in objects.items() for o in ids]
     out: dict[str, list[dict[str, np.ndarray]]] = {h: [] for h in objects}
     bar = tqdm(total=len(tasks), desc="selection", unit="object", disable=not progress)
-    for task, unit in map_unordered(_unit_task, tasks, workers, initializer=single_thread_worker):
+    files = None
+    if ray is not None:
+        files = cluster_files(job.checkpoint, objects, (o for ids in objects.values() for o in ids))
+    for task, unit in map_unordered(
+        _unit_task, tasks, workers, initializer=single_thread_worker, ray=ray, files=files
+    ):
         unit["object_id"] = np.array(task.object_id)
         out[task.hand].append(unit)
         bar.update(1)
@@ -428,8 +454,9 @@ def run_reproduction(
     *,
     workers: int = 2,
     progress: bool = True,
+    ray: str | None = None,
 ) -> dict[str, Any]:
-    """Reproduction with K: at ``per_hand`` stored wrist poses per hand of the test ``data`` (spread evenly,
+    """Reproduction with K (in ``workers`` processes, or on the Ray cluster at ``ray``): at ``per_hand`` stored wrist poses per hand of the test ``data`` (spread evenly,
     as ``evaluate`` picks them), the success of the score's top candidate of each pool
     (:func:`reproduction_unit`), with Wilson intervals (:mod:`machagrasp.stats`)."""
     from tqdm import tqdm
@@ -452,8 +479,14 @@ def run_reproduction(
             tasks.append((job, spec, str(g.object_ids[o]), g.T_object_wrist[sel], loader))
     results: dict[int, dict[str, np.ndarray]] = {}
     bar = tqdm(total=len(tasks), desc="reproduction with K", unit="object", disable=not progress)
+    files = cluster_files(job.checkpoint, hands, (t[2] for t in tasks)) if ray is not None else None
     for i, res in map_unordered(
-        _keyed_reproduction, list(enumerate(tasks)), workers, initializer=single_thread_worker
+        _keyed_reproduction,
+        list(enumerate(tasks)),
+        workers,
+        initializer=single_thread_worker,
+        ray=ray,
+        files=files,
     ):
         results[i] = res
         bar.update(1)
@@ -503,9 +536,11 @@ def rescore(
     *,
     workers: int = 2,
     progress: bool = True,
+    ray: str | None = None,
 ) -> dict[str, list[dict[str, np.ndarray]]]:
     """The same candidates and verdicts with the probabilities of another scored checkpoint: judge a new
-    score on stored verdicts, without a hold test."""
+    score on stored verdicts, without a hold test (in ``workers`` processes, or on the Ray cluster at
+    ``ray``)."""
     from tqdm import tqdm
 
     from ..procs import map_unordered, single_thread_worker
@@ -513,7 +548,12 @@ def rescore(
     tasks = [(h, u, checkpoint, loader) for h, us in units.items() for u in us if int(u["n_proposals"]) > 0]
     scores: dict[tuple[str, str], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
     bar = tqdm(total=len(tasks), desc="rescoring", unit="object", disable=not progress)
-    for h, oid, p, m, ok in map_unordered(_rescore_task, tasks, workers, initializer=single_thread_worker):
+    files = None
+    if ray is not None:
+        files = cluster_files(checkpoint, (t[0] for t in tasks), (str(t[1]["object_id"]) for t in tasks))
+    for h, oid, p, m, ok in map_unordered(
+        _rescore_task, tasks, workers, initializer=single_thread_worker, ray=ray, files=files
+    ):
         scores[(h, oid)] = (p, m, ok)
         bar.update(1)
     bar.close()
