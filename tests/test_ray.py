@@ -246,28 +246,11 @@ def _untimed(x):
 
 @pytest.mark.slow
 def test_the_selection_metric_on_the_cluster_gives_the_local_figures(
-    cluster: str, local_set: Path, tmp_path: Path
+    cluster: str, local_set: Path, scored_checkpoint: Path, tmp_path: Path
 ) -> None:
     """``evaluate-selection --ray``: the same candidates, verdicts, rankings and reproduction with K as in
     local processes (an untrained network with two hypotheses and an untrained score)."""
-    import dataclasses
-
-    import torch
-
-    from machagrasp.checkpoint import save_checkpoint
-    from machagrasp.model import MachaGraspNet, ModelConfig, ScoreConfig, SuccessScore
-    from machagrasp.selection import FEATURE_NAMES
-
-    torch.manual_seed(0)
-    cfg = ModelConfig.cpu()
-    cfg = dataclasses.replace(cfg, amplitude=dataclasses.replace(cfg.amplitude, n_hypotheses=2))
-    net = MachaGraspNet(cfg)
-    net.cfg = dataclasses.replace(cfg, score=ScoreConfig(len(FEATURE_NAMES)))
-    net.score = SuccessScore(
-        net.cfg.score, morph_dim=cfg.morphology.morph_dim, obj_dim=cfg.pointnet.out_dim, d_max=24
-    )
-    ckpt = tmp_path / "scored.safetensors"
-    save_checkpoint(ckpt, net, {"name": "K2", "loss": "kal", "n_points": 1024})
+    ckpt = scored_checkpoint
     args = [
         *("evaluate-selection", "--checkpoint", str(ckpt), "--data", str(local_set), "--hands", "barrett"),
         *("--max-objects", "1", "--proposals", "2", "--prior", "1", "--reproduction", "2", "--workers", "1"),

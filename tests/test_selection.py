@@ -128,25 +128,6 @@ def test_judge_scores_rankers_on_the_same_verdicts() -> None:
     assert 0.0 <= m["all / random"]["top1"] <= 1.0
 
 
-@pytest.fixture(scope="module")
-def scored_checkpoint(tmp_path_factory) -> Path:
-    """An untrained cpu-preset network with two hypotheses and an (untrained) success score."""
-    from machagrasp.model import ScoreConfig, SuccessScore
-    from machagrasp.selection import FEATURE_NAMES
-
-    torch.manual_seed(0)
-    cfg = ModelConfig.cpu()
-    cfg = dataclasses.replace(cfg, amplitude=dataclasses.replace(cfg.amplitude, n_hypotheses=2))
-    net = MachaGraspNet(cfg)
-    net.cfg = dataclasses.replace(cfg, score=ScoreConfig(len(FEATURE_NAMES)))
-    net.score = SuccessScore(
-        net.cfg.score, morph_dim=cfg.morphology.morph_dim, obj_dim=cfg.pointnet.out_dim, d_max=24
-    )
-    path = tmp_path_factory.mktemp("scored") / "scored.safetensors"
-    save_checkpoint(path, net, {"name": "K2", "loss": "kal", "n_points": 1024})
-    return path
-
-
 def test_best_ranks_without_running_physics(monkeypatch, scored_checkpoint) -> None:
     """best() proposes, generates, decodes and scores without stepping the simulator; each grasp carries
     its calibrated probability, and the top five come from at least three wrist poses."""

@@ -431,30 +431,6 @@ def test_export_json_mjcf_gallery_and_python(tab: Page, viewer: GraspViewer, tmp
     assert tab.errors == []
 
 
-@pytest.fixture(scope="module")
-def scored_checkpoint(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """An untrained cpu-preset network with two hypotheses and an (untrained) success score."""
-    import dataclasses
-
-    import torch
-
-    from machagrasp.checkpoint import save_checkpoint
-    from machagrasp.model import MachaGraspNet, ModelConfig, ScoreConfig, SuccessScore
-    from machagrasp.selection import FEATURE_NAMES
-
-    torch.manual_seed(0)
-    cfg = ModelConfig.cpu()
-    cfg = dataclasses.replace(cfg, amplitude=dataclasses.replace(cfg.amplitude, n_hypotheses=2))
-    net = MachaGraspNet(cfg)
-    net.cfg = dataclasses.replace(cfg, score=ScoreConfig(len(FEATURE_NAMES)))
-    net.score = SuccessScore(
-        net.cfg.score, morph_dim=cfg.morphology.morph_dim, obj_dim=cfg.pointnet.out_dim, d_max=24
-    )
-    path = tmp_path_factory.mktemp("scored") / "scored.safetensors"
-    save_checkpoint(path, net, {"name": "K2", "loss": "kal", "n_points": 1024})
-    return path
-
-
 def hand_colours(viewer: GraspViewer) -> list[list[tuple[int, ...]]]:
     """The main hand's colour of every drawn visual, link by link."""
     drawing = viewer.slots["primary"].drawing

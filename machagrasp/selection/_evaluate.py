@@ -13,9 +13,8 @@ from __future__ import annotations
 
 import time
 import zlib
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -23,6 +22,7 @@ import numpy as np
 from ._candidates import GENERATORS, decode_mode, generate_candidates
 from ._features import contact_features
 from ._rank import FEATURE_POINTS, placement_ok, rank, score_candidates
+from ._scored import cluster_files
 
 ORACLE = len(GENERATORS)
 """The oracle's generator code in a candidates table (after :data:`GENERATORS`)."""
@@ -215,17 +215,6 @@ METHODS: dict[str, tuple[tuple[int, ...], int | None]] = {
     "closing oracle": ((ORACLE,), None),
 }
 """The candidate pools every ranker is judged on (sources by code, members per source)."""
-
-
-def cluster_files(checkpoint: str | None, hands: Iterable[str], object_ids: Iterable[str]) -> Any:
-    """What a Ray cluster's workers need of a selection job: the checkpoint's, the hands' and the objects'
-    files (a :class:`~machagrasp.paths.PackedFiles`), so that no task reads a path of this machine."""
-    from ..hand import pack_hands
-    from ..objects import pack_objects
-    from ..paths import PackedFiles
-
-    own = PackedFiles.of({checkpoint: Path(checkpoint)}) if checkpoint else PackedFiles()
-    return own.merged(pack_hands(dict.fromkeys(hands)), pack_objects(dict.fromkeys(object_ids)))
 
 
 def _verdicts(tester: Any, T: np.ndarray, q: np.ndarray, protocol: str) -> np.ndarray:

@@ -21,7 +21,7 @@ from __future__ import annotations
 import hashlib
 import time
 import zlib
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -303,6 +303,17 @@ def synthesise_scored(
     return scored_summary(out)
 
 
+def cluster_files(checkpoint: str | None, hands: Iterable[str], object_ids: Iterable[str]) -> Any:
+    """What a Ray cluster's workers need of a selection job: the checkpoint's, the hands' and the objects'
+    files (a :class:`~machagrasp.paths.PackedFiles`), so that no task reads a path of this machine."""
+    from ..hand import pack_hands
+    from ..objects import pack_objects
+    from ..paths import PackedFiles
+
+    own = PackedFiles.of({checkpoint: Path(checkpoint)}) if checkpoint else PackedFiles()
+    return own.merged(pack_hands(dict.fromkeys(hands)), pack_objects(dict.fromkeys(object_ids)))
+
+
 def _iter_shards(
     loader: Loader, out: Path, manifest: dict[str, Any], todo: list[int], workers: int, ray: str | None
 ) -> Iterator[dict[str, Any]]:
@@ -313,13 +324,8 @@ def _iter_shards(
         tasks = [(loader, str(out), manifest, i) for i in todo]
         yield from map_unordered(_shard_task, tasks, workers, initializer=single_thread_worker)
         return
-    from ..hand import pack_hands
-    from ..objects import pack_objects
-    from ..paths import PackedFiles
-
-    checkpoint = manifest["config"]["checkpoint"]
-    files = PackedFiles.of({checkpoint: Path(checkpoint)}).merged(
-        pack_hands(h["spec"] for h in manifest["hands"]), pack_objects(manifest["object_ids"])
+    files = cluster_files(
+        manifest["config"]["checkpoint"], (h["spec"] for h in manifest["hands"]), manifest["object_ids"]
     )
     tasks_ = [(loader, manifest, i) for i in todo]
     for index, arrays in map_unordered(

@@ -24,7 +24,7 @@ from .._io import atomic_write_json
 from ..data import REASON_CODE
 from ..errors import DataError
 from ._features import FEATURE_NAMES, N_FEATURES, contact_features
-from ._scored import GENERATORS, load_scored
+from ._scored import GENERATORS, cluster_files, load_scored
 
 FEATURE_POINTS = 1024
 """Surface points (with normals) the contact features are computed on."""
@@ -107,13 +107,7 @@ def candidate_features(
         for g in groups
     ]
     out = np.zeros((len(T), N_FEATURES), dtype=np.float32)
-    files = None
-    if ray is not None:
-        from ..hand import pack_hands
-        from ..objects import pack_objects
-
-        specs = dict.fromkeys(t[0] for t in tasks)
-        files = pack_hands(specs).merged(pack_objects(dict.fromkeys(t[1] for t in tasks)))
+    files = cluster_files(None, (t[0] for t in tasks), (t[1] for t in tasks)) if ray is not None else None
     results = list(
         tqdm(
             map_unordered(
