@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, Protocol
 
-from machagrasp.adapt import AdaptFolder
+from machagrasp.adapt import AdaptFolder, method_labels
 from machagrasp.errors import MachaGraspError
 from machagrasp.export import hand_config_path, hand_config_toml, save_hand_config
 from machagrasp.hand import HandConfig, HandModel
@@ -37,11 +37,12 @@ QUICK: tuple[str, ...] = (
     "--min-grasps", "30",
     "--epochs", "15",
     "--calibration-grasps", "30",
+    "--choice-objects", "procedural:6,98",
     "--eval-objects", "procedural:6,99",
     "--eval-proposals", "6",
 )  # fmt: skip
 """A short run: 40 few-shot objects (up to 6 stable grasps of 12 proposals each), 15 epochs, 30 calibration
-grasps, 6 held-out objects x 6 wrist proposals (a fraction of the default run's work)."""
+grasps, 6 choice and 6 report objects x 6 wrist proposals (a fraction of the default run's work)."""
 
 SIZES: dict[str, tuple[str, ...]] = {"Quick": QUICK, "Standard": ()}
 """The panel's run sizes -> ``machagrasp adapt`` options (Standard: the command's defaults)."""
@@ -145,15 +146,14 @@ def hand_spec(hand: HandModel, origin: HandOrigin, out: Path) -> str:
 
 
 def figures_markdown(result: dict[str, Any]) -> str:
-    """The before/after hold-test figures of an adapt summary (``machagrasp adapt --json``), as markdown."""
+    """The before/after hold-test figures of an adapt summary (``machagrasp adapt --json``), with the choice
+    between the fine-tuned and the base checkpoint, as markdown."""
     ev = result["evaluation"]
-    base_kind = "trained on this hand" if result.get("base_trained_on_hand") else "zero-shot"
-    labels = {
-        "before": f"before: {result.get('base_name', 'base')} ({base_kind})",
-        "after": f"after: {result.get('adapted_name', 'adapted')} (adapted)",
-        "oracle": "closing oracle (reference)",
-    }
-    lines = [
+    labels = method_labels(result)
+    lines = []
+    if result.get("choice"):
+        lines += [f"**Choice** ({result.get('choice_objects', '')}): {result['choice']}", ""]
+    lines += [
         f"**Held-out objects** ({result.get('eval_objects', '')}): {ev['objects']} objects, {ev['poses']} "
         "wrist proposals, the same for every row; strict hold test",
         "",
@@ -201,6 +201,11 @@ def use_adapted(host: ModelHost, outcome: AdaptOutcome) -> str:
             f"The hand changed while it ran: show **{req.label}** again and load `{ckpt}` in the Model panel."
         )
     host.use_checkpoints(ckpt, base)  # read again: a rerun rewrote the file
+    if (outcome.result or {}).get("kept") == "base":
+        return (
+            "The base checkpoint was kept (fine-tuning did not hold more on the choice objects): the main "
+            "and the compare hand both show it."
+        )
     return "Main hand: the adapted checkpoint; compare hand: the base one (before)."
 
 

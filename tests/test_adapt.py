@@ -10,14 +10,18 @@ import shutil
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from machagrasp.checkpoint import read_meta
 from machagrasp.cli import main as cli_main
 from machagrasp.hand import load_hand
+from machagrasp.paths import static_assets
 
 HAND = "robotiq3f"
 """A bundled hand the shipped base checkpoint was not trained on."""
+BASE = static_assets() / "checkpoints" / "kal.safetensors"
+"""adapt's default base checkpoint."""
 
 TINY = [
     "--hand", HAND,
@@ -32,6 +36,7 @@ TINY = [
     "--calibration-grasps", "4",
     "--margins", "0",
     "--refine-bands", "0", "2",
+    "--choice-objects", "procedural:3,98",
     "--eval-objects", "procedural:2,99",
     "--eval-proposals", "3",
     "--workers", "1",
@@ -73,13 +78,13 @@ def test_every_stage_leaves_its_output(tiny_run):
     assert manifest["config"]["preshapes"] == 1 and manifest["hands"][0]["urdf_hash"] == hand.urdf_hash
     assert len(list((out / "data" / "shards").glob("*.npz"))) == manifest["n_shards"] == 2
     assert (out / "finetune" / "best.safetensors").is_file()
-    meta = read_meta(out / "adapted.safetensors")
+    meta = read_meta(out / "finetuned.safetensors")
     assert meta["hands"] == [HAND] and "few-shot" in meta["name"]
     calibration = json.loads((out / "calibration.json").read_text())
     assert meta["calibration"]["best_label"] == calibration["best_label"]
     assert set(meta["decode_per_hand"]) == {hand.urdf_hash}
     record = json.loads((out / "adapt.json").read_text())
-    assert list(record["stages"]) == ["synthesis", "finetune", "calibration", "evaluation"]
+    assert list(record["stages"]) == ["synthesis", "finetune", "calibration", "choice", "evaluation"]
     for entry in record["stages"].values():
         assert entry["wall_s"] > 0 and entry["cpu_s"] >= 0
     assert record["stages"]["synthesis"]["generator"] == "single-pre-shape oracle"
@@ -97,11 +102,13 @@ def test_before_and_after_are_tested_at_the_same_poses(tiny_run):
     ev = json.loads((out / "evaluation.json").read_text())
     assert [r["object"] for r in ev["per_object"]] == _held_out_ids()
     methods = ev["summary"]["methods"]
-    assert set(methods) == {"before", "after", "oracle"}
+    assert set(methods) == {"before", "after", "finetuned", "oracle"}
     n = ev["summary"]["poses"]
     assert n == sum(r["poses"] for r in ev["per_object"]) > 0
+    kept = {"base": "before", "finetuned": "finetuned"}[ev["summary"]["kept"]]
     for r in ev["per_object"]:
-        assert len(r["before"]["success"]) == len(r["after"]["success"]) == len(r["oracle"]["success"])
+        assert len(r["before"]["success"]) == len(r["finetuned"]["success"]) == len(r["oracle"]["success"])
+        assert r["after"] == r[kept]
     for m in methods.values():
         assert (
             m["n"] == n
@@ -114,11 +121,15 @@ def test_before_and_after_are_tested_at_the_same_poses(tiny_run):
     assert ev["summary"]["paired"]["gained"] == gained
 
 
-def _held_out_ids() -> list[str]:
+def _ids(spec: str) -> list[str]:
     from machagrasp.adapt import TRAIN_FAMILIES
     from machagrasp.data._objects import object_ids_for
 
-    return object_ids_for("procedural:2,99", TRAIN_FAMILIES)
+    return object_ids_for(spec, TRAIN_FAMILIES)
+
+
+def _held_out_ids() -> list[str]:
+    return _ids("procedural:2,99")
 
 
 def test_the_table_names_the_checkpoint_and_the_counts(tiny_run):
@@ -131,7 +142,9 @@ def test_the_table_names_the_checkpoint_and_the_counts(tiny_run):
         line = next(v for k, v in lines.items() if k.startswith(label))
         assert f"{methods[key]['successes']}/{methods[key]['n']}" in line, line
     assert "zero-shot on this hand" in stdout and "single-pre-shape oracle" in stdout
-    for stage in ("synthesis", "finetune", "calibration", "evaluation", "total"):
+    choice = json.loads((out / "choice.json").read_text())["choice"]
+    assert f"choice (procedural:3,98): {choice['reason']}" in stdout
+    for stage in ("synthesis", "finetune", "calibration", "choice", "evaluation", "total"):
         assert any(line.split()[:1] == [stage] for line in stdout.splitlines()), stage
 
 
@@ -139,7 +152,7 @@ def test_a_second_run_skips_every_finished_stage(run_copy):
     before = _mtimes(run_copy)
     code, stdout, stderr = _adapt(run_copy)
     assert code == 0, stderr[-2000:]
-    assert stdout.count("(done before)") == 4 and stdout.count("(done before this run)") == 4
+    assert stdout.count("(done before)") == 5 and stdout.count("(done before this run)") == 5
     after = _mtimes(run_copy)
     assert {k: v for k, v in after.items() if k != "adapt.json"} == {
         k: v for k, v in before.items() if k != "adapt.json"
@@ -153,7 +166,7 @@ def test_a_missing_evaluation_is_rerun_alone_and_reproduced(run_copy):
     ckpt_mtime = (run_copy / "adapted.safetensors").stat().st_mtime_ns
     code, stdout, stderr = _adapt(run_copy)
     assert code == 0, stderr[-2000:]
-    assert stdout.count("(done before)") == 3
+    assert stdout.count("(done before)") == 4
     assert (run_copy / "adapted.safetensors").stat().st_mtime_ns == ckpt_mtime
     assert json.loads((run_copy / "evaluation.json").read_text())["per_object"] == old["per_object"]
 
@@ -173,7 +186,8 @@ def test_too_few_stable_grasps_stop_before_fine_tuning(run_copy):
 @pytest.mark.parametrize(
     ("extra", "words"),
     [
-        (["--eval-objects", "procedural:6,2"], "also few-shot objects"),
+        (["--eval-objects", "procedural:6,2"], "objects of --eval-objects are also objects of --objects"),
+        (["--choice-objects", "procedural:2,99"], "of --eval-objects are also objects of --choice-objects"),
         (["--objects", "procedural:6,1"], "no validation object"),
         (["--epochs", "0"], "--epochs must be at least 1"),
         (["--refine-bands", "3", "2"], "min_depth < tolerance"),
@@ -198,8 +212,127 @@ def test_predict_loads_the_adapted_checkpoint(tiny_run, capsys):
     hand = load_hand(HAND)
     assert printed["checkpoint"] == str(ckpt) and printed["model"] == read_meta(ckpt)["name"]
     assert len(printed["predictions"]) == 2 and all(len(p["q"]) == hand.dof for p in printed["predictions"])
-    model = MachaGrasp.from_checkpoint(ckpt)
-    assert model.decode_mode(hand).label == read_meta(ckpt)["calibration"]["best_label"]
+    finetuned = out / "finetuned.safetensors"
+    model = MachaGrasp.from_checkpoint(finetuned)
+    assert model.decode_mode(hand).label == read_meta(finetuned)["calibration"]["best_label"]
+
+
+def _tensors(path: Path) -> dict:
+    from safetensors.torch import load_file
+
+    return load_file(str(path))
+
+
+def _same_weights(a: Path, b: Path) -> bool:
+    ta, tb = _tensors(a), _tensors(b)
+    return ta.keys() == tb.keys() and all(bool((ta[k] == tb[k]).all()) for k in ta)
+
+
+def test_the_result_is_the_checkpoint_the_choice_kept(tiny_run):
+    """adapted.safetensors holds the kept checkpoint's weights and the decision; the decision follows from
+    the choice objects' paired verdicts."""
+    from machagrasp.adapt._choice import choose
+    from machagrasp.adapt._heldout import successes
+
+    out, _ = tiny_run
+    recorded = json.loads((out / "choice.json").read_text())
+    per_object = recorded["per_object"]
+    assert [r["object"] for r in per_object] == _ids("procedural:3,98")
+    assert not set(_ids("procedural:3,98")) & set(_held_out_ids())
+    again = choose(successes(per_object, "base"), successes(per_object, "finetuned"), len(per_object))
+    assert again.record() == recorded["choice"]
+    kept = out / "finetuned.safetensors" if again.kept == "finetuned" else BASE
+    assert _same_weights(out / "adapted.safetensors", kept)
+    meta = read_meta(out / "adapted.safetensors")
+    assert meta["adapt_choice"]["kept"] == again.kept and meta["adapt_choice"]["reason"] == again.reason
+    assert meta["name"] == read_meta(kept)["name"]
+
+
+def test_a_fine_tuned_checkpoint_that_holds_fewer_is_discarded(run_copy):
+    """A fine-tuned checkpoint made worse (its calibrated decode replaced by none, so its articulations are the
+    network's alone): the choice stage reruns, keeps the base, and says so; the report's "after" is the base."""
+    from machagrasp.checkpoint import load_checkpoint, save_checkpoint
+
+    hand = load_hand(HAND)
+    net, meta = load_checkpoint(run_copy / "finetuned.safetensors")
+    alone = {"margin": 0.0, "refine": False, "min_depth": 0.0, "tolerance": 0.002}
+    meta = {**meta, "decode_margin": 0.0, "refine": False, "decode_per_hand": {hand.urdf_hash: alone}}
+    save_checkpoint(run_copy / "finetuned.safetensors", net, meta)
+    (run_copy / "adapted.safetensors").unlink()
+    code, stdout, stderr = _adapt(run_copy)
+    assert code == 0, stderr[-2000:]
+    assert stdout.count("(done before)") == 3  # synthesis, fine-tuning, calibration
+    choice = json.loads((run_copy / "choice.json").read_text())["choice"]
+    assert choice["kept"] == "base" and choice["finetuned"] < choice["base"], choice
+    assert "kept the base checkpoint, the fine-tuned one holds fewer" in stdout
+    assert _same_weights(run_copy / "adapted.safetensors", BASE)
+    ev = json.loads((run_copy / "evaluation.json").read_text())["summary"]
+    assert ev["kept"] == "base" and ev["methods"]["after"] == ev["methods"]["before"]
+    assert ev["paired"] == {"gained": 0, "lost": 0}
+    assert "after: KAL (kept: the base)" in stdout and "fine-tuned (discarded)" in stdout
+
+
+def test_the_choice_keeps_the_fine_tuned_checkpoint_only_where_it_holds_more_beyond_chance():
+    from machagrasp.adapt._choice import choose, sign_test
+
+    base = np.zeros(40, bool)
+    base[:20] = True
+    better = base.copy()
+    better[20:26] = True  # 6 gained, 0 lost: p = 1/64
+    c = choose(base, better, 5)
+    assert (c.kept, c.gained, c.lost, c.base, c.finetuned, c.poses) == ("finetuned", 6, 0, 20, 26, 40)
+    assert c.reason.startswith("kept the fine-tuned checkpoint") and "6 gained, 0 lost" in c.reason
+    assert c.p_value == pytest.approx(1 / 64, abs=1e-4)
+    slightly = base.copy()
+    slightly[20:24] = True  # 4 gained, 0 lost: p = 1/16, within chance
+    c = choose(base, slightly, 5)
+    assert c.kept == "base" and "holds more, but within chance (p = 0.0625" in c.reason
+    swapped = base.copy()
+    swapped[0], swapped[20] = False, True  # 1 gained, 1 lost
+    assert choose(base, swapped, 5).kept == "base" and "holds no more" in choose(base, swapped, 5).reason
+    worse = base.copy()
+    worse[:5] = False
+    assert choose(base, worse, 5).kept == "base" and "holds fewer" in choose(base, worse, 5).reason
+    assert sign_test(5, 0) == pytest.approx(1 / 32) and sign_test(0, 0) == 1.0
+    assert sign_test(3, 3) == pytest.approx(42 / 64)
+    with pytest.raises(ValueError, match="unequal length"):
+        choose(base, better[:3], 1)
+
+
+def test_the_report_tests_the_poses_evaluate_tests(tiny_run):
+    """``machagrasp evaluate`` with the same seed proposes the same wrist poses on each report object and
+    gets the same verdicts for the base checkpoint as the report's "before" row."""
+    from machagrasp.adapt._heldout import poses_digest
+    from machagrasp.data import cached_object
+    from machagrasp.evaluation._job import Job, Unit, Worker
+    from machagrasp.evaluation._unit import evaluate_unit
+    from machagrasp.predict import MachaGrasp
+    from machagrasp.sim import HoldTester, evaluation_proposals
+
+    out, _ = tiny_run
+    base = BASE
+    job = Job(
+        checkpoints=(("kal", str(base)),),
+        hands={HAND: HAND},
+        baselines={},
+        methods=(),
+        protocols=("strict",),
+        proposals_per_object=3,
+        seed=0,
+        margins=(),
+        threads=1,
+    )
+    worker = Worker(job, models={"kal": MachaGrasp.from_checkpoint(base)})
+    hand = load_hand(HAND)
+    for r in json.loads((out / "evaluation.json").read_text())["per_object"]:
+        unit = Unit(HAND, r["object"], np.zeros((0, 4, 4)), np.zeros((0, hand.dof)), proposals=True)
+        res = evaluate_unit(worker, unit)
+        assert res["n_proposals"] == r["poses"]
+        row = next(x for x in res["records"] if x["method"] == "kal" and x["metric"] == "proposal")
+        assert row["success"].tolist() == r["before"]["success"]
+        obj = cached_object(r["object"])
+        props, _ = evaluation_proposals(HoldTester(hand, obj).scene, obj, r["object"], 3, 0)
+        assert poses_digest(props.T_object_wrist) == r["poses_sha1"]
 
 
 def test_the_epoch_bar_counts_only_complete_log_rows(tmp_path):

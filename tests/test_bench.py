@@ -90,14 +90,14 @@ def test_bench_predict(capsys):
     assert r["torch_threads"] == 1 and r["torch_interop_threads"] >= 1
     assert "untrained" in r["model_source"] or "checkpoint" in r["model_source"]
     assert r["oracle"]["proposals"] == 2
-    # each target's verdict is the measured figure against it
+    # each target's verdict is the reported figure against it, exactly (no rounding gap between them)
     meets = r["meets"]
     assert meets["latency"] == (r["latency_batch1_p90_ms"] <= r["target_latency_ms"])
     assert meets["network_only_latency"] == (
         r["network_only_latency_batch1_ms"] <= r["target_network_only_latency_ms"]
     )
-    assert meets["throughput"] == (r["throughput_grasps_per_second"] >= r["target_throughput"] - 0.05)
-    assert meets["from_mesh"] == (r["from_mesh_ms"] <= r["target_from_mesh_ms"] + 0.005)
+    assert meets["throughput"] == (r["throughput_grasps_per_second"] >= r["target_throughput"])
+    assert meets["from_mesh"] == (r["from_mesh_ms"] <= r["target_from_mesh_ms"])
     assert main(["bench", "predict", "--repeats", "3", "--batch", "8", "--oracle-proposals", "2"]) == 0
     text = capsys.readouterr().out
     assert "p90 (target <= 3 ms)" in text and "batch 1 (target <= 2 ms)" in text and "targets: " in text

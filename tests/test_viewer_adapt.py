@@ -63,7 +63,10 @@ report_done(pf, out / "adapted.safetensors")
 method = lambda k, n: {"n": n, "successes": k, "rate": k / n, "ci95": [0.1, 0.5]}
 print(json.dumps({
     "checkpoint": str(out / "adapted.safetensors"), "hand": opts.hand, "base_name": "KAL",
-    "base_trained_on_hand": False, "adapted_name": "KAL-adapted", "eval_objects": "procedural:2,99",
+    "base_trained_on_hand": False, "adapted_name": "KAL" if mode == "base" else "KAL-adapted",
+    "kept": "base" if mode == "base" else "finetuned",
+    "choice": "kept the base checkpoint" if mode == "base" else "kept the fine-tuned checkpoint",
+    "choice_objects": "procedural:2,98", "eval_objects": "procedural:2,99",
     "stages": {"synthesis": {"wall_s": 1.0}, "finetune": {"wall_s": 2.0}},
     "ran": ["synthesis", "finetune"],
     "evaluation": {"objects": 2, "poses": 12, "paired": {"gained": 4, "lost": 1},
@@ -334,8 +337,9 @@ def test_the_viewer_loads_the_adapted_checkpoint_and_shows_the_figures(viewer, c
     assert viewer.state.compare.checkpoint == kal  # the base, "before", beside the adapted hand
     assert viewer.panels.model.checkpoint.value == str(req.checkpoint)
     p = viewer.panels.adapt
-    assert "| before: KAL (zero-shot) | 3/12 (25%)" in p.result.content
-    assert "| after: KAL-adapted (adapted) | 6/12 (50%)" in p.result.content
+    assert "| before: KAL (base, zero-shot on this hand) | 3/12 (25%)" in p.result.content
+    assert "| after: KAL-adapted (kept: fine-tuned) | 6/12 (50%)" in p.result.content
+    assert "**Choice** (procedural:2,98): kept the fine-tuned checkpoint" in p.result.content
     assert "4 gained, 1 lost" in p.result.content
     assert "adapted in" in p.status.content and "compare hand: the base" in p.status.content
     assert not p.start.disabled and p.cancel.disabled and not p.progress.visible
@@ -343,6 +347,18 @@ def test_the_viewer_loads_the_adapted_checkpoint_and_shows_the_figures(viewer, c
     assert again is not None and again.request.out == req.out  # the same folder, which adapt resumes
     argv = json.loads((req.out / "argv.json").read_text())
     assert argv[argv.index("--checkpoint") + 1] == str(kal)
+
+
+def test_the_viewer_says_when_adapt_kept_the_base(viewer, checkpoints, fake_adapt):
+    kal, _ = checkpoints
+    viewer.load_checkpoint(kal)
+    viewer.adaptation.command = _fake_command(fake_adapt, "base")
+    outcome = viewer.adapt_hand("Quick", wait=True, timeout=30.0)
+    assert outcome is not None and outcome.state == "succeeded", outcome
+    p = viewer.panels.adapt
+    assert "The base checkpoint was kept" in p.status.content
+    assert "| after: KAL (kept: the base) | 6/12 (50%)" in p.result.content
+    assert "| fine-tuned (discarded) |" not in p.result.content  # the summary has no such row
 
 
 def test_the_viewer_refuses_a_second_adaptation_and_cancels(viewer, checkpoints, fake_adapt):

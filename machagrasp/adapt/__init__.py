@@ -7,12 +7,15 @@ Stages, each leaving its output in ``DIR`` and skipped by a rerun that finds it 
    the single-pre-shape oracle (``--preshapes 1``), which fits the time budget; resumable per shard;
 2. **finetune** (``DIR/finetune``, the ``machagrasp finetune`` run folder): the base checkpoint fine-tuned on
    them (object encoder frozen); resumable per epoch;
-3. **calibration** (``DIR/adapted.safetensors``, ``DIR/calibration.json``): the decode mode (opening margin
-   or contact-refinement band) chosen on the few-shot data's validation objects and written into the
+3. **calibration** (``DIR/finetuned.safetensors``, ``DIR/calibration.json``): the decode mode (opening
+   margin or contact-refinement band) chosen on the few-shot data's validation objects and written into the
    fine-tuned checkpoint, as ``machagrasp calibrate`` does;
-4. **evaluation** (``DIR/evaluation.json``): on held-out objects, the base checkpoint ("before") and the
-   adapted one ("after") hold-tested at the same seeded wrist proposals, with the closing oracle for
-   reference.
+4. **choice** (``DIR/adapted.safetensors``, ``DIR/choice.json``): on held-out choice objects, the fine-tuned
+   and the base checkpoint hold-tested at the same wrist poses; the fine-tuned one is kept only where it holds
+   more, else the base is (``adapted.safetensors`` is the kept one, the decision in its metadata);
+5. **evaluation** (``DIR/evaluation.json``): on other held-out objects, the base checkpoint ("before"), the
+   kept one ("after") and the fine-tuned one hold-tested at the same wrist poses (``machagrasp evaluate``'s
+   proposals for the seed), with the closing oracle for reference.
 
 The run's options and each stage's wall and CPU time are in ``DIR/adapt.json``; a rerun with other options
 for a finished stage is refused (:class:`~machagrasp.errors.AdaptFolderError`). ``machagrasp predict`` and
@@ -25,4 +28,5 @@ from ._args import AdaptArgs as AdaptArgs
 from ._folder import AdaptFolder as AdaptFolder
 from ._run import adapt as adapt
 from ._run import adapt_main as adapt_main
+from ._run import method_labels as method_labels
 from ._run import render as render

@@ -23,20 +23,23 @@ TRAIN_FAMILIES: tuple[str, ...] = (
 )
 """The procedural families the shipped checkpoints were trained on (the Makefile's ``TRAIN_FAMILIES``)."""
 
-STAGES: tuple[str, ...] = ("synthesis", "finetune", "calibration", "evaluation")
+STAGES: tuple[str, ...] = ("synthesis", "finetune", "calibration", "choice", "evaluation")
 """The stages in the order they run; each one's output lies in the run folder (see :class:`AdaptFolder`)."""
 
 
 @dataclass(frozen=True)
 class AdaptArgs:
     """Adapt a checkpoint to a new hand in one command: few-shot synthesis with the closing oracle,
-    fine-tuning, calibration of the decode, and a before/after hold test on held-out objects.
+    fine-tuning, calibration of the decode, the choice between the fine-tuned and the base checkpoint on
+    held-out objects (the fine-tuned one is kept only where it holds more), and a before/after hold test on
+    other held-out objects.
 
     The defaults are sized for 5 minutes on 2 CPU cores for a hand of up to 16 DoF: 100 procedural objects x
     up to 10 stable grasps (20 wrist proposals each) from the single-pre-shape oracle (``--preshapes 1``: the
     proposal's own pre-shape, spread joints at mid-range; the best-of-N generator costs about N times as
-    much), 40 fine-tuning epochs, 60 calibration grasps, and 10 held-out objects x 8 wrist proposals. The
-    synthesis and the evaluation use both cores; the wall time grows with whatever else shares them.
+    much), 40 fine-tuning epochs, 60 calibration grasps, then 40 choice objects and 40 report objects x 8
+    wrist proposals (about 320 paired poses each). The synthesis and the held-out stages use both cores; the
+    wall time grows with whatever else shares them.
 
     A rerun with the same options resumes: finished stages are skipped, a half-done synthesis keeps its
     shards, a half-done fine-tuning continues from its last epoch.
@@ -76,14 +79,19 @@ class AdaptArgs:
     """Calibration: decode opening margins to try."""
     refine_bands: tuple[float, ...] = (0.0, 2.0, 1.0, 3.0, 2.0, 4.0)
     """Calibration: contact-refinement depth bands to try, as flat (min_depth, tolerance) pairs in mm."""
-    eval_objects: str = "procedural:10,99"
-    """Held-out objects (none of ``--objects``): ``procedural:N[,SEED]`` or a folder of meshes."""
+    choice_objects: str = "procedural:40,98"
+    """Held-out objects on which the fine-tuned and the base checkpoint are compared to choose the one kept
+    (none of ``--objects`` or ``--eval-objects``): ``procedural:N[,SEED]`` or a folder of meshes."""
+    eval_objects: str = "procedural:40,99"
+    """Held-out objects of the reported before/after (none of ``--objects`` or ``--choice-objects``):
+    ``procedural:N[,SEED]`` or a folder of meshes."""
     eval_families: tuple[str, ...] | None = None
-    """Procedural families of ``--eval-objects`` (default: ``--families``)."""
+    """Procedural families of ``--choice-objects`` and ``--eval-objects`` (default: ``--families``)."""
     eval_proposals: int = 8
-    """Wrist proposals per held-out object; both checkpoints are hold-tested at the same ones."""
+    """Wrist proposals per held-out object (``machagrasp evaluate``'s proposals for ``--seed``); every
+    checkpoint is hold-tested at the same ones."""
     oracle: bool = True
-    """Also run the closing oracle at the held-out poses (a reference row in the table)."""
+    """Also run the closing oracle at the report's poses (a reference row in the table)."""
     seed: int = 0
     workers: int = 2
     """Processes for the synthesis and the held-out evaluation."""
@@ -135,6 +143,12 @@ def stage_options(args: AdaptArgs, hand_hash: str, base_sha: str) -> dict[str, d
             "calibration_grasps": args.calibration_grasps,
             "margins": list(args.margins),
             "refine_bands": list(args.refine_bands),
+        },
+        "choice": {
+            "choice_objects": args.choice_objects,
+            "eval_families": list(args.eval_families or args.families),
+            "eval_proposals": args.eval_proposals,
+            "seed": args.seed,
         },
         "evaluation": {
             "eval_objects": args.eval_objects,

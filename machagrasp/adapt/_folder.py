@@ -37,13 +37,24 @@ class AdaptFolder:
         return self.out / "finetune"
 
     @property
+    def finetuned(self) -> Path:
+        """The fine-tuned, calibrated checkpoint: the candidate that the choice stage weighs against the base."""
+        return self.out / "finetuned.safetensors"
+
+    @property
     def checkpoint(self) -> Path:
-        """The adapted, calibrated checkpoint: the run's result."""
+        """The run's result: the checkpoint the choice kept (the fine-tuned one or the base), with the choice
+        in its metadata (``adapt_choice``)."""
         return self.out / "adapted.safetensors"
 
     @property
     def calibration(self) -> Path:
         return self.out / "calibration.json"
+
+    @property
+    def choice(self) -> Path:
+        """The choice stage's verdicts per object and its decision."""
+        return self.out / "choice.json"
 
     @property
     def evaluation(self) -> Path:

@@ -1,23 +1,24 @@
-"""The last stage of ``machagrasp adapt``: the base and the adapted checkpoint on held-out objects.
+"""The held-out stages of ``machagrasp adapt``: checkpoints hold-tested on objects the synthesis never used.
 
-On every held-out object, seeded naive wrist proposals (:func:`machagrasp.sim.propose_wrist_poses`); at
-each pose the base checkpoint's articulation ("before", with its own decode for this hand) and the adapted
-one's ("after", with the calibrated decode) are hold-tested with the strict protocol, and optionally the
-closing oracle from the proposal's open pre-shape. Every method sees the same poses, so the comparison is
-paired: the summary counts the poses each one holds and the other drops.
+On every object, the wrist proposals of ``machagrasp evaluate`` (:func:`machagrasp.sim.evaluation_proposals`:
+the same seed gives the same poses as ``evaluate --seed``); at each pose every checkpoint's articulation, with
+its own decode for this hand, is hold-tested with the strict protocol, and optionally the closing oracle from
+the proposal's open pre-shape. Every method sees the same poses, so the comparisons are paired: pose by pose,
+the ones each method holds and another drops.
 """
 
 from __future__ import annotations
 
 import functools
-import zlib
+import hashlib
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-METHODS: tuple[str, ...] = ("before", "after", "oracle")
+ORACLE = "oracle"
+"""The closing oracle's method name."""
 
 
 @dataclass(frozen=True)
@@ -27,10 +28,8 @@ class ObjectTask:
     hand: str
     """URDF path or bundled hand name."""
     object_id: str
-    before: str
-    """The base checkpoint."""
-    after: str
-    """The adapted checkpoint."""
+    checkpoints: tuple[tuple[str, str], ...]
+    """(method name, checkpoint path) of every checkpoint tested."""
     proposals: int
     seed: int
     oracle: bool
@@ -44,30 +43,33 @@ def _model(path: str):  # -> MachaGrasp
     return MachaGrasp.from_checkpoint(local_file(path))
 
 
+def poses_digest(T: np.ndarray) -> str:
+    """A short fingerprint of wrist poses (float64 bytes), to check that two runs tested the same ones."""
+    return hashlib.sha1(np.ascontiguousarray(T, dtype=np.float64).tobytes()).hexdigest()[:16]
+
+
 def evaluate_object(task: ObjectTask) -> dict[str, Any]:
-    """Hold-test every method at the object's seeded wrist proposals; per method, success and failure
-    reason per pose."""
+    """Hold-test every method at the object's evaluation proposals; per method, success and failure reason
+    per pose."""
     from ..data import cached_object
     from ..hand import cached_hand
-    from ..sim import HoldTester, close_hand, propose_wrist_poses
+    from ..sim import HoldTester, close_hand, evaluation_proposals
 
     hand, obj = cached_hand(task.hand), cached_object(task.object_id)
     tester = HoldTester(hand, obj)
-    rng = np.random.default_rng([task.seed, zlib.crc32(task.object_id.encode())])
-    pts, nrm = obj.sample_surface(2048, seed=0)
-    props = propose_wrist_poses(tester.scene, pts, nrm, task.proposals, rng)
+    props, _ = evaluation_proposals(tester.scene, obj, task.object_id, task.proposals, task.seed)
     T = props.T_object_wrist
-    out: dict[str, Any] = {"object": task.object_id, "poses": len(T)}
+    out: dict[str, Any] = {"object": task.object_id, "poses": len(T), "poses_sha1": poses_digest(T)}
     if not len(T):
         return out
-    for name, path in (("before", task.before), ("after", task.after)):
+    for name, path in task.checkpoints:
         q = _model(path).predict(hand, obj, T).q
         out[name] = _holds(tester, T, q)
     if task.oracle:
         closed = [close_hand(tester, T[i], props.q_open[i]) for i in range(len(T))]
         Ts = np.array([c[1] for c in closed])
         qs = np.array([c[0] for c in closed])
-        out["oracle"] = _holds(tester, Ts, qs)
+        out[ORACLE] = _holds(tester, Ts, qs)
     return out
 
 
@@ -93,7 +95,9 @@ def run_heldout(
     from ..procs import map_unordered, single_thread_worker
 
     results: dict[str, dict[str, Any]] = {}
-    tally = {"before": 0, "after": 0, "n": 0}
+    shown = [name for name, _ in tasks[0].checkpoints] if tasks else []
+    tally = dict.fromkeys(shown, 0)
+    n_poses = 0
     bar = tqdm(total=len(tasks), desc=desc, unit="object", disable=not progress)
     if on_object is not None:
         on_object(0)
@@ -102,13 +106,11 @@ def run_heldout(
         files = _pack_tasks(tasks) if ray is not None else None
         for res in map_unordered(evaluate_object, tasks, workers, initializer=init, ray=ray, files=files):
             results[res["object"]] = res
-            tally["n"] += res["poses"]
-            for m in ("before", "after"):
+            n_poses += res["poses"]
+            for m in shown:
                 tally[m] += sum(res.get(m, {}).get("success", []))
-            n = max(tally["n"], 1)
-            bar.set_postfix(
-                poses=tally["n"], before=f"{tally['before'] / n:.0%}", after=f"{tally['after'] / n:.0%}"
-            )
+            n = max(n_poses, 1)
+            bar.set_postfix(poses=n_poses, **{m: f"{k / n:.0%}" for m, k in tally.items()})
             bar.update(1)
             if on_object is not None:
                 on_object(len(results))
@@ -117,15 +119,14 @@ def run_heldout(
     return [results[t.object_id] for t in tasks]
 
 
-def summarise(per_object: list[dict[str, Any]]) -> dict[str, Any]:
-    """Per method: poses, successes, rate and its 95 % Wilson interval; the paired counts of after vs
-    before (poses only the adapted checkpoint holds, only the base holds); the failure reasons."""
+def summarise(per_object: list[dict[str, Any]], pair: tuple[str, str] | None = None) -> dict[str, Any]:
+    """Per method: poses, successes, rate and its 95 % Wilson interval, and the failure reasons; for
+    ``pair`` (new, old), the paired counts: poses only ``new`` holds (``gained``), only ``old`` (``lost``)."""
     from ..evaluation import wilson_interval
 
-    ok = {
-        m: np.array([s for r in per_object for s in r.get(m, {}).get("success", [])], bool) for m in METHODS
-    }
     n = sum(r["poses"] for r in per_object)
+    names = list(dict.fromkeys(k for r in per_object for k, v in r.items() if isinstance(v, dict)))
+    ok = {m: successes(per_object, m) for m in names}
     methods = {}
     for m, arr in ok.items():
         if len(arr) != n or n == 0:
@@ -138,12 +139,15 @@ def summarise(per_object: list[dict[str, Any]]) -> dict[str, Any]:
         methods[m] = {"n": n, "successes": int(arr.sum()), "rate": float(arr.mean()), "ci95": [lo, hi]}
         methods[m]["reasons"] = reasons
     paired = {}
-    if "before" in methods and "after" in methods:
-        paired = {
-            "gained": int((ok["after"] & ~ok["before"]).sum()),
-            "lost": int((ok["before"] & ~ok["after"]).sum()),
-        }
+    if pair is not None and pair[0] in methods and pair[1] in methods:
+        new, old = ok[pair[0]], ok[pair[1]]
+        paired = {"gained": int((new & ~old).sum()), "lost": int((old & ~new).sum())}
     return {"objects": len(per_object), "poses": n, "methods": methods, "paired": paired}
+
+
+def successes(per_object: list[dict[str, Any]], method: str) -> np.ndarray:
+    """(poses,) whether ``method`` held each pose, over the objects in order."""
+    return np.array([s for r in per_object for s in r.get(method, {}).get("success", [])], bool)
 
 
 def _pack_tasks(tasks: list[ObjectTask]):  # -> PackedFiles
@@ -154,6 +158,6 @@ def _pack_tasks(tasks: list[ObjectTask]):  # -> PackedFiles
     from ..objects import pack_objects
     from ..paths import PackedFiles
 
-    checkpoints = PackedFiles.of({p: Path(p) for t in tasks for p in (t.before, t.after)})
+    checkpoints = PackedFiles.of({p: Path(p) for t in tasks for _, p in t.checkpoints})
     hands = pack_hands(dict.fromkeys(t.hand for t in tasks))
     return checkpoints.merged(hands, pack_objects(t.object_id for t in tasks))

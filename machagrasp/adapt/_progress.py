@@ -3,7 +3,7 @@ rewrites (atomically) as it advances, for a program that watches the run (the vi
 
 The object::
 
-    {"version": 2, "state": "running" | "done", "stage": "finetune", "index": 1, "stages": 4,
+    {"version": 3, "state": "running" | "done", "stage": "finetune", "index": 1, "stages": 5,
      "done": 12, "total": 40, "unit": "epoch", "fraction": 0.525, "checkpoint": null, "time": 1718000000.0}
 
 ``index`` is the stage's place in :data:`~machagrasp.adapt.STAGES` (0-based), ``done`` / ``total`` its own
@@ -23,14 +23,15 @@ from typing import Any
 from .._io import atomic_write_json
 from ._args import STAGES
 
-PROGRESS_VERSION = 2
-"""2: ``fraction`` weighs the stages by :data:`STAGE_WEIGHTS` (1 counted them alike)."""
+PROGRESS_VERSION = 3
+"""The progress object's version (the CHANGELOG says what each one changed)."""
 
 STAGE_WEIGHTS: dict[str, float] = {
-    "synthesis": 0.45,
-    "finetune": 0.25,
-    "calibration": 0.07,
-    "evaluation": 0.23,
+    "synthesis": 0.40,
+    "finetune": 0.22,
+    "calibration": 0.06,
+    "choice": 0.14,
+    "evaluation": 0.18,
 }
 """Each stage's share of a run's wall time on 2 cores (Quick and default sizes alike), so that a fraction
 read as "share of the time" gives a fair ETA."""

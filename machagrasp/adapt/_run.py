@@ -1,4 +1,4 @@
-"""``machagrasp adapt``: the checks before any work, the four stages in order (each skipped when its output
+"""``machagrasp adapt``: the checks before any work, the five stages in order (each skipped when its output
 is in the run folder), and what the command prints."""
 
 from __future__ import annotations
@@ -36,6 +36,7 @@ class Plan:
     """The base checkpoint was trained on this URDF (so "before" is not zero-shot)."""
     n_points: int
     objects: tuple[str, ...]
+    choice_objects: tuple[str, ...]
     eval_objects: tuple[str, ...]
 
 
@@ -66,13 +67,15 @@ def _check_sizes(args: AdaptArgs) -> None:
     )
 
 
-def _check_objects(args: AdaptArgs) -> tuple[list[str], list[str]]:
-    """(few-shot object ids, held-out object ids): the few-shot ones must give training and validation
-    objects, and the held-out ones must be new."""
+def _check_objects(args: AdaptArgs) -> tuple[list[str], list[str], list[str]]:
+    """(few-shot, choice, report) object ids: the few-shot ones must give training and validation objects,
+    and the three sets must not share an object."""
     from ..data import object_ids_for, object_split
 
     ids = object_ids_for(args.objects, args.families)
-    held_out = object_ids_for(args.eval_objects, args.eval_families or args.families)
+    held_out_families = args.eval_families or args.families
+    choice = object_ids_for(args.choice_objects, held_out_families)
+    report = object_ids_for(args.eval_objects, held_out_families)
     splits = {object_split(o) for o in ids}
     if not {"train", "val"} <= splits:
         missing = "validation" if "train" in splits else "training"
@@ -81,13 +84,18 @@ def _check_objects(args: AdaptArgs) -> tuple[list[str], list[str]]:
             "8:1:1 by id)",
             fix="use more objects, e.g. --objects procedural:100,1",
         )
-    shared = sorted(set(ids) & set(held_out))
-    if shared:
-        raise ConfigError(
-            f"{len(shared)} held-out objects are also few-shot objects (e.g. {shared[0]})",
-            fix="give --eval-objects another seed or folder than --objects",
-        )
-    return ids, held_out
+    sets = {"--objects": ids, "--choice-objects": choice, "--eval-objects": report}
+    names = list(sets)
+    for i, a in enumerate(names):
+        for b in names[i + 1 :]:
+            shared = sorted(set(sets[a]) & set(sets[b]))
+            if shared:
+                raise ConfigError(
+                    f"{len(shared)} objects of {b} are also objects of {a} (e.g. {shared[0]}): the few-shot, "
+                    "choice and report objects must be disjoint",
+                    fix=f"give {b} another seed or folder",
+                )
+    return ids, choice, report
 
 
 def make_plan(args: AdaptArgs) -> Plan:
@@ -104,7 +112,7 @@ def make_plan(args: AdaptArgs) -> Plan:
     base = base_checkpoint(args)
     meta = read_meta(base)
     MachaGrasp.from_checkpoint(base).encode_hand(hand)  # a ConfigError if the hand has too many DoF
-    ids, held_out = _check_objects(args)
+    ids, choice, report = _check_objects(args)
     return Plan(
         hand_spec=spec,
         hand_name=hand.name,
@@ -116,7 +124,8 @@ def make_plan(args: AdaptArgs) -> Plan:
         base_knows_hand=hand.urdf_hash in meta.get("hand_hashes", []),
         n_points=int(meta.get("n_points", 1024)),
         objects=tuple(ids),
-        eval_objects=tuple(held_out),
+        choice_objects=tuple(choice),
+        eval_objects=tuple(report),
     )
 
 
@@ -144,9 +153,12 @@ def _drop_later(folder: AdaptFolder, stage: str) -> None:
         folder.record["stages"].pop(s, None)
     if "finetune" in later and folder.run.exists():
         shutil.rmtree(folder.run)
-    for path in ([folder.calibration, folder.checkpoint] if "calibration" in later else []) + (
-        [folder.evaluation] if "evaluation" in later else []
-    ):
+    outputs = {
+        "calibration": [folder.calibration, folder.finetuned],
+        "choice": [folder.choice, folder.checkpoint],
+        "evaluation": [folder.evaluation],
+    }
+    for path in (p for s in later for p in outputs.get(s, [])):
         path.unlink(missing_ok=True)
     folder.save()
 
@@ -161,7 +173,7 @@ def _synthesis(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) ->
     )
     _say(
         args,
-        f"[1/4] synthesis: {len(plan.objects)} objects x up to {args.grasps_per_object} stable grasps "
+        f"[1/5] synthesis: {len(plan.objects)} objects x up to {args.grasps_per_object} stable grasps "
         f"({args.proposals_per_object} wrist proposals each, {oracle}) -> {folder.data}",
     )
     ran = fresh or bool(synthesis_pending(folder, cfg)) or "synthesis" not in folder.record["stages"]
@@ -185,7 +197,7 @@ def _finetune(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) -> 
     """Stage 2; whether it ran."""
     from ._stages import finetune_args, finetune_done, run_finetune
 
-    _say(args, f"[2/4] fine-tuning {plan.base} on them: {args.epochs} epochs -> {folder.run}")
+    _say(args, f"[2/5] fine-tuning {plan.base} on them: {args.epochs} epochs -> {folder.run}")
     ran = fresh or not finetune_done(folder, args.epochs) or "finetune" not in folder.record["stages"]
     if ran:
         with timed() as t:
@@ -216,10 +228,10 @@ def _calibration(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) 
     n_modes = len(args.margins) + len(args.refine_bands) // 2
     _say(
         args,
-        f"[3/4] calibration: up to {args.calibration_grasps} validation grasps x {n_modes} decode modes "
-        f"-> {folder.checkpoint}",
+        f"[3/5] calibration: up to {args.calibration_grasps} validation grasps x {n_modes} decode modes "
+        f"-> {folder.finetuned}",
     )
-    ran = fresh or not folder.checkpoint.is_file() or "calibration" not in folder.record["stages"]
+    ran = fresh or not folder.finetuned.is_file() or "calibration" not in folder.record["stages"]
     if ran:
         report_progress(args.progress_file, "calibration", 0, 1, "sweep")
         with timed() as t:
@@ -238,41 +250,97 @@ def _calibration(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) 
     return ran
 
 
-def _evaluation(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) -> bool:
-    """Stage 4; whether it ran."""
-    from ._heldout import ObjectTask, run_heldout, summarise
+def _held_out(
+    args: AdaptArgs,
+    plan: Plan,
+    stage: str,
+    objects: tuple[str, ...],
+    checkpoints: dict[str, Path],
+    oracle: bool,
+) -> list[dict[str, Any]]:
+    """Every checkpoint (and the oracle) hold-tested on ``objects`` at the evaluation proposals."""
+    from ._heldout import ObjectTask, run_heldout
+
+    named = tuple((name, str(path)) for name, path in checkpoints.items())
+    tasks = [ObjectTask(plan.hand_spec, o, named, args.eval_proposals, args.seed, oracle) for o in objects]
+    return run_heldout(
+        tasks,
+        args.workers,
+        stage,
+        args.progress,
+        ray=args.ray,
+        on_object=lambda n: report_progress(args.progress_file, stage, n, len(tasks), "object"),
+    )
+
+
+def _choice(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) -> bool:
+    """Stage 4; whether it ran: the fine-tuned and the base checkpoint on the choice objects, and the run's
+    result, the one kept, written with the decision in its metadata."""
+    from ..checkpoint import load_checkpoint, save_checkpoint
+    from ._choice import BASE, FINETUNED, choose
+    from ._heldout import successes
 
     _say(
         args,
-        f"[4/4] held-out evaluation: {len(plan.eval_objects)} objects ({args.eval_objects}) x "
+        f"[4/5] choice: {len(plan.choice_objects)} objects ({args.choice_objects}) x {args.eval_proposals} "
+        f"wrist proposals, fine-tuned vs base -> {folder.checkpoint}",
+    )
+    ran = fresh or not folder.checkpoint.is_file() or "choice" not in folder.record["stages"]
+    if ran:
+        with timed() as t:
+            per_object = _held_out(
+                args,
+                plan,
+                "choice",
+                plan.choice_objects,
+                {BASE: plan.base, FINETUNED: folder.finetuned},
+                False,
+            )
+            choice = choose(successes(per_object, BASE), successes(per_object, FINETUNED), len(per_object))
+            record = choice.record()
+            atomic_write_json(folder.choice, {"choice": record, "per_object": per_object})
+            net, meta = load_checkpoint(folder.finetuned if choice.kept == FINETUNED else plan.base)
+            meta = {
+                **meta,
+                "adapt_choice": {**record, "base_sha256": plan.base_sha, "hand_hash": plan.hand_hash},
+            }
+            save_checkpoint(folder.checkpoint, net, meta)
+        folder.finish("choice", {**t, **record})
+        _drop_later(folder, "choice")
+    else:
+        _skipped(args, "choice")
+    _say(args, f"      {folder.record['stages']['choice']['reason']}" + _done(ran))
+    return ran
+
+
+def _evaluation(args: AdaptArgs, folder: AdaptFolder, plan: Plan, fresh: bool) -> bool:
+    """Stage 5; whether it ran: the base, the fine-tuned checkpoint and the oracle on the report objects;
+    "after" is the kept checkpoint's verdicts."""
+    from ._choice import BASE, FINETUNED
+    from ._heldout import summarise
+
+    _say(
+        args,
+        f"[5/5] held-out evaluation: {len(plan.eval_objects)} objects ({args.eval_objects}) x "
         f"{args.eval_proposals} wrist proposals, before vs after",
     )
     ran = fresh or not folder.evaluation.is_file() or "evaluation" not in folder.record["stages"]
     if ran:
-        tasks = [
-            ObjectTask(
-                plan.hand_spec,
-                o,
-                str(plan.base),
-                str(folder.checkpoint),
-                args.eval_proposals,
-                args.seed,
+        kept = folder.record["stages"]["choice"]["kept"]
+        with timed() as t:
+            per_object = _held_out(
+                args,
+                plan,
+                "evaluation",
+                plan.eval_objects,
+                {"before": plan.base, FINETUNED: folder.finetuned},
                 args.oracle,
             )
-            for o in plan.eval_objects
-        ]
-        with timed() as t:
-            per_object = run_heldout(
-                tasks,
-                args.workers,
-                "evaluation",
-                args.progress,
-                ray=args.ray,
-                on_object=lambda n: report_progress(
-                    args.progress_file, "evaluation", n, len(tasks), "object"
-                ),
-            )
-        summary = summarise(per_object)
+        for r in per_object:
+            if "before" in r:
+                r["after"] = r["before"] if kept == BASE else r[FINETUNED]
+        summary = summarise(per_object, pair=("after", "before"))
+        summary["kept"] = kept
         atomic_write_json(folder.evaluation, {"summary": summary, "per_object": per_object})
         folder.finish("evaluation", {**t, "objects": summary["objects"], "poses": summary["poses"]})
     s = folder.record["stages"]["evaluation"]
@@ -291,7 +359,7 @@ def adapt(args: AdaptArgs) -> dict[str, Any]:
     folder.open(stage_options(args, plan.hand_hash, plan.base_sha))
     ran: list[str] = []
     fresh = False
-    for stage, step in zip(STAGES, (_synthesis, _finetune, _calibration, _evaluation)):
+    for stage, step in zip(STAGES, (_synthesis, _finetune, _calibration, _choice, _evaluation)):
         fresh = step(args, folder, plan, fresh)  # a stage that ran makes every later one run too
         if fresh:
             ran.append(stage)
@@ -305,6 +373,9 @@ def adapt(args: AdaptArgs) -> dict[str, Any]:
         "base_name": plan.base_name,
         "base_trained_on_hand": plan.base_knows_hand,
         "adapted_name": _adapted_name(folder),
+        "kept": folder.record["stages"]["choice"]["kept"],
+        "choice": folder.record["stages"]["choice"]["reason"],
+        "choice_objects": args.choice_objects,
         "eval_objects": args.eval_objects,
         "stages": folder.record["stages"],
         "ran": ran,
@@ -318,6 +389,7 @@ def adapt(args: AdaptArgs) -> dict[str, Any]:
 
 
 def _adapted_name(folder: AdaptFolder) -> str:
+    """The kept checkpoint's model name (the base's own name where the base was kept)."""
     from ..checkpoint import read_meta
 
     return str(read_meta(folder.checkpoint).get("name", "adapted"))
@@ -326,20 +398,17 @@ def _adapted_name(folder: AdaptFolder) -> str:
 def render(result: dict[str, Any], args: AdaptArgs) -> str:
     """The command's report: the new checkpoint, the before/after table, the stage times."""
     ev, ckpt = result["evaluation"], result["checkpoint"]
-    base_kind = "trained on this hand" if result["base_trained_on_hand"] else "zero-shot on this hand"
-    labels = {
-        "before": f"before: {result['base_name']} (base, {base_kind})",
-        "after": f"after: {result['adapted_name']} (adapted)",
-        "oracle": "closing oracle (reference)",
-    }
     lines = [
         f"adapted checkpoint: {ckpt}",
         f"  machagrasp predict --hand {args.hand} --object mug --checkpoint {ckpt}",
         f"  machagrasp-viewer --hand {args.hand} --checkpoint {ckpt}",
         "",
-        f"held-out objects ({result['eval_objects']}, none used by the synthesis): {ev['objects']} objects, "
-        f"{ev['poses']} wrist proposals, the same for every row; strict hold test",
+        f"choice ({result['choice_objects']}): {result['choice']}",
+        "",
+        f"held-out objects ({result['eval_objects']}, none used by the synthesis or the choice): "
+        f"{ev['objects']} objects, {ev['poses']} wrist proposals, the same for every row; strict hold test",
     ]
+    labels = method_labels(result)
     rows = [(label, ev["methods"][m]) for m, label in labels.items() if m in ev["methods"]]
     width = max((len(label) for label, _ in rows), default=0)
     lines.append(f"  {'':<{width}}  {'success':>14}  95 % CI")
@@ -361,6 +430,24 @@ def render(result: dict[str, Any], args: AdaptArgs) -> str:
     this_run = result["this_run"]["wall_s"]
     lines.append(f"  {'total':<12} {total_w:>7.0f}s {total_c:>7.0f}s  (this run: {this_run:.0f} s wall)")
     return "\n".join(lines)
+
+
+def method_labels(result: dict[str, Any]) -> dict[str, str]:
+    """The report's rows (method -> label) of an adapt summary: before, after (the kept checkpoint), the
+    fine-tuned one where it was discarded, the oracle."""
+    from ._choice import FINETUNED
+
+    base_kind = "trained on this hand" if result.get("base_trained_on_hand") else "zero-shot on this hand"
+    kept_finetuned = result.get("kept") == FINETUNED
+    labels = {
+        "before": f"before: {result.get('base_name', 'base')} (base, {base_kind})",
+        "after": f"after: {result.get('adapted_name', 'adapted')} "
+        + ("(kept: fine-tuned)" if kept_finetuned else "(kept: the base)"),
+    }
+    if not kept_finetuned:
+        labels[FINETUNED] = "fine-tuned (discarded)"
+    labels["oracle"] = "closing oracle (reference)"
+    return labels
 
 
 def adapt_main(argv: list[str]) -> int:

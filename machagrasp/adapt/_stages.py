@@ -237,13 +237,13 @@ def calibrate_args(args: AdaptArgs, folder: AdaptFolder, hand_name: str):  # -> 
 
 
 def run_calibration(cal_args: Any, folder: AdaptFolder, progress: bool) -> dict[str, Any]:
-    """Sweep the decode modes on the fine-tuned checkpoint, then write it, calibrated, as the run's result
-    (``adapted.safetensors``, atomically, after ``calibration.json``); the sweep's result."""
+    """Sweep the decode modes on the fine-tuned checkpoint, then write it, calibrated, as the candidate
+    (``finetuned.safetensors``, atomically, after ``calibration.json``); the sweep's result."""
     from ..calibrate import calibrated_meta, sweep
     from ..checkpoint import load_checkpoint, save_checkpoint
 
     res = sweep(cal_args, progress=progress)
     net, meta = load_checkpoint(cal_args.checkpoint)
     atomic_write_json(folder.calibration, res)
-    save_checkpoint(folder.checkpoint, net, calibrated_meta(meta, res))
+    save_checkpoint(folder.finetuned, net, calibrated_meta(meta, res))
     return res

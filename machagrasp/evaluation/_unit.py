@@ -1,15 +1,14 @@
 """One (hand, object) unit: every method's articulations at the unit's wrist poses, hold-tested.
 
 For reproduction the poses are the stored grasps' (the oracle closes from the open pre-shape with the
-stored spread joints); for proposals they come from :func:`machagrasp.sim.propose_wrist_poses`, seeded by
-(seed, hand, object) so that every method sees the same poses.
+stored spread joints); for proposals they come from :func:`machagrasp.sim.evaluation_proposals`, seeded by
+(seed, hand, object) so that every method, and ``evaluate-selection`` and ``adapt``, see the same poses.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import time
-import zlib
 from typing import Any
 
 import numpy as np
@@ -224,17 +223,15 @@ class UnitRun:
 
     def proposals(self) -> None:
         """The methods at seeded wrist proposals on the object (the same poses for every method)."""
-        from ..sim import propose_wrist_poses
+        from ..sim import evaluation_proposals
 
         unit, job = self.unit, self.job
         if not unit.proposals or job.proposals_per_object <= 0:
             return
-        rng = np.random.default_rng(
-            [job.seed, zlib.crc32(self.hand.urdf_hash.encode()), zlib.crc32(unit.object_id.encode())]
-        )
         t = time.perf_counter()
-        pts, nrm = self.obj.sample_surface(2048, seed=0)
-        props = propose_wrist_poses(self.tester.scene, pts, nrm, job.proposals_per_object, rng)
+        props, _ = evaluation_proposals(
+            self.tester.scene, self.obj, unit.object_id, job.proposals_per_object, job.seed
+        )
         self.out["proposal_seconds"] = time.perf_counter() - t
         self.out["n_proposals"] = len(props.T_object_wrist)
         self.out["proposal_attempts"] = props.attempts

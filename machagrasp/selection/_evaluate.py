@@ -12,7 +12,6 @@ contacts, the contact-count heuristic) and the compute time of each. :func:`judg
 from __future__ import annotations
 
 import time
-import zlib
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -59,7 +58,7 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
     from ..hand import cached_hand
     from ..quality import analytic_quality
     from ..refine import ContactRefiner
-    from ..sim import HoldTester, close_hand, hold_margin, propose_wrist_poses
+    from ..sim import HoldTester, close_hand, evaluation_proposals, hold_margin
 
     job = task.job
     if job.checkpoint not in _MODELS:
@@ -68,12 +67,8 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
     model = _MODELS[job.checkpoint]
     hand, obj = cached_hand(task.hand), cached_object(task.object_id)
     tester = HoldTester(hand, obj)
-    rng = np.random.default_rng(
-        [job.seed, zlib.crc32(hand.urdf_hash.encode()), zlib.crc32(task.object_id.encode())]
-    )
-    pts, nrm = obj.sample_surface(2048, seed=0)
     t = time.perf_counter()
-    props = propose_wrist_poses(tester.scene, pts, nrm, job.proposals, rng)
+    props, rng = evaluation_proposals(tester.scene, obj, task.object_id, job.proposals, job.seed)
     t_prop = time.perf_counter() - t
     P = len(props.T_object_wrist)
     if P == 0:
@@ -108,6 +103,7 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
     t = time.perf_counter()
     p, margin_pred = score_candidates(model, hand, obj, T, q, feats)
     t_score = time.perf_counter() - t
+    pts, nrm = obj.sample_surface(2048, seed=0)
     a = analytic_quality(hand, q, T, pts, nrm)
     cfg = tester.config_for(job.protocols[0])
     results = [tester.run(T[i], q[i], protocol=job.protocols[0]) for i in range(len(q))]  # type: ignore[arg-type]
@@ -388,7 +384,7 @@ def reproduction_unit(
     from ..data import cached_object
     from ..hand import cached_hand
     from ..refine import ContactRefiner
-    from ..sim import HoldTester
+    from ..sim import HoldTester, evaluation_rng
 
     job, hand_spec, object_id, T, loader = item
     if job.checkpoint not in _MODELS:
@@ -397,9 +393,7 @@ def reproduction_unit(
     model = _MODELS[job.checkpoint]
     hand, obj = cached_hand(hand_spec), cached_object(object_id)
     tester = HoldTester(hand, obj)
-    rng = np.random.default_rng(
-        [job.seed, zlib.crc32(hand.urdf_hash.encode()), zlib.crc32(object_id.encode())]
-    )
+    rng = evaluation_rng(job.seed, hand, object_id)
     q_open = np.tile(hand.flex_opened(hand.mid_q), (len(T), 1))
     k = model.n_hypotheses
     c = generate_candidates(

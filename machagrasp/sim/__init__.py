@@ -25,6 +25,8 @@ from ._oracle import close_hand as close_hand
 from ._oracle import oracle_grasp as oracle_grasp
 from ._proposals import ProposalConfig as ProposalConfig
 from ._proposals import Proposals as Proposals
+from ._proposals import evaluation_proposals as evaluation_proposals
+from ._proposals import evaluation_rng as evaluation_rng
 from ._proposals import open_preshape as open_preshape
 from ._proposals import propose_at_least as propose_at_least
 from ._proposals import propose_wrist_poses as propose_wrist_poses

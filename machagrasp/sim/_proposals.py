@@ -19,6 +19,7 @@ import numpy as np
 from ..errors import NoProposalError
 from ..geometry import axis_angle_to_matrix
 from ..hand import HandModel
+from ..objects import ObjectModel
 from ._scene import Scene
 
 
@@ -150,6 +151,28 @@ def _touches_object(scene: Scene, clearance: float) -> bool:
     o = scene.object_geom[geoms]
     ho = (h[:, 0] & o[:, 1]) | (h[:, 1] & o[:, 0])
     return bool(np.any(dist[ho] < clearance))
+
+
+# -----------------------------------------------------------------------------------------------------
+# The proposals of the evaluations
+# -----------------------------------------------------------------------------------------------------
+def evaluation_rng(seed: int, hand: HandModel, object_id: str) -> np.random.Generator:
+    """The generator of an evaluation's draws at (hand, object): seeded by ``seed``, the hand's URDF hash and
+    the object's id, so that every method and every command sees the same draws for the same triple."""
+    import zlib
+
+    return np.random.default_rng([seed, zlib.crc32(hand.urdf_hash.encode()), zlib.crc32(object_id.encode())])
+
+
+def evaluation_proposals(
+    scene: Scene, obj: ObjectModel, object_id: str, n: int, seed: int
+) -> tuple[Proposals, np.random.Generator]:
+    """The naive wrist proposals at which ``machagrasp evaluate``, ``evaluate-selection`` and ``adapt`` test a
+    hand on an object: up to ``n`` poses from :func:`evaluation_rng` over 2048 surface samples (seed 0), and
+    the generator, for the caller's further draws (e.g. prior pre-shapes)."""
+    rng = evaluation_rng(seed, scene.hand, object_id)
+    pts, nrm = obj.sample_surface(2048, seed=0)
+    return propose_wrist_poses(scene, pts, nrm, n, rng), rng
 
 
 # -----------------------------------------------------------------------------------------------------
