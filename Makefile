@@ -171,9 +171,17 @@ eval: $(VENV)/.installed
 	  --proposals-per-object 20 --max-objects 4 --max-grasps-per-hand 0 --baselines oracle mid $(EV) \
 	  $(call report,zeroshot_heldout)
 
+# `machagrasp adapt` at its default sizes from kal: on hands the base has not seen (the bundled and the real
+# Robotiq) and on one it was trained on (allegro); each run's summary in $(EVAL)/adapt/<hand>.json.
+SHARED ?= ../shared/assets
+ADAPT_HANDS := robotiq3f allegro $(SHARED)/hands/robotiq_3finger/robotiq_3finger.urdf
+adapt-eval: $(VENV)/.installed
+	$(foreach h,$(ADAPT_HANDS),$(MG) adapt --hand $(h) --out $(RUNS)/adapt/$(basename $(notdir $(h))) --json \
+	  --no-progress > $(EVAL)/adapt/$(basename $(notdir $(h))).json &&) true
+
 # The model card's and README's tables, from the reports (`machagrasp card --check` only compares).
 card: $(VENV)/.installed
 	$(MG) card
 
-.PHONY: data train eval card select
+.PHONY: data train eval card select adapt-eval
 .SECONDARY:  # keep every run's files: they are what a rerun resumes from

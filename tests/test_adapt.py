@@ -286,7 +286,7 @@ def test_the_choice_keeps_the_fine_tuned_checkpoint_only_where_it_holds_more_bey
     slightly = base.copy()
     slightly[20:24] = True  # 4 gained, 0 lost: p = 1/16, within chance
     c = choose(base, slightly, 5)
-    assert c.kept == "base" and "holds more, but within chance (p = 0.0625" in c.reason
+    assert c.kept == "base" and "holds more, but within chance (p = 0.062" in c.reason
     swapped = base.copy()
     swapped[0], swapped[20] = False, True  # 1 gained, 1 lost
     assert choose(base, swapped, 5).kept == "base" and "holds no more" in choose(base, swapped, 5).reason

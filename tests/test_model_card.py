@@ -24,7 +24,7 @@ CARDS = [ROOT / "static_assets" / "checkpoints" / "MODEL_CARD.md", ROOT / "READM
 
 def test_the_card_and_readme_tables_are_made_from_the_shipped_results() -> None:
     updates = update_cards(CARDS, EVAL, check=True)
-    assert [u.tables for u in updates] == [12, 1]
+    assert [u.tables for u in updates] == [13, 1]
     assert not any(u.changed for u in updates), [str(u.path) for u in updates if u.changed]
     assert main(["card", "--check"]) == 0
 
@@ -110,3 +110,18 @@ def test_the_selection_beside_table_judges_the_same_ranking_on_each_protocols_ve
         f"{100 * r['methods']['all candidates / learned']['top1']:.1f} %"
     )
     assert strict[3:] == paper[3:]  # the other rankers' verdicts were left as strict's
+
+
+def test_the_adapt_table_has_a_row_per_run_with_its_choice_and_figures() -> None:
+    runs = ["robotiq3f", "robotiq_3finger", "allegro"]
+    lines = render_table("adapt " + " ".join(f"adapt/{r}" for r in runs), EVAL).splitlines()
+    assert len(lines) == 2 + len(runs)
+    for line, name in zip(lines[2:], runs):
+        out = json.loads((EVAL / "adapt" / f"{name}.json").read_text())
+        c, m = out["stages"]["choice"], out["evaluation"]["methods"]
+        cells = [x.strip() for x in line.strip("|").split("|")]
+        assert cells[0].startswith(out["hand"]) and cells[3] == c["kept"]
+        assert cells[2].startswith(f"{c['finetuned']} vs {c['base']} of {c['poses']}")
+        assert cells[6] == cells[4 if c["kept"] == "base" else 5]  # "after" is the kept checkpoint's
+        assert cells[4].startswith(f"{100 * m['before']['rate']:.1f} %")
+        assert out["protocol"] == "strict" and out["protocol_version"] >= 3

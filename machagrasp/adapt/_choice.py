@@ -51,9 +51,9 @@ class Choice:
             f"{self.finetuned} and the base {self.base} ({self.gained} gained, {self.lost} lost)"
         )
         if self.kept == FINETUNED:
-            return f"kept the fine-tuned checkpoint: {counts}, p = {self.p_value:.3g}"
+            return f"kept the fine-tuned checkpoint: {counts}, p = {self.p_value:.2g}"
         if self.finetuned > self.base:
-            verdict = f"holds more, but within chance (p = {self.p_value:.3g} >= {ALPHA})"
+            verdict = f"holds more, but within chance (p = {self.p_value:.2g} >= {ALPHA})"
         else:
             verdict = "holds no more" if self.finetuned == self.base else "holds fewer"
         return f"kept the base checkpoint, the fine-tuned one {verdict}: {counts}"
@@ -86,5 +86,5 @@ def choose(base_ok: np.ndarray, finetuned_ok: np.ndarray, objects: int) -> Choic
         finetuned=int(finetuned_ok.sum()),
         gained=gained,
         lost=lost,
-        p_value=round(p, 4),
+        p_value=p,
     )

@@ -363,9 +363,13 @@ def adapt(args: AdaptArgs) -> dict[str, Any]:
         fresh = step(args, folder, plan, fresh)  # a stage that ran makes every later one run too
         if fresh:
             ran.append(stage)
+    from ..sim import PROTOCOL_VERSIONS
+
     evaluation = json.loads(folder.evaluation.read_text())["summary"]
     report_done(args.progress_file, folder.checkpoint)
     return {
+        "protocol": "strict",
+        "protocol_version": PROTOCOL_VERSIONS["strict"],
         "checkpoint": str(folder.checkpoint),
         "hand": plan.hand_name,
         "hand_dof": plan.hand_dof,

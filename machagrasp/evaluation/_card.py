@@ -323,6 +323,32 @@ def selection_beside(out: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _pct_ci(m: dict[str, Any]) -> str:
+    lo, hi = m["ci95"]
+    return f"{100 * m['rate']:.1f} % [{100 * lo:.0f}–{100 * hi:.0f}]"
+
+
+def adapt(*runs: dict[str, Any]) -> str:
+    """One row per ``machagrasp adapt`` summary (``--json``): the choice's counts and decision, then before,
+    fine-tuned, after (the kept one) and the oracle on the report objects, and the run's wall time."""
+    lines = [
+        "| hand | base on it | choice: fine-tuned vs base | kept | before | fine-tuned | after (kept) "
+        "| closing oracle | wall |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in runs:
+        c, m = r["stages"]["choice"], r["evaluation"]["methods"]
+        known = "trained on it" if r["base_trained_on_hand"] else "zero-shot"
+        p = f"; p = {c['p_value']:.2g}" if c["gained"] > c["lost"] else ""
+        counts = f"{c['finetuned']} vs {c['base']} of {c['poses']} ({c['gained']} gained, {c['lost']} lost{p})"
+        wall = sum(s["wall_s"] for s in r["stages"].values())
+        lines.append(
+            f"| {r['hand']} ({r['hand_dof']} DoF) | {known} | {counts} | {c['kept']} | {_pct_ci(m['before'])} "
+            f"| {_pct_ci(m['finetuned'])} | {_pct_ci(m['after'])} | {_pct_ci(m['oracle'])} | {wall:.0f} s |"
+        )
+    return "\n".join(lines)
+
+
 Table = Callable[..., str]
 TABLES: dict[str, Table] = {
     "headline": headline,
@@ -334,6 +360,7 @@ TABLES: dict[str, Table] = {
     "selection_pools": selection_pools,
     "selection_reproduction": selection_reproduction,
     "selection_beside": selection_beside,
+    "adapt": adapt,
 }
 MARKER = re.compile(r"^<!-- table: (?P<spec>[^>]+?) -->\n(?P<body>.*?)^<!-- /table -->$", re.M | re.S)
 
