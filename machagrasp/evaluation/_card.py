@@ -340,7 +340,9 @@ def adapt(*runs: dict[str, Any]) -> str:
         c, m = r["stages"]["choice"], r["evaluation"]["methods"]
         known = "trained on it" if r["base_trained_on_hand"] else "zero-shot"
         p = f"; p = {c['p_value']:.2g}" if c["gained"] > c["lost"] else ""
-        counts = f"{c['finetuned']} vs {c['base']} of {c['poses']} ({c['gained']} gained, {c['lost']} lost{p})"
+        counts = (
+            f"{c['finetuned']} vs {c['base']} of {c['poses']} ({c['gained']} gained, {c['lost']} lost{p})"
+        )
         wall = sum(s["wall_s"] for s in r["stages"].values())
         lines.append(
             f"| {r['hand']} ({r['hand_dof']} DoF) | {known} | {counts} | {c['kept']} | {_pct_ci(m['before'])} "
