@@ -105,6 +105,17 @@ $(MH)/kal_noallegro/CALIBRATED: $(MH)/data/DONE
 	  --max-grasps-per-hand 150 --margins 0 --threads 2
 	touch $@
 
+# Any hand: 540 procedural hands (jaws included; each movable joint written with the opposite sign convention
+# with chance 0.3), up to 3 stable grasps from the best of 2 pre-shapes on each of 48 training-family objects
+# (at most 144 per hand). Resumable: rerun to continue an interrupted synthesis.
+AH := $(RUNS)/anyhand
+$(AH)/data/DONE: | $(VENV)/.installed
+	$(MG) hand generate $(AH)/hands 540 --seed 9 --jaws --reverse-share 0.3 > /dev/null
+	$(MG) synth --out $(AH)/data --hands $(AH)/hands/*.urdf --objects procedural:48,6 --families $(TRAIN_FAMILIES) \
+	  --proposals-per-object 8 --max-stable-per-object 3 --objects-per-shard 8 --preshapes 2 --workers 2
+	touch $@
+anyhand-data: $(AH)/data/DONE
+
 # Generate and select: KAL and MSE with 8 hypotheses, the scored decodes on KAL's training objects, a success
 # score on each, the pair fine-tuned on robotiq3f with its own score, and the selection reports
 # (static_assets/checkpoints/*_select.safetensors and eval/selection*.*).
@@ -183,5 +194,5 @@ adapt-eval: $(VENV)/.installed
 card: $(VENV)/.installed
 	$(MG) card
 
-.PHONY: data train eval card select adapt-eval
+.PHONY: data train eval card select adapt-eval anyhand-data
 .SECONDARY:  # keep every run's files: they are what a rerun resumes from

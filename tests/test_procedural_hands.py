@@ -139,3 +139,67 @@ def test_hand_generate_writes_loadable_hands_deterministically(tmp_path, capsys)
     for p in paths:
         assert (tmp_path / "b" / Path(p).name).read_text() == Path(p).read_text()
     assert not any("jaw" in Path(p).name for p in paths)
+
+
+N_REVERSED = 60
+
+
+def _joint_motions(urdf: str) -> dict[str, tuple[np.ndarray, tuple[float, float]]]:
+    """Movable joint -> (axis, (lower, upper)) as written."""
+    pattern = r'<joint name="([^"]+)"[^>]*>(?:(?!</joint>).)*?<axis xyz="([^"]+)"/>\s*<limit lower="([^"]+)" upper="([^"]+)"'
+    return {
+        m[0]: (np.array([float(x) for x in m[1].split()]), (float(m[2]), float(m[3])))
+        for m in re.findall(pattern, urdf, re.S)
+    }
+
+
+def test_a_reversed_sign_convention_is_the_same_hand_moving_the_same_way():
+    """``reverse_share``: the same hand (tree, geometry, truth up to the reversed joints' closing signs), each
+    reversed joint's limits negated and swapped, and at q and its image (reversed DoF negated) every fingertip
+    in the same place, mimic followers included; the analysis recovers the truth of every such hand."""
+    import torch
+
+    n_reversed = n_negative_opposition = 0
+    for seed in range(N_REVERSED):
+        plain, rev = generate_hand(seed), generate_hand(seed, reverse_share=0.5)
+        assert generate_hand(seed, reverse_share=0.0).urdf == plain.urdf
+        assert _tree_text(rev.urdf) == _tree_text(plain.urdf)
+        a, b = (
+            load_hand_from_string(plain.urdf, source="a.urdf"),
+            load_hand_from_string(rev.urdf, source="b.urdf"),
+        )
+        assert truth_mismatches(b, rev.truth) == ()
+        assert a.dof_names == b.dof_names
+        ma, mb = _joint_motions(plain.urdf), _joint_motions(rev.urdf)
+        assert ma.keys() == mb.keys()
+        flipped = {j for j in ma if not np.allclose(ma[j][0], mb[j][0], atol=1e-5)}
+        for j in ma:
+            lo, hi = ma[j][1]
+            if j in flipped:
+                np.testing.assert_allclose(mb[j][0], -ma[j][0], atol=2e-6)
+                assert mb[j][1] == pytest.approx((-hi, -lo), abs=2e-5), j
+            else:
+                assert mb[j][1] == ma[j][1], j
+        n_reversed += len(flipped)
+        n_negative_opposition += sum(1 for j in flipped if "_opp_" in j and mb[j][1][1] <= 1e-6)
+        sign = np.array([-1.0 if name in flipped else 1.0 for name in a.dof_names])
+        for k, d in zip(sign, a.dof_names):
+            assert rev.truth.closing[d] == int(k) * plain.truth.closing[d]
+        rng = np.random.default_rng(seed)
+        q = rng.uniform(a.lower, a.upper, size=(4, a.dof))
+        tips_a = a.kinematics(torch.float64).tip_positions(q).detach().numpy()
+        tips_b = b.kinematics(torch.float64).tip_positions(q * sign).detach().numpy()
+        np.testing.assert_allclose(tips_b, tips_a, atol=1e-6)
+    assert n_reversed > 100 and n_negative_opposition > 0
+
+
+def test_hand_generate_writes_reversed_sign_conventions(tmp_path, capsys):
+    from machagrasp.cli import main
+
+    assert main(["hand", "generate", str(tmp_path / "r"), "4", "--seed", "4", "--reverse-share", "0.5"]) == 0
+    paths = [Path(p) for p in capsys.readouterr().out.split()]
+    assert [p.read_text() for p in paths] == [
+        generate_hand(4_000_000 + int(p.stem.rsplit("_", 1)[1]) % 1_000_000, reverse_share=0.5).urdf
+        for p in paths
+    ]
+    assert main(["hand", "generate", str(tmp_path / "x"), "1", "--reverse-share", "1.5"]) == 2

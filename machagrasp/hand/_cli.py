@@ -160,6 +160,9 @@ class GenerateArgs:
     """Hand ``i`` is ``generate_hand(seed * 1_000_000 + i)``, so a seed names one sequence of hands."""
     jaws: bool = False
     """Keep parallel-jaw grippers (skipped by default)."""
+    reverse_share: float = 0.0
+    """The chance that each movable joint is written with the opposite sign convention (the same motion, its
+    value negated: ``generate_hand(..., reverse_share=...)``), so that a data set does not fix one."""
 
 
 def generate_main(argv: list[str]) -> int:
@@ -169,11 +172,13 @@ def generate_main(argv: list[str]) -> int:
     args = tyro.cli(GenerateArgs, args=argv, prog="machagrasp hand generate")
     if args.n < 1:
         raise ConfigError(f"asked for {args.n} hands", fix="give N >= 1")
+    if not 0.0 <= args.reverse_share <= 1.0:
+        raise ConfigError(f"--reverse-share {args.reverse_share} is not a share", fix="give 0 to 1")
     args.out.mkdir(parents=True, exist_ok=True)
     written = 0
     i = 0
     while written < args.n:
-        ph = generate_hand(args.seed * 1_000_000 + i)
+        ph = generate_hand(args.seed * 1_000_000 + i, reverse_share=args.reverse_share)
         i += 1
         if ph.layout == "jaw" and not args.jaws:
             continue

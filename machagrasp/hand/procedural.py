@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 import zlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Literal
 
 import numpy as np
@@ -111,6 +111,19 @@ class _Builder:
     """Independent DoF -> (role, closing sign)."""
     leaders: set[str] = field(default_factory=set)
     """Joints some mimic follows."""
+    reverse: np.random.Generator | None = None
+    """Draws which movable joints are written with the opposite sign convention (None: none are)."""
+    reverse_share: float = 0.0
+    """The chance that a movable joint is."""
+    reversed: dict[str, bool] = field(default_factory=dict)
+    """Movable joint -> written reversed: axis negated, limits [lo, hi] as [-hi, -lo], so that the joint
+    value is negated and the motion is the same."""
+
+    def is_reversed(self, joint: str) -> bool:
+        """Whether ``joint`` is written reversed (drawn on first asking, so a leader's draw comes first)."""
+        if joint not in self.reversed:
+            self.reversed[joint] = self.reverse is not None and bool(self.reverse.random() < self.reverse_share)
+        return self.reversed[joint]
 
     def link(self, name: str, frame: np.ndarray, geoms: tuple[_Geom, ...] = (), mass: float = 0.0) -> str:
         """Add link ``name`` whose frame is ``frame`` (4, 4, design frame), with ``geoms``."""
@@ -136,6 +149,7 @@ class _Builder:
             f"    {_origin(T)}",
         ]
         if motion is not None:
+            motion = self._written(name, motion)
             lo, hi = motion.limits
             lines.append(f'    <axis xyz="{_num(self.frames[child][:3, :3].T @ motion.axis)}"/>')
             lines.append(f'    <limit lower="{lo:.5f}" upper="{hi:.5f}" effort="2" velocity="4"/>')
@@ -146,6 +160,21 @@ class _Builder:
             elif motion.role is not None:
                 self.dofs[name] = (motion.role, motion.closing)
         self.joints[name] = "\n".join(lines) + "\n  </joint>"
+
+    def _written(self, name: str, motion: _Motion) -> _Motion:
+        """``motion`` as the URDF writes it: with the joint's sign convention reversed where drawn so. A
+        reversed joint's value is the negative of the design's; a mimic ``q_f = m q_l + c`` becomes
+        ``q_f' = (s_f s_l m) q_l' + s_f c`` (s = -1 for a reversed joint)."""
+        s_f = -1.0 if self.is_reversed(name) else 1.0
+        mimic = motion.mimic
+        if mimic is not None:
+            lead, mult, off = mimic
+            s_l = -1.0 if self.is_reversed(lead) else 1.0
+            mimic = (lead, s_f * s_l * mult, s_f * off)
+        if s_f > 0:
+            return replace(motion, mimic=mimic)
+        lo, hi = motion.limits
+        return replace(motion, axis=-motion.axis, limits=(-hi, -lo), mimic=mimic, closing=-motion.closing)
 
     def text(self) -> str:
         body = "\n".join(self.links + list(self.joints.values()))
@@ -619,7 +648,10 @@ def _share(b: _Builder, joint: str, leader: str) -> None:
     if joint in b.leaders or joint not in b.dofs or leader not in b.dofs:
         return
     role, sign = b.dofs.pop(joint)
-    mult = float(sign * b.dofs[leader][1]) if role == "flex" else -1.0
+    # flex: the closing signs are as written, so the product makes both close together under any writing;
+    # spread: mirrored in the design, so a reversed joint flips the written multiplier
+    reversal = (-1.0 if b.is_reversed(joint) else 1.0) * (-1.0 if b.is_reversed(leader) else 1.0)
+    mult = float(sign * b.dofs[leader][1]) if role == "flex" else -1.0 * reversal
     xml = b.joints[joint]
     lead_xml = b.joints[leader]
     limits = lead_xml[lead_xml.index("<limit") : lead_xml.index("/>", lead_xml.index("<limit")) + 2]
@@ -640,10 +672,16 @@ def _rng(seed: int, salt: str) -> np.random.Generator:
 
 
 def _assemble(
-    rng: np.random.Generator, name: str, layout: Layout, mount: str, odd: str | None
+    rng: np.random.Generator,
+    name: str,
+    layout: Layout,
+    mount: str,
+    odd: str | None,
+    reverse: tuple[np.random.Generator, float] | None = None,
 ) -> tuple[_Builder, list[str], str, str, np.ndarray]:
-    """Build a hand; returns (builder, tips, palm link, wrist link, palm normal in the design frame)."""
-    b = _Builder(name)
+    """Build a hand; returns (builder, tips, palm link, wrist link, palm normal in the design frame).
+    ``reverse``: (generator, share) of the joints written with the opposite sign convention."""
+    b = _Builder(name) if reverse is None else _Builder(name, reverse=reverse[0], reverse_share=reverse[1])
     n = 1 if odd == "single_finger" else int(rng.integers(2, 6))
     if layout == "jaw":
         palm, dims = _jaw_palm(rng)
@@ -657,14 +695,20 @@ def _assemble(
     return b, tips, palm_link, wrist, palm.normal
 
 
-def generate_hand(seed: int, layout: Layout | None = None) -> ProceduralHand:
+def generate_hand(seed: int, layout: Layout | None = None, *, reverse_share: float = 0.0) -> ProceduralHand:
     """The procedural hand of ``seed`` (deterministic); ``layout`` forces a layout (default: drawn with
-    :data:`LAYOUT_P`)."""
+    :data:`LAYOUT_P`).
+
+    ``reverse_share``: the chance that each movable joint is written with the opposite sign convention (axis
+    negated, limits ``[lo, hi]`` as ``[-hi, -lo]``, mimic couplings rewritten to match): the same hand and
+    the same motions, each such joint's value negated. The draws come from their own generator, so the hand
+    of a seed is the same at every share; at 0 its URDF text is too."""
     rng = _rng(seed, "hand")
     drawn = LAYOUTS[int(rng.choice(len(LAYOUTS), p=LAYOUT_P))]
     lay = layout or drawn
     mount = MOUNTS[int(rng.choice(len(MOUNTS), p=(0.4, 0.2, 0.2, 0.2)))]
-    b, tips, palm_link, wrist, normal = _assemble(rng, f"proc_{lay}_{seed}", lay, mount, None)
+    reverse = (_rng(seed, "reverse"), reverse_share) if reverse_share > 0 else None
+    b, tips, palm_link, wrist, normal = _assemble(rng, f"proc_{lay}_{seed}", lay, mount, None, reverse)
     truth = HandTruth(
         palm_link,
         tuple(tips),
@@ -675,9 +719,9 @@ def generate_hand(seed: int, layout: Layout | None = None) -> ProceduralHand:
     return ProceduralHand(b.name, seed, lay, b.text(), truth)
 
 
-def generate_hands(n: int, seed: int = 0) -> list[ProceduralHand]:
-    """``n`` procedural hands: hand ``i`` is ``generate_hand(seed * 1_000_000 + i)``."""
-    return [generate_hand(seed * 1_000_000 + i) for i in range(n)]
+def generate_hands(n: int, seed: int = 0, *, reverse_share: float = 0.0) -> list[ProceduralHand]:
+    """``n`` procedural hands: hand ``i`` is ``generate_hand(seed * 1_000_000 + i, reverse_share=...)``."""
+    return [generate_hand(seed * 1_000_000 + i, reverse_share=reverse_share) for i in range(n)]
 
 
 def generate_odd_hand(seed: int, kind: str | None = None) -> ProceduralHand:
