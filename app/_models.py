@@ -102,7 +102,7 @@ class ModelSlots:
             self.checkpoint_label = "custom"
         elif cfg.checkpoint is None or cfg.compare is None:
             try:
-                kal, mse, label = default_checkpoints(hand.name)
+                kal, mse, label = default_checkpoints(hand)
                 paths = {PRIMARY: cfg.checkpoint or kal, COMPARE: cfg.compare or mse}
                 self.checkpoint_label = label if cfg.checkpoint is None and cfg.compare is None else "custom"
             except Exception as e:  # a broken default pair must not take the viewer down

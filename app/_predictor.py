@@ -108,9 +108,10 @@ def n_eigengrasps(p: Predictor | None, hand: HandModel) -> int:
     return int(as_numpy(p.eigengrasps(hand)).shape[0])
 
 
-def default_checkpoints(hand_name: str) -> tuple[Path, Path, str]:
-    """The hand's default (KAL, MSE) checkpoints and a label saying which pair (fine-tuned / zero-shot)."""
-    kal, mse, label = predict.default_checkpoints(hand_name)
+def default_checkpoints(hand: HandModel) -> tuple[Path, Path, str]:
+    """The hand's default (main, compare) checkpoints and a label saying which pair (fine-tuned, trained on
+    the hand, or zero-shot with the multi-hand checkpoint)."""
+    kal, mse, label = predict.default_checkpoints(hand)
     return Path(kal), Path(mse), str(label)
 
 

@@ -200,7 +200,9 @@ def _models_for(
     """The checkpoints (or untrained stand-ins) :func:`measure_update_latency` runs with, and what they are."""
     if checkpoint is not None:
         return checkpoint, compare, None, None, "checkpoints"
-    kal, mse, label = default_checkpoints(Path(hand).stem)
+    from machagrasp.hand import load_hand
+
+    kal, mse, label = default_checkpoints(load_hand(hand))
     if kal.is_file():
         return kal, compare or (mse if mse.is_file() else None), None, None, f"default checkpoints ({label})"
     from machagrasp.model import ModelConfig

@@ -55,11 +55,13 @@ def predict_main(argv: list[str]) -> int:
     args = tyro.cli(PredictArgs, args=argv, prog="machagrasp predict")
     hand = load_hand(args.hand)
     obj = load_object(args.object, scale=args.scale)
-    ckpt = args.checkpoint or (
-        default_scored_checkpoints(hand.name)[0]
-        if args.best is not None
-        else default_checkpoints(hand.name)[0]
-    )
+    if args.checkpoint is not None:
+        ckpt, chosen = args.checkpoint, "given"
+    elif args.best is not None:
+        ckpt, chosen = default_scored_checkpoints(hand)[0], "the hand's default scored checkpoint"
+    else:
+        ckpt, _, chosen = default_checkpoints(hand)
+        chosen = f"default for this hand: {chosen}"
     if not Path(ckpt).is_file():
         raise CheckpointError("no checkpoint", source=ckpt, fix="pass --checkpoint path/to/model.safetensors")
     model = MachaGrasp.from_checkpoint(ckpt)
@@ -97,6 +99,7 @@ def predict_main(argv: list[str]) -> int:
         "hand": hand.name,
         "object": obj.object_id,
         "checkpoint": str(ckpt),
+        "checkpoint_choice": chosen,
         "model": model.name,
         "joint_names": list(pred.joint_names),
         "seconds": round(dt, 5),
@@ -108,7 +111,7 @@ def predict_main(argv: list[str]) -> int:
     if args.json:
         print(json.dumps(out))
     else:
-        print(f"{hand.name} on {obj.name} with {model.name} ({ckpt}), {dt * 1000:.1f} ms")
+        print(f"{hand.name} on {obj.name} with {model.name} ({ckpt}; {chosen}), {dt * 1000:.1f} ms")
         for r in rows:
             print(f"  wrist {r['T_object_wrist']}")
             print("  " + "  ".join(f"{n}={v:+.3f}" for n, v in zip(pred.joint_names, r["q"])))

@@ -577,7 +577,7 @@ def _bench_model(args: BenchPredictArgs, hand: Any) -> tuple[Any, str]:
 
     if args.checkpoint is not None:
         return MachaGrasp.from_checkpoint(args.checkpoint), f"checkpoint {args.checkpoint}"
-    kal = default_checkpoints(hand.name)[0]
+    kal = default_checkpoints(hand)[0]
     if kal.is_file():
         return MachaGrasp.from_checkpoint(kal), f"bundled KAL checkpoint {kal}"
     return (
@@ -696,7 +696,7 @@ def bench_best(args: BenchPredictArgs) -> dict[str, Any]:
 
     torch.set_num_threads(max(1, args.threads))
     hand = load_hand(args.hand)
-    ckpt = args.checkpoint or default_scored_checkpoints(hand.name)[0]
+    ckpt = args.checkpoint or default_scored_checkpoints(hand)[0]
     model = MachaGrasp.from_checkpoint(ckpt)
     check_score(model)
     mesh = args.mesh or demo_objects_dir() / "mug.obj"

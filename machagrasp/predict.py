@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from .checkpoint import load_checkpoint
+from .checkpoint import load_checkpoint, read_meta
 from .decode import DecodeMode as DecodeMode
 from .errors import ConfigError, ObjectError
 from .hand import HandModel, hand_batch
@@ -54,28 +54,38 @@ def checkpoints_dir() -> Path:
     return static_assets() / "checkpoints"
 
 
-def default_checkpoints(hand_name: str) -> tuple[Path, Path, str]:
-    """(KAL checkpoint, MSE checkpoint, label) for a hand: its own fine-tuned pair where one ships, else the
-    base pair trained on shadowhand, allegro and barrett (used zero-shot on an unseen hand)."""
+def trained_on(checkpoint: Path, hand: HandModel) -> bool:
+    """Whether ``checkpoint`` was trained on this exact URDF (its metadata lists every URDF hash it used)."""
+    return checkpoint.is_file() and hand.urdf_hash in read_meta(checkpoint).get("hand_hashes", [])
+
+
+ZERO_SHOT = "multihand_kal"
+"""The checkpoint for a hand that no shipped checkpoint was trained on: the one trained on the most hands."""
+
+
+def default_checkpoints(hand: HandModel) -> tuple[Path, Path, str]:
+    """(main checkpoint, compare checkpoint, label) for a hand, chosen by its URDF hash: its own fine-tuned
+    KAL/MSE pair where one ships and was trained on this URDF; else the base pair where that was; else, for a
+    hand no checkpoint was trained on, the multi-hand checkpoint (:data:`ZERO_SHOT`) beside the base KAL."""
     d = checkpoints_dir()
-    own = (d / f"{hand_name}_kal.safetensors", d / f"{hand_name}_mse.safetensors")
-    if own[0].is_file() and own[1].is_file():
-        return own[0], own[1], f"fine-tuned on {hand_name}"
+    own = (d / f"{hand.name}_kal.safetensors", d / f"{hand.name}_mse.safetensors")
+    if own[1].is_file() and trained_on(own[0], hand):
+        return own[0], own[1], f"fine-tuned on {hand.name}"
     kal, mse = d / "kal.safetensors", d / "mse.safetensors"
-    trained_on = ("shadowhand", "allegro", "barrett")
-    return (
-        kal,
-        mse,
-        "trained on this hand" if hand_name in trained_on else "zero-shot (not trained on this hand)",
-    )
+    if trained_on(kal, hand):
+        return kal, mse, "trained on this hand"
+    zero_shot = d / f"{ZERO_SHOT}.safetensors"
+    if zero_shot.is_file():
+        return zero_shot, kal, "zero-shot (not trained on this hand): the multi-hand checkpoint"
+    return kal, mse, "zero-shot (not trained on this hand)"
 
 
-def default_scored_checkpoints(hand_name: str) -> tuple[Path, Path]:
+def default_scored_checkpoints(hand: HandModel) -> tuple[Path, Path]:
     """(KAL, MSE) checkpoints with several hypotheses and a success score, for :meth:`MachaGrasp.best`: the
-    hand's own fine-tuned pair where one ships, else the base pair."""
+    hand's own fine-tuned pair where one ships and was trained on this URDF, else the base pair."""
     d = checkpoints_dir()
-    own = (d / f"{hand_name}_kal_select.safetensors", d / f"{hand_name}_mse_select.safetensors")
-    if own[0].is_file():
+    own = (d / f"{hand.name}_kal_select.safetensors", d / f"{hand.name}_mse_select.safetensors")
+    if own[1].is_file() and trained_on(own[0], hand):
         return own
     return d / "kal_select.safetensors", d / "mse_select.safetensors"
 

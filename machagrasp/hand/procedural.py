@@ -122,7 +122,9 @@ class _Builder:
     def is_reversed(self, joint: str) -> bool:
         """Whether ``joint`` is written reversed (drawn on first asking, so a leader's draw comes first)."""
         if joint not in self.reversed:
-            self.reversed[joint] = self.reverse is not None and bool(self.reverse.random() < self.reverse_share)
+            self.reversed[joint] = self.reverse is not None and bool(
+                self.reverse.random() < self.reverse_share
+            )
         return self.reversed[joint]
 
     def link(self, name: str, frame: np.ndarray, geoms: tuple[_Geom, ...] = (), mass: float = 0.0) -> str:
