@@ -331,9 +331,16 @@ def test_the_placement_check_sets_aside_grasps_that_cut_into_the_object() -> Non
 def test_the_bundled_scored_pair_for_a_hand(hand: str, stem: str) -> None:
     """``predict --best`` and ``bench predict --best`` default to the hand's own fine-tuned scored pair where
     one ships, else the base pair; each is KAL or MSE as named, with K > 1 hypotheses and a success score."""
+    from machagrasp.hand import load_hand, load_hand_from_string
+    from machagrasp.hand.procedural import generate_hand
     from machagrasp.predict import MachaGrasp, default_scored_checkpoints
 
-    pair = default_scored_checkpoints(hand)
+    model = (
+        load_hand_from_string(generate_hand(424_242).urdf, source="fresh.urdf")
+        if hand == "unknown_hand"
+        else load_hand(hand)
+    )
+    pair = default_scored_checkpoints(model)
     assert [p.stem for p in pair] == [stem.format(x) for x in ("kal", "mse")]
     for path, name in zip(pair, ("KAL", "MSE")):
         m = MachaGrasp.from_checkpoint(path)

@@ -144,10 +144,10 @@ def test_the_progress_file_holds_the_stage_its_steps_and_the_runs_fraction(tmp_p
     path = tmp_path / "progress.json"
     report_progress(path, "finetune", 3, 10, "epoch")
     p = read_progress(path)
-    assert p == AdaptProgress("running", "finetune", 1, 4, 3, 10, "epoch", 0.525)  # 0.45 + 0.25 * 3 / 10
-    assert p.text() == "[2/4] fine-tuning: 3/10 epochs"
+    assert p == AdaptProgress("running", "finetune", 1, 5, 3, 10, "epoch", 0.466)  # 0.40 + 0.22 * 3 / 10
+    assert p.text() == "[2/5] fine-tuning: 3/10 epochs"
     report_progress(path, "synthesis", 7, 5, "shard")  # clipped to the stage's steps
-    assert read_progress(path) == AdaptProgress("running", "synthesis", 0, 4, 5, 5, "shard", 0.45)
+    assert read_progress(path) == AdaptProgress("running", "synthesis", 0, 5, 5, 5, "shard", 0.4)
     report_done(path, tmp_path / "adapted.safetensors")
     d = json.loads(path.read_text())
     assert (d["state"], d["fraction"]) == ("done", 1.0)
@@ -192,10 +192,12 @@ def test_the_viewer_command_is_one_machagrasp_adapt_accepts(size, tmp_path, base
     )
     assert args.json and not args.progress
     _check_sizes(args)
-    few_shot, held_out = _check_objects(args)  # training and validation objects, held-out ones new
+    few_shot, choice, held_out = _check_objects(args)  # training and validation objects, held-out ones new
     if size == "Quick":
         default = AdaptArgs(hand="x", out=Path())
-        assert args.epochs < default.epochs and len(few_shot) < 100 and len(held_out) < 10
+        assert (
+            args.epochs < default.epochs and len(few_shot) < 100 and len(held_out) < 40 and len(choice) < 40
+        )
         assert args.grasps_per_object * len(few_shot) >= args.min_grasps
 
 
@@ -239,7 +241,7 @@ def test_the_job_reports_progress_refuses_a_second_run_and_returns_the_summary(
     assert job.start(req)
     _wait_for(lambda: any(p.stage == "finetune" for p in rec.progress))
     assert job.busy and job.state == "running"
-    assert job.progress is not None and job.progress.text() == "[2/4] fine-tuning: 3/10 epochs"
+    assert job.progress is not None and job.progress.text() == "[2/5] fine-tuning: 3/10 epochs"
     assert not job.start(_request(fake_adapt, "ok", tmp_path / "other", base_ckpt))  # one at a time
     assert not (tmp_path / "other").exists()
     (req.out / "release").touch()
