@@ -198,6 +198,21 @@ def test_load_grasps_matches_shards(data_dir):
     assert len(everything) == read_manifest(data_dir)["counts"]["attempts"]
 
 
+def test_a_data_set_without_a_stable_grasp_loads_as_an_empty_set(data_dir, tmp_path):
+    """Every shard's grasps marked failed: the stable set is empty (no reshape error), the attempts all there."""
+    from machagrasp.data._schema import write_shard
+
+    copy = tmp_path / "none_stable"
+    shutil.copytree(data_dir, copy)
+    for path in list_shards(copy):
+        s = read_shard(path)
+        s["success"] = np.zeros_like(s["success"])
+        write_shard(path, s)
+    g = load_grasps(copy)
+    assert len(g) == 0 and g.q.shape[0] == 0 and g.T_object_wrist.shape == (0, 4, 4)
+    assert len(load_grasps(copy, stable_only=False)) == read_manifest(copy)["counts"]["attempts"]
+
+
 # ---------------------------------------------------------------------------------------------------
 # Interruption, resume, --shard
 # ---------------------------------------------------------------------------------------------------

@@ -162,7 +162,7 @@ def load_grasps(
         hand_index=cat["hand_index"].astype(np.int64),
         object_index=cat["object_index"].astype(np.int64),
         T_object_wrist=T,
-        q=cat["q"].astype(np.float64).reshape(G, -1),
+        q=cat["q"].astype(np.float64).reshape(G, -1) if G else np.zeros((0, 0)),
         success=cat["success"].astype(bool),
         robust=cat["robust"].astype(np.int8),
         reason=cat["reason"].astype(np.uint8),
