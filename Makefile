@@ -105,6 +105,14 @@ $(MH)/kal_noallegro/CALIBRATED: $(MH)/data/DONE
 	  --max-grasps-per-hand 150 --margins 0 --threads 2
 	touch $@
 
+# The same recipe with canonical joint signs (the articulation does not depend on how a URDF writes a joint).
+$(MH)/kal_canonical/CALIBRATED: $(MH)/data/DONE
+	$(MG) train --data $(DATA)/train $(MH)/data --hands $(MH_HANDS) $(MH_TRAIN) --canonical-signs \
+	  --out $(MH)/kal_canonical --name "KAL multi-hand, canonical signs"
+	$(MG) calibrate --checkpoint $(MH)/kal_canonical/best.safetensors --data $(DATA)/train --max-grasps-per-hand 150 \
+	  --margins 0 --threads 2
+	touch $@
+
 # Any hand: 540 procedural hands (jaws included; each movable joint written with the opposite sign convention
 # with chance 0.3), up to 3 stable grasps from the best of 2 pre-shapes on each of 48 training-family objects
 # (at most 144 per hand). Resumable: rerun to continue an interrupted synthesis.

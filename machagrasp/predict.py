@@ -141,7 +141,7 @@ class MachaGrasp:
                     fix="lock joints in a .hand.toml config or use a model with a larger d_max",
                 )
             b = hand_batch([hand], d_max)
-            morph = self.net.encode_hand(b.tokens, b.pad_mask, b.spd, b.anc, b.dof_index, b.dof)
+            morph = self.net.encode_hand(b.tokens, b.pad_mask, b.spd, b.anc, b.dof_index, b.dof, b.signs)
             _remember(self._hands, key, (morph, b.lower, b.upper), 16)
         return self._hands[key]
 

@@ -23,6 +23,7 @@ from ._tokens import HandTokens as HandTokens
 from ._tokens import collate_hands as collate_hands
 from ._tokens import hand_batch as hand_batch
 from ._tokens import hand_tokens as hand_tokens
+from ._tokens import joint_signs as joint_signs
 from ._types import BOX as BOX
 from ._types import CYLINDER as CYLINDER
 from ._types import DUMMY as DUMMY

@@ -6,6 +6,15 @@ One token per non-root joint (every joint below the wrist link, fixed joints inc
     primitive = [ code, roll, pitch, yaw, x, y, z, s0, s1, s2 ]   code 0 box, 1 cylinder, 2 sphere, 3 dummy
 
 Fixed joints have limits (0, 0) and axis (0, 0, 0); continuous joints (-pi, pi).
+
+Each token also has a **sign** ``s`` (:func:`joint_signs`), the writing that makes the joint canonical: a URDF
+may write a joint with axis ``a`` and limits ``[lo, hi]`` or, for the same motion, with ``-a`` and
+``[-hi, -lo]``; the joint written with ``s * a`` and ``s * [lo, hi]`` is the same whichever the URDF chose.
+A flex joint's sign makes it close towards its upper limit, a mimic follower's follows its leader's and the
+coupling's sign, and any other joint's points its axis (in the wrist frame at q = 0) along the first of three
+hand references it is not nearly perpendicular to: the approach axis, then two directions across it. A model
+built with ``canonical_signs`` (:class:`machagrasp.model.MorphologyConfig`) reads the canonical tokens and
+multiplies each DoF of its eigengrasps by the sign, so that its articulation does not depend on the writing.
 """
 
 from __future__ import annotations
@@ -50,6 +59,8 @@ class HandTokens:
     dof_index: np.ndarray
     """(M,) int64 index of the token's joint in q, -1 for fixed joints and mimic followers. rho = dof_index >= 0."""
     dof: int
+    signs: np.ndarray
+    """(M,) float32 +1 / -1: the writing that makes each joint canonical (see the module; +1 if fixed)."""
 
     @property
     def movable_mask(self) -> np.ndarray:
@@ -101,7 +112,53 @@ def hand_tokens(hand) -> HandTokens:  # hand: HandModel
                         anc[i, k] = hi
                     break
     dof_index = np.array([dof_idx.get(j.name, -1) for j in joints], dtype=np.int64)
-    return HandTokens(tuple(j.name for j in joints), tokens, spd, anc, dof_index, hand.dof)
+    return HandTokens(tuple(j.name for j in joints), tokens, spd, anc, dof_index, hand.dof, joint_signs(hand))
+
+
+PERPENDICULAR = 0.3
+"""|cos| below which a joint axis counts as perpendicular to a reference (one of three orthonormal references
+always exceeds 1/sqrt(3))."""
+
+
+def joint_signs(hand) -> np.ndarray:  # hand: HandModel
+    """(M,) float32 the canonical writing's sign of each token joint (see the module)."""
+    joints = hand.joints
+    by_child = {j.child: j for j in joints}
+    poses: dict[str, np.ndarray] = {}
+
+    def pose(link: str) -> np.ndarray:  # the link's frame in the URDF root's frame at q = 0
+        if link not in poses:
+            j = by_child.get(link)
+            poses[link] = np.eye(4) if j is None else pose(j.parent) @ j.T_parent_joint
+        return poses[link]
+
+    R_wrist = np.linalg.inv(hand.T_base_wrist)[:3, :3]
+    r1 = np.asarray(hand.approach_axis, dtype=np.float64)
+    e = np.eye(3)[int(np.argmin(np.abs(r1)))]
+    r2 = e - (e @ r1) * r1
+    r2 /= np.linalg.norm(r2)
+    references = (r1, r2, np.cross(r1, r2))
+    dof_sign = {n: 1.0 for n in hand.dof_names}
+    for d, n in enumerate(hand.dof_names):
+        if hand.closing_direction[d] != 0:
+            dof_sign[n] = float(np.sign(hand.closing_direction[d]))
+    movable_row = {n: i for i, n in enumerate(hand.movable_names)}
+    out = np.ones(len(joints), dtype=np.float32)
+    for k, j in enumerate(joints):
+        if not j.movable:
+            continue
+        if j.mimic is not None:  # follows a DoF: its sign times the coupling's
+            row = hand.mimic_A[movable_row[j.name]]
+            d = int(np.argmax(np.abs(row)))
+            out[k] = dof_sign[hand.dof_names[d]] * (1.0 if row[d] >= 0 else -1.0)
+            continue
+        d = hand.dof_names.index(j.name)
+        if hand.closing_direction[d] == 0:
+            axis = R_wrist @ pose(j.child)[:3, :3] @ np.asarray(j.axis, dtype=np.float64)
+            cos = next((c for c in (axis @ r for r in references) if abs(c) > PERPENDICULAR), 1.0)
+            dof_sign[j.name] = 1.0 if cos >= 0 else -1.0
+        out[k] = dof_sign[j.name]
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -125,6 +182,8 @@ class HandBatch:
     lower: torch.Tensor
     """(B, D) joint limits, 0 at padding."""
     upper: torch.Tensor
+    signs: torch.Tensor
+    """(B, M) float, each token's canonical writing sign (1 at padding)."""
 
     def index(self, idx: torch.Tensor) -> HandBatch:
         """Gather rows (e.g. expand per-hand tensors to per-sample): ``idx`` (N,) long."""
@@ -145,6 +204,7 @@ def collate_hands(
     dof = torch.zeros(B, dtype=torch.long)
     lower = torch.zeros(B, d_max)
     upper = torch.zeros(B, d_max)
+    signs = torch.ones(B, M)
     for b, (t, lo, hi) in enumerate(items):
         m = t.tokens.shape[0]
         if t.dof > d_max:
@@ -156,11 +216,12 @@ def collate_hands(
         spd[b, :m, :m] = torch.from_numpy(t.spd)
         anc[b, :m, :m] = torch.from_numpy(t.anc)
         dof_index[b, :m] = torch.from_numpy(t.dof_index)
+        signs[b, :m] = torch.from_numpy(t.signs)
         dof[b] = t.dof
         lower[b, : t.dof] = torch.from_numpy(np.asarray(lo, dtype=np.float32))
         upper[b, : t.dof] = torch.from_numpy(np.asarray(hi, dtype=np.float32))
     dof_mask = torch.arange(d_max)[None] < dof[:, None]
-    return HandBatch(tokens, pad, spd, anc, dof_index, dof, dof_mask, lower, upper)
+    return HandBatch(tokens, pad, spd, anc, dof_index, dof, dof_mask, lower, upper, signs)
 
 
 def hand_batch(hands: Sequence, d_max: int = D_MAX) -> HandBatch:  # hands: Sequence[HandModel]

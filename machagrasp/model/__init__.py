@@ -47,6 +47,7 @@ from ._model_config import config_to_dict as config_to_dict
 from ._morphology import MorphologyConfig as MorphologyConfig
 from ._morphology import MorphologyEncoder as MorphologyEncoder
 from ._morphology import MorphologyOutput as MorphologyOutput
+from ._morphology import canonical_tokens as canonical_tokens
 from ._pointnet2 import PointNet2Config as PointNet2Config
 from ._pointnet2 import PointNet2Encoder as PointNet2Encoder
 from ._pointnet2 import SetAbstractionConfig as SetAbstractionConfig

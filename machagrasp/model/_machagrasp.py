@@ -58,15 +58,23 @@ class MachaGraspNet(nn.Module):
         self._object_encoder_frozen = False
 
     def encode_hand(
-        self, tokens: Tensor, pad_mask: Tensor, spd: Tensor, anc: Tensor, dof_index: Tensor, dof: Tensor
+        self,
+        tokens: Tensor,
+        pad_mask: Tensor,
+        spd: Tensor,
+        anc: Tensor,
+        dof_index: Tensor,
+        dof: Tensor,
+        signs: Tensor | None = None,
     ) -> MorphologyOutput:
         """Hands → ``MorphologyOutput(m (B, dm), E (B, K, D_max), dof_mask (B, D_max))``.
 
         Shapes and sentinels as in :meth:`MorphologyEncoder.forward`: ``tokens (B, M, 31)``,
         ``pad_mask (B, M)`` True = padding, ``spd``/``anc (B, M, M)`` with −1 = unrelated/padding,
-        ``dof_index (B, M)`` with −1 = not a DoF, ``dof (B,)``.
+        ``dof_index (B, M)`` with −1 = not a DoF, ``dof (B,)``; ``signs (B, M)`` the tokens' canonical signs
+        (``HandBatch.signs``), which a model with ``canonical_signs`` needs.
         """
-        out: MorphologyOutput = self.morphology_encoder(tokens, pad_mask, spd, anc, dof_index, dof)
+        out: MorphologyOutput = self.morphology_encoder(tokens, pad_mask, spd, anc, dof_index, dof, signs)
         return out
 
     def encode_object(self, points: Tensor) -> Tensor:
@@ -82,7 +90,7 @@ class MachaGraspNet(nn.Module):
         ``morph``, ``f_obj`` and ``points`` (B, P, 3), the object's surface points, which a model with
         ``amplitude.local_points > 0`` needs, may have batch size 1 (shared across the batch).
         """
-        out: Tensor = self.amplitude_predictor(morph.E, morph.m, morph.dof_mask, f_obj, t, R, points)
+        out: Tensor = self.amplitude_predictor(morph.E_input, morph.m, morph.dof_mask, f_obj, t, R, points)
         return out
 
     def predict_hypotheses(
@@ -90,7 +98,7 @@ class MachaGraspNet(nn.Module):
     ) -> Tensor:
         """:meth:`predict_amplitudes` for every hypothesis: ``a (B, H, K)`` (H = ``amplitude.n_hypotheses``)."""
         out: Tensor = self.amplitude_predictor.hypotheses(
-            morph.E, morph.m, morph.dof_mask, f_obj, t, R, points
+            morph.E_input, morph.m, morph.dof_mask, f_obj, t, R, points
         )
         return out
 
@@ -121,10 +129,11 @@ class MachaGraspNet(nn.Module):
         points: Tensor,
         t: Tensor,
         R: Tensor,
+        signs: Tensor | None = None,
     ) -> GraspPrediction:
         """All three stages and the decoding: returns ``GraspPrediction(q, a, E)``."""
         check_tensor("points", points, (tokens.shape[0], None, 3), spec="(B, N, 3)", kind="float")
-        morph = self.encode_hand(tokens, pad_mask, spd, anc, dof_index, dof)
+        morph = self.encode_hand(tokens, pad_mask, spd, anc, dof_index, dof, signs)
         f_obj = self.encode_object(points)
         a = self.predict_amplitudes(morph, f_obj, t, R, points)
         return GraspPrediction(q=decode(a, morph.E), a=a, E=morph.E)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import ClassVar, NamedTuple
 
 import torch
 import torch.nn.functional as F
@@ -41,6 +41,13 @@ class MorphologyConfig:
     """Hidden width ``h`` of each eigengrasp head MLP d→h→1."""
     d_max: int = 24
     """``D_max``: most independent DoF a hand may have; E and q are padded to it."""
+    canonical_signs: bool = False
+    """Read each joint in its canonical writing (:func:`canonical_tokens`, the signs from
+    :func:`machagrasp.hand.joint_signs`) and multiply each
+    DoF of the eigengrasps by its sign, so that the articulation does not depend on which way the URDF writes
+    a joint's axis and limits (the paper's encoder reads them as written)."""
+
+    NEW_FIELDS: ClassVar[tuple[str, ...]] = ("canonical_signs",)
 
     def __post_init__(self) -> None:
         if min(self.token_dim, self.morph_dim, self.n_eigengrasps, self.eigengrasp_hidden, self.d_max) < 1:
@@ -69,6 +76,32 @@ class MorphologyOutput(NamedTuple):
     """``(B, K, D_max)`` eigengrasps; zero at DoF positions ``j >= dof`` and rows ``k >= dof``."""
     dof_mask: Tensor
     """``(B, D_max)`` bool, True at DoF positions ``j < dof``."""
+    E_read: Tensor | None = None
+    """The eigengrasps as the amplitude predictor reads them: in the canonical writing for a model with
+    ``canonical_signs`` (``E`` is then ``E_read`` times each DoF's sign), else None (it reads ``E``)."""
+
+    @property
+    def E_input(self) -> Tensor:
+        """What the amplitude predictor reads: ``E_read``, else ``E``."""
+        return self.E if self.E_read is None else self.E_read
+
+    def select(self, idx: Tensor) -> MorphologyOutput:
+        """The rows ``idx`` (e.g. one per sample of a batch)."""
+        return MorphologyOutput(
+            m=self.m[idx],
+            E=self.E[idx],
+            dof_mask=self.dof_mask[idx],
+            E_read=None if self.E_read is None else self.E_read[idx],
+        )
+
+    def float(self) -> MorphologyOutput:
+        """The same in float32 (after a mixed-precision forward)."""
+        return MorphologyOutput(
+            m=self.m.float(),
+            E=self.E.float(),
+            dof_mask=self.dof_mask,
+            E_read=None if self.E_read is None else self.E_read.float(),
+        )
 
     @property
     def dof(self) -> Tensor:
@@ -80,6 +113,23 @@ class MorphologyOutput(NamedTuple):
         """``(B, K)`` bool, True for eigengrasps ``k < dof`` (the ones whose amplitude is predicted)."""
         K = self.E.shape[1]
         return dof_mask_from_dof(self.dof, K)
+
+
+def canonical_tokens(tokens: torch.Tensor, signs: torch.Tensor) -> torch.Tensor:
+    """``tokens (B, M, 31)`` (the layout of :mod:`machagrasp.hand`'s tokens: limits 0-1, axis 8-10) written
+    with ``signs (B, M)``: axis times the sign, limits ``s * [lo, hi]`` (ordered)."""
+    s = signs[..., None].to(tokens.dtype)
+    limits = tokens[..., 0:2] * s
+    lo, hi = torch.minimum(limits[..., 0], limits[..., 1]), torch.maximum(limits[..., 0], limits[..., 1])
+    return torch.cat([lo[..., None], hi[..., None], tokens[..., 2:8], tokens[..., 8:11] * s, tokens[..., 11:]], -1)
+
+
+def dof_signs(signs: torch.Tensor, dof_index: torch.Tensor, d_max: int) -> torch.Tensor:
+    """``(B, d_max)`` each DoF's sign, from the tokens' ``signs (B, M)`` at ``dof_index (B, M)``; 1 on padding."""
+    B, M = signs.shape
+    slot = torch.where(dof_index >= 0, dof_index, d_max)
+    out = signs.new_ones(B, d_max + 1)
+    return out.scatter(1, slot.long(), signs)[:, :d_max]
 
 
 class AttentionPooling(nn.Module):
@@ -162,7 +212,14 @@ class MorphologyEncoder(nn.Module):
             )
 
     def forward(
-        self, tokens: Tensor, pad_mask: Tensor, spd: Tensor, anc: Tensor, dof_index: Tensor, dof: Tensor
+        self,
+        tokens: Tensor,
+        pad_mask: Tensor,
+        spd: Tensor,
+        anc: Tensor,
+        dof_index: Tensor,
+        dof: Tensor,
+        signs: Tensor | None = None,
     ) -> MorphologyOutput:
         """Encode a padded batch of hands.
 
@@ -174,11 +231,21 @@ class MorphologyEncoder(nn.Module):
             dof_index: ``(B, M)`` long, position of the token's joint in ``q`` for independent movable joints,
                 −1 for fixed joints, mimic followers and padding.
             dof: ``(B,)`` long number of independent DoF per hand, ``1 <= dof <= D_max``.
+            signs: ``(B, M)`` each token's canonical writing sign (``HandBatch.signs``); needed by a model
+                with ``canonical_signs``, ignored by one without.
         """
         dof_index, dof = dof_index.long(), dof.long()  # int32 is accepted; scatter needs int64
         self._check_inputs(tokens, pad_mask, spd, anc, dof_index, dof)
         B, M, _ = tokens.shape
         c = self.cfg
+        if c.canonical_signs:
+            if signs is None:
+                raise ConfigError(
+                    "this model reads canonical joint signs and got none",
+                    fix="pass HandBatch.signs (machagrasp.hand.hand_batch) as signs",
+                )
+            check_tensor("signs", signs, (B, M), spec="(B, M)", kind="float")
+            tokens = canonical_tokens(tokens, signs)
         x = self.embed((tokens - self.token_mean) / self.token_std)  # (B, M, d)
         h = self.transformer(x, pad_mask, spd, anc)  # (B, M, d), zero at padding
         # Revolute/prismatic-joint selection ρ = dof_index >= 0, scattered to their DoF slot; the others go
@@ -191,4 +258,8 @@ class MorphologyEncoder(nn.Module):
         E = self.eigengrasp_heads(hp)  # (B, K, D_max)
         k_mask = dof_mask_from_dof(dof, c.n_eigengrasps)  # (B, K)
         E = E.masked_fill(~(k_mask[:, :, None] & dof_mask[:, None, :]), 0.0)
+        if c.canonical_signs:
+            assert signs is not None
+            E_written = E * dof_signs(signs.to(E.dtype), dof_index, c.d_max)[:, None, :]
+            return MorphologyOutput(m=m, E=E_written, dof_mask=dof_mask, E_read=E)
         return MorphologyOutput(m=m, E=E, dof_mask=dof_mask)

@@ -88,6 +88,9 @@ class TrainConfig(RunOptions):
     hypotheses: int = 1
     """Articulations the amplitude predictor proposes per wrist pose, trained winner-takes-all (1: one, the
     paper's model)."""
+    canonical_signs: bool = False
+    """The morphology encoder reads every joint in its canonical writing (``MorphologyConfig.canonical_signs``),
+    so that the articulation does not depend on which way a URDF writes a joint's axis and limits."""
 
 
 def preset_config(
@@ -95,9 +98,11 @@ def preset_config(
     local_points: int = 0,
     local_select: Literal["first", "nearest"] = "first",
     hypotheses: int = 1,
+    canonical_signs: bool = False,
 ) -> ModelConfig:
     """The model configuration of a ``--preset``, optionally seeing ``local_points`` object points in the
-    wrist frame (chosen by ``local_select``) and proposing ``hypotheses`` articulations per wrist pose."""
+    wrist frame (chosen by ``local_select``), proposing ``hypotheses`` articulations per wrist pose and
+    reading the joints in their ``canonical_signs`` writing."""
     if name == "cpu":
         cfg = ModelConfig.cpu()
     elif name == "paper":
@@ -111,4 +116,6 @@ def preset_config(
         cfg = replace(cfg, amplitude=amp)
     if hypotheses != 1:
         cfg = replace(cfg, amplitude=replace(cfg.amplitude, n_hypotheses=hypotheses))
+    if canonical_signs:
+        cfg = replace(cfg, morphology=replace(cfg.morphology, canonical_signs=True))
     return cfg

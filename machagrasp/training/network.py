@@ -13,7 +13,7 @@ from torch import Tensor
 from ..checkpoint import load_checkpoint
 from ..data import GraspSet
 from ..errors import ConfigError
-from ..model import MachaGraspNet
+from ..model import MachaGraspNet, canonical_tokens
 from ..paths import static_assets
 from .config import DEFAULT_AE, TrainConfig, preset_config
 from .data import HandTable
@@ -29,7 +29,9 @@ def build_network(cfg: TrainConfig) -> tuple[MachaGraspNet, dict[str, Any]]:
     if cfg.init_checkpoint:
         net, meta = load_checkpoint(cfg.init_checkpoint)
     else:
-        model_cfg = preset_config(cfg.preset, cfg.local_points, cfg.local_select, cfg.hypotheses)
+        model_cfg = preset_config(
+            cfg.preset, cfg.local_points, cfg.local_select, cfg.hypotheses, cfg.canonical_signs
+        )
         net, meta = MachaGraspNet(model_cfg), {}
         ae_path = cfg.pretrained_objects or static_assets() / "checkpoints" / DEFAULT_AE
         if Path(ae_path).is_file():
@@ -53,7 +55,10 @@ def freeze_morphology(net: MachaGraspNet) -> None:
 def normalise_tokens(net: MachaGraspNet, hands: HandTable) -> None:
     """Set the morphology encoder's token normalisation to the statistics of the training hands."""
     b = hands.batch
-    toks = torch.cat([b.tokens[i, ~b.pad_mask[i]] for i in range(len(hands.models))])
+    tokens = (
+        canonical_tokens(b.tokens, b.signs) if net.morphology_encoder.cfg.canonical_signs else b.tokens
+    )  # the statistics of what the encoder reads
+    toks = torch.cat([tokens[i, ~b.pad_mask[i]] for i in range(len(hands.models))])
     net.morphology_encoder.set_token_normalization(toks.mean(0), toks.std(0).clamp_min(0.05))
 
 

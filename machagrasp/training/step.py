@@ -66,12 +66,12 @@ class TrainStep(nn.Module):
         best hypothesis's mean absolute joint error; ``pen`` and ``gap`` are the two terms (m)."""
         with autocast(t.device):  # the network in mixed precision where it is safe; the losses in float32
             morph = self.net.encode_hand(
-                hands.tokens, hands.pad_mask, hands.spd, hands.anc, hands.dof_index, hands.dof
+                hands.tokens, hands.pad_mask, hands.spd, hands.anc, hands.dof_index, hands.dof, hands.signs
             )
-            per = type(morph)(m=morph.m[hand_idx], E=morph.E[hand_idx], dof_mask=morph.dof_mask[hand_idx])
+            per = morph.select(hand_idx)
             a = self.net.predict_hypotheses(per, f_obj, t, R, points)  # (B, H, K)
         a = a.float()
-        per = type(morph)(m=per.m.float(), E=per.E.float(), dof_mask=per.dof_mask)
+        per = per.float()
         l_eig = eigengrasp_loss(morph.E.float(), E_star, morph.dof_mask)
         q_pred = (a[..., None] * per.E[:, None]).sum(dim=2)  # (B, H, D)
         kal = articulation_errors(q_pred, q, w, per.dof_mask)  # (B, H)

@@ -7,7 +7,7 @@ opposition joint is among the reversed. At 4 evaluation proposals on a box, each
 (no decode) predicts q for both writings; the reversed writing's q is mapped back (reversed DoF negated) and
 compared with the plain one's. A checkpoint that is indifferent to the writing gives the same physical q.
 
-    python research/sign_convention/probe.py OUT.json kal multihand_kal --hands 20
+    python research/sign_convention/probe.py OUT.json kal multihand_kal [PATH.safetensors ...] --hands 20
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import re
+from pathlib import Path
 
 import numpy as np
 
@@ -47,7 +48,12 @@ def pairs(n: int) -> list[tuple[int, str, str, set[str]]]:
 
 
 def measure(checkpoint: str, hand_pairs: list, obj) -> dict:
-    model = MachaGrasp.from_checkpoint(static_assets() / "checkpoints" / f"{checkpoint}.safetensors")
+    path = (
+        Path(checkpoint)
+        if checkpoint.endswith(".safetensors")
+        else static_assets() / "checkpoints" / f"{checkpoint}.safetensors"
+    )
+    model = MachaGrasp.from_checkpoint(path)
     model.use_decode(DecodeMode())
     all_err, opp_err, pinned = [], [], {"plain": [], "reversed": []}
     for _, plain_urdf, rev_urdf, flipped in hand_pairs:
@@ -78,7 +84,9 @@ def measure(checkpoint: str, hand_pairs: list, obj) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("out")
-    ap.add_argument("checkpoints", nargs="+", help="stems in static_assets/checkpoints")
+    ap.add_argument(
+        "checkpoints", nargs="+", help="stems in static_assets/checkpoints, or .safetensors paths"
+    )
     ap.add_argument("--hands", type=int, default=20)
     args = ap.parse_args()
     hand_pairs = pairs(args.hands)
