@@ -291,6 +291,43 @@ def test_a_model_seeing_the_object_in_the_wrist_frame_trains_saves_and_predicts(
     assert np.allclose(single.q[0], pred.q[1], atol=1e-5)
 
 
+def test_a_model_with_canonical_signs_trains_and_ignores_how_the_joints_are_written(tiny_data, tmp_path):
+    """``--canonical-signs``: trains, saves the flag, and predicts the same motion for barrett written with its
+    spread joint's axis and limits negated (the token normalisation is of the canonical tokens)."""
+    import re
+
+    from machagrasp.hand import bundled_hands, load_hand_from_string
+    from machagrasp.predict import DecodeMode
+
+    _train(tiny_data, tmp_path / "run", epochs=1, canonical_signs=True)
+    model = MachaGrasp.from_checkpoint(tmp_path / "run" / "best.safetensors")
+    assert model.net.cfg.morphology.canonical_signs
+    model.use_decode(DecodeMode())
+    hand = load_hand("barrett")
+    path = bundled_hands()["barrett"]
+    text = path.read_text()
+    name = hand.dof_names[0]  # barrett's spread joint
+    block = re.search(rf'<joint name="{name}".*?</joint>', text, re.S)
+    assert block is not None
+    xml = block.group(0)
+    ax = re.search(r'axis xyz="([^"]+)"', xml)
+    lim = re.search(r'lower="([^"]+)" upper="([^"]+)"', xml)
+    assert ax is not None and lim is not None
+    flipped = " ".join(str(-float(v)) for v in ax.group(1).split())
+    lo, hi = float(lim.group(1)), float(lim.group(2))
+    new = xml.replace(ax.group(0), f'axis xyz="{flipped}"').replace(
+        lim.group(0), f'lower="{-hi}" upper="{-lo}"'
+    )
+    reversed_hand = load_hand_from_string(text.replace(xml, new), source=str(path), urdf_dir=path.parent)
+    assert reversed_hand.urdf_hash != hand.urdf_hash
+    obj = procedural.generate("mug", 3)
+    T = np.tile(np.eye(4), (3, 1, 1))
+    T[:, 2, 3] = np.linspace(0.1, 0.2, 3)
+    sign = np.where(np.array(hand.dof_names) == name, -1.0, 1.0)
+    q, q_rev = model.predict(hand, obj, T).q, model.predict(reversed_hand, obj, T).q
+    np.testing.assert_allclose(q_rev * sign, q, atol=1e-5)
+
+
 def test_a_model_seeing_the_nearest_points_trains_on_the_whole_cloud(tiny_data, tmp_path):
     _train(tiny_data, tmp_path / "run", epochs=1, local_points=32, local_select="nearest")
     model = MachaGrasp.from_checkpoint(tmp_path / "run" / "best.safetensors")

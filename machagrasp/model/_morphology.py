@@ -121,7 +121,9 @@ def canonical_tokens(tokens: torch.Tensor, signs: torch.Tensor) -> torch.Tensor:
     s = signs[..., None].to(tokens.dtype)
     limits = tokens[..., 0:2] * s
     lo, hi = torch.minimum(limits[..., 0], limits[..., 1]), torch.maximum(limits[..., 0], limits[..., 1])
-    return torch.cat([lo[..., None], hi[..., None], tokens[..., 2:8], tokens[..., 8:11] * s, tokens[..., 11:]], -1)
+    return torch.cat(
+        [lo[..., None], hi[..., None], tokens[..., 2:8], tokens[..., 8:11] * s, tokens[..., 11:]], -1
+    )
 
 
 def dof_signs(signs: torch.Tensor, dof_index: torch.Tensor, d_max: int) -> torch.Tensor:
