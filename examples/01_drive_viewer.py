@@ -21,6 +21,7 @@ import tyro
 
 from app import GraspViewer, ViewerConfig, format_outcome
 from app.bench import free_port
+from machagrasp.hand import load_hand
 from machagrasp.predict import MachaGrasp, default_checkpoints
 from machagrasp.sim import wrist_from_surface
 
@@ -53,8 +54,8 @@ def main(
         out: where the screenshot goes.
         untrained_if_missing: use untrained models when the hand's default checkpoints are not shipped.
     """
-    # 1. Start the viewer. With no models given it loads the hand's default (KAL, MSE) checkpoints.
-    kal, mse, label = default_checkpoints(Path(hand).stem)
+    # 1. Start the viewer. With no models given it loads the hand's default pair of checkpoints.
+    kal, mse, label = default_checkpoints(load_hand(hand))
     predictor = compare = None
     if untrained_if_missing and not (kal.is_file() and mse.is_file()):
         print(f"default checkpoints ({label}) not found: using untrained models")

@@ -115,7 +115,7 @@ class MorphologyOutput(NamedTuple):
         return dof_mask_from_dof(self.dof, K)
 
 
-def canonical_tokens(tokens: torch.Tensor, signs: torch.Tensor) -> torch.Tensor:
+def canonical_tokens(tokens: Tensor, signs: Tensor) -> Tensor:
     """``tokens (B, M, 31)`` (the layout of :mod:`machagrasp.hand`'s tokens: limits 0-1, axis 8-10) written
     with ``signs (B, M)``: axis times the sign, limits ``s * [lo, hi]`` (ordered)."""
     s = signs[..., None].to(tokens.dtype)
@@ -126,9 +126,9 @@ def canonical_tokens(tokens: torch.Tensor, signs: torch.Tensor) -> torch.Tensor:
     )
 
 
-def dof_signs(signs: torch.Tensor, dof_index: torch.Tensor, d_max: int) -> torch.Tensor:
+def dof_signs(signs: Tensor, dof_index: Tensor, d_max: int) -> Tensor:
     """``(B, d_max)`` each DoF's sign, from the tokens' ``signs (B, M)`` at ``dof_index (B, M)``; 1 on padding."""
-    B, M = signs.shape
+    B = signs.shape[0]
     slot = torch.where(dof_index >= 0, dof_index, d_max)
     out = signs.new_ones(B, d_max + 1)
     return out.scatter(1, slot.long(), signs)[:, :d_max]
