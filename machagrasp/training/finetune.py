@@ -20,6 +20,7 @@ from .config import RunOptions, TrainConfig
 from .train import train
 
 SET_FROM_CHECKPOINT = (
+    "canonical_signs",
     "hands",
     "hypotheses",
     "init_checkpoint",
