@@ -64,7 +64,7 @@ TRAIN_ARGS := --preset cpu --epochs 30 --local-points 128 --threads 1
 CALIBRATE := --max-grasps-per-hand 300 --margins 0 0.05
 RUNS_V2 := $(foreach s,$(SEEDS),$(RUNS)/v2/kal_s$(s)/CALIBRATED $(RUNS)/v2/mse_s$(s)/CALIBRATED)
 train: $(RUNS_V2) $(CKPT)/robotiq3f_kal.safetensors $(CKPT)/robotiq3f_mse.safetensors $(CKPT)/multihand_kal.safetensors \
-	  $(RUNS)/mh/kal_noallegro/CALIBRATED
+	  $(RUNS)/mh/kal_noallegro/CALIBRATED $(CKPT)/multihand_kal_canonical.safetensors
 	cp $(RUNS)/v2/kal_s0/best.safetensors $(CKPT)/kal.safetensors
 	cp $(RUNS)/v2/mse_s0/best.safetensors $(CKPT)/mse.safetensors
 
@@ -110,6 +110,15 @@ $(MH)/kal_canonical/CALIBRATED: $(MH)/data/DONE
 	$(MG) train --data $(DATA)/train $(MH)/data --hands $(MH_HANDS) $(MH_TRAIN) --canonical-signs \
 	  --out $(MH)/kal_canonical --name "KAL multi-hand, canonical signs"
 	$(MG) calibrate --checkpoint $(MH)/kal_canonical/best.safetensors --data $(DATA)/train --max-grasps-per-hand 150 \
+	  --margins 0 --threads 2
+	touch $@
+$(CKPT)/multihand_kal_canonical.safetensors: $(MH)/kal_canonical/CALIBRATED
+	cp $(MH)/kal_canonical/best.safetensors $@
+# ... and its twin trained as written, for the comparison (not shipped).
+$(MH)/kal_written/CALIBRATED: $(MH)/data/DONE
+	$(MG) train --data $(DATA)/train $(MH)/data --hands $(MH_HANDS) $(MH_TRAIN) --out $(MH)/kal_written \
+	  --name "KAL multi-hand"
+	$(MG) calibrate --checkpoint $(MH)/kal_written/best.safetensors --data $(DATA)/train --max-grasps-per-hand 150 \
 	  --margins 0 --threads 2
 	touch $@
 
@@ -166,7 +175,8 @@ EV := --workers 2 --no-progress
 BASE := --checkpoint $(CKPT)/kal.safetensors --compare $(CKPT)/mse.safetensors --hands shadowhand allegro barrett
 UNSEEN := --data $(DATA)/unseen_real $(DATA)/unseen_proc
 report = --out $(EVAL)/$(1).json --report $(EVAL)/$(1).md
-eval: $(VENV)/.installed
+ZS := --data $(DATA)/unseen_real --train-data $(DATA)/train --proposals-per-object 20 --max-objects 4 --max-grasps-per-hand 0
+eval: $(VENV)/.installed $(MH)/kal_written/CALIBRATED
 	$(MG) evaluate $(BASE) $(UNSEEN) --train-data $(DATA)/train --proposals-per-object 0 --max-grasps-per-hand 150 \
 	  --margin-sweep 0 --protocol all $(EV) $(call report,base_reproduction) --plot $(EVAL)/base_reproduction.png
 	$(MG) evaluate --checkpoint $(CKPT)/robotiq3f_kal.safetensors --compare $(CKPT)/robotiq3f_mse.safetensors \
@@ -189,6 +199,14 @@ eval: $(VENV)/.installed
 	  --hands allegro shared:allegro $(MH)/fresh/*.urdf --data $(DATA)/unseen_real --train-data $(DATA)/train \
 	  --proposals-per-object 20 --max-objects 4 --max-grasps-per-hand 0 --baselines oracle mid $(EV) \
 	  $(call report,zeroshot_heldout)
+	$(MG) hand generate $(MH)/fresh_rev 12 --seed 8 --reverse-share 0.5 > /dev/null
+	for f in $(MH)/fresh_rev/proc_*.urdf; do sed 's/<robot name="proc_/<robot name="rev_proc_/' $$f \
+	  > $(MH)/fresh_rev/rev_$$(basename $$f) && rm $$f; done
+	$(MG) evaluate --checkpoint $(CKPT)/multihand_kal_canonical.safetensors --compare $(MH)/kal_written/best.safetensors \
+	  --hands shared $(MH)/fresh/*.urdf $(MH)/fresh_rev/*.urdf $(ZS) --baselines oracle mid $(EV) \
+	  $(call report,zeroshot_canonical)
+	$(MG) evaluate --checkpoint $(CKPT)/multihand_kal.safetensors --hands shared $(MH)/fresh/*.urdf \
+	  $(MH)/fresh_rev/*.urdf $(ZS) --baselines $(EV) $(call report,zeroshot_multihand_reversed)
 
 # `machagrasp adapt` at its default sizes from kal: on hands the base has not seen (the bundled and the real
 # Robotiq) and on one it was trained on (allegro); each run's summary in $(EVAL)/adapt/<hand>.json.

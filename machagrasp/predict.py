@@ -59,8 +59,9 @@ def trained_on(checkpoint: Path, hand: HandModel) -> bool:
     return checkpoint.is_file() and hand.urdf_hash in read_meta(checkpoint).get("hand_hashes", [])
 
 
-ZERO_SHOT = "multihand_kal"
-"""The checkpoint for a hand that no shipped checkpoint was trained on: the one trained on the most hands."""
+ZERO_SHOT = "multihand_kal_canonical"
+"""The checkpoint for a hand that no shipped checkpoint was trained on: the one trained on the most hands, with
+canonical joint signs, so that its articulation does not depend on how the URDF writes its joints."""
 
 
 def default_checkpoints(hand: HandModel) -> tuple[Path, Path, str]:

@@ -40,7 +40,7 @@ def test_a_hand_with_its_own_pair_gets_it_and_a_training_hand_the_base_pair() ->
 def test_a_hand_no_checkpoint_was_trained_on_gets_the_multi_hand_checkpoint() -> None:
     hand = load_hand_from_string(generate_hand(424_242).urdf, source="fresh.urdf")
     main_ckpt, compare, label = default_checkpoints(hand)
-    assert _stems((main_ckpt, compare)) == ["multihand_kal", "kal"]
+    assert _stems((main_ckpt, compare)) == ["multihand_kal_canonical", "kal"]
     assert label.startswith("zero-shot (not trained on this hand)")
     assert not any(trained_on(p, hand) for p in MODELS)
     assert _stems(default_scored_checkpoints(hand)) == ["kal_select", "mse_select"]
@@ -58,12 +58,12 @@ def test_the_choice_is_by_urdf_not_by_name(tmp_path: Path) -> None:
             (tmp_path / mesh_dir.name).symlink_to(mesh_dir)
     hand = load_hand(path)
     assert hand.name == "allegro" and hand.urdf_hash != load_hand("allegro").urdf_hash
-    assert _stems(default_checkpoints(hand)[:2]) == ["multihand_kal", "kal"]
+    assert _stems(default_checkpoints(hand)[:2]) == ["multihand_kal_canonical", "kal"]
 
 
 def test_the_real_robotiq_gets_the_multi_hand_checkpoint() -> None:
     hand = get_hand("shared:robotiq_3finger")
-    assert _stems(default_checkpoints(hand)[:2]) == ["multihand_kal", "kal"]
+    assert _stems(default_checkpoints(hand)[:2]) == ["multihand_kal_canonical", "kal"]
 
 
 def test_predict_says_which_checkpoint_it_picked(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -72,7 +72,7 @@ def test_predict_says_which_checkpoint_it_picked(tmp_path: Path, capsys: pytest.
     argv = ["predict", "--hand", str(path), "--object", "box", "--proposals", "1"]
     assert main([*argv, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert Path(out["checkpoint"]).stem == "multihand_kal"
+    assert Path(out["checkpoint"]).stem == "multihand_kal_canonical"
     assert out["checkpoint_choice"] == "default for this hand: " + default_checkpoints(load_hand(path))[2]
     assert main(argv) == 0
     assert "zero-shot (not trained on this hand)" in capsys.readouterr().out
@@ -90,7 +90,7 @@ def test_the_viewer_follows_the_hands_default_and_shows_why() -> None:
     state = ViewState(hand, load_object("box"))
     slots = ModelSlots(state, ViewerConfig(hand="fresh.urdf"), None, None)
     assert slots.use_default_checkpoints and slots.model_errors == []
-    assert state.primary.checkpoint is not None and state.primary.checkpoint.stem == "multihand_kal"
+    assert state.primary.checkpoint is not None and state.primary.checkpoint.stem == "multihand_kal_canonical"
     assert state.compare.checkpoint is not None and state.compare.checkpoint.stem == "kal"
     assert slots.checkpoint_label.startswith("zero-shot (not trained on this hand)")
     slots.setup(None, None, load_hand("allegro"))

@@ -1,7 +1,8 @@
 """The default zero-shot checkpoint on procedural hands whose thumb opposition joint is written with the
 opposite sign convention (``generate_hand(..., reverse_share=...)``: the same hand and motions, that joint's
 axis and limits negated): it must oppose the thumb there, not pin it at a limit, as a checkpoint that learnt
-one sign convention does (the three-hand ``kal`` pins a third of such thumbs)."""
+one sign convention does (the three-hand ``kal`` pins a third of such thumbs); with canonical joint signs, its
+articulation, decode included, is the plain writing's."""
 
 from __future__ import annotations
 
@@ -51,19 +52,44 @@ def predictions() -> list[dict[str, np.ndarray]]:
         plain = load_hand_from_string(plain_urdf, source="plain.urdf")
         rev = load_hand_from_string(rev_urdf, source="reversed.urdf")
         ckpt, _, label = default_checkpoints(rev)
-        assert label.startswith("zero-shot") and ckpt.stem == "multihand_kal"
+        assert label.startswith("zero-shot") and ckpt.stem == "multihand_kal_canonical"
         model = MachaGrasp.from_checkpoint(ckpt)
         props, _ = evaluation_proposals(HoldTester(plain, obj).scene, obj, "box", 4, 0)
         T = props.T_object_wrist
         assert len(T) > 0
         opp = [i for i, n in enumerate(rev.dof_names) if "_opp_" in n and n in flipped]
+        sign = np.array([-1.0 if n in flipped else 1.0 for n in rev.dof_names])
         q = model.predict(rev, obj, T).q
-        out.append({"q": q[:, opp], "lower": rev.lower[opp], "upper": rev.upper[opp]})
+        out.append(
+            {
+                "q": q[:, opp],
+                "lower": rev.lower[opp],
+                "upper": rev.upper[opp],
+                "as_plain": q * sign,
+                "plain": model.predict(plain, obj, T).q,
+                "plain_opp": (plain.lower[opp], plain.upper[opp]),
+                "opp": opp,
+            }
+        )
     return out
 
 
-def test_the_reversed_thumb_is_not_pinned_at_a_limit(predictions) -> None:
+def _pinned(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    return np.minimum(q - lo, hi - q) < 0.05 * (hi - lo)
+
+
+def test_the_reversed_thumb_is_at_a_limit_no_more_than_the_plain_one(predictions) -> None:
+    """A learnt sign convention shows as a reversed thumb driven to a limit (the three-hand ``kal`` does that on
+    half of these hands); here a thumb is at a limit only where the plain writing's is too, and rarely."""
+    pinned_hands = 0
     for p in predictions:
-        q, lo, hi = p["q"], p["lower"], p["upper"]
-        near = np.minimum(q - lo, hi - q) < 0.05 * (hi - lo)
-        assert not near.any(), (q, lo, hi)
+        rev = _pinned(p["q"], p["lower"], p["upper"])
+        plain = _pinned(p["plain"][:, p["opp"]], *p["plain_opp"])
+        assert np.array_equal(rev, plain)
+        pinned_hands += bool(rev.any())
+    assert pinned_hands <= len(predictions) // 6
+
+
+def test_the_reversed_writing_gets_the_plain_writings_articulation(predictions) -> None:
+    for p in predictions:
+        np.testing.assert_allclose(p["as_plain"], p["plain"], atol=1e-4)
