@@ -122,6 +122,21 @@ $(MH)/kal_written/CALIBRATED: $(MH)/data/DONE
 	  --margins 0 --threads 2
 	touch $@
 
+# Leave one out: the canonical multi-hand recipe without each real hand's bundled twin (the real hands are in no
+# training set), absent from the data, the eigengrasps and the decode calibration; each zero-shot on the real
+# hand and its twin, beside the checkpoint trained on everything, the constant start and the oracle.
+LOO_HANDS := allegro barrett shadowhand
+$(MH)/loo_%/CALIBRATED: $(MH)/data/DONE
+	$(MG) train --data $(DATA)/train $(MH)/data --hands $(filter-out $*,$(MH_HANDS)) $(MH_TRAIN) --canonical-signs \
+	  --out $(MH)/loo_$* --name "KAL multi-hand canonical, without $*"
+	$(MG) calibrate --checkpoint $(MH)/loo_$*/best.safetensors --data $(DATA)/train \
+	  --hands $(filter-out $*,shadowhand allegro barrett) --max-grasps-per-hand 150 --margins 0 --threads 2
+	touch $@
+loo: $(foreach h,$(LOO_HANDS),$(MH)/loo_$(h)/CALIBRATED)
+	$(foreach h,$(LOO_HANDS),$(MG) evaluate --checkpoint $(MH)/loo_$(h)/best.safetensors \
+	  --compare $(CKPT)/multihand_kal_canonical.safetensors --hands shared:$(h) $(h) $(ZS) --baselines oracle mid \
+	  $(EV) $(call report,loo_$(h)) &&) true
+
 # Any hand: 540 procedural hands (jaws included; each movable joint written with the opposite sign convention
 # with chance 0.3), up to 3 stable grasps from the best of 2 pre-shapes on each of 48 training-family objects
 # (at most 144 per hand). Resumable: rerun to continue an interrupted synthesis.
@@ -220,5 +235,5 @@ adapt-eval: $(VENV)/.installed
 card: $(VENV)/.installed
 	$(MG) card
 
-.PHONY: data train eval card select adapt-eval anyhand-data
+.PHONY: data train eval card select adapt-eval anyhand-data loo
 .SECONDARY:  # keep every run's files: they are what a rerun resumes from
