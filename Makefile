@@ -156,10 +156,11 @@ SCORE_ARGS := --no-use-object --dropout 0.3 --weight-decay 0.001
 SELECT := --max-objects 40 --proposals 32 --prior 8 --reproduction 150 --workers 2
 select: $(foreach m,kal_select mse_select robotiq3f_kal_select robotiq3f_mse_select,$(CKPT)/$(m).safetensors)
 	$(MG) evaluate-selection --checkpoint $(CKPT)/kal_select.safetensors $(SELECT) \
-	  --out $(EVAL)/selection.json --candidates $(EVAL)/selection_candidates.npz --report $(EVAL)/selection.md
+	  --out $(EVAL)/selection.json --candidates $(EVAL)/selection_candidates.npz --report $(EVAL)/selection.md \
+	  --plot $(EVAL)/selection_reliability.png
 	$(MG) evaluate-selection --checkpoint $(CKPT)/robotiq3f_kal_select.safetensors --hands robotiq3f $(SELECT) \
 	  --out $(EVAL)/selection_robotiq3f.json --candidates $(EVAL)/selection_robotiq3f_candidates.npz \
-	  --report $(EVAL)/selection_robotiq3f.md
+	  --report $(EVAL)/selection_robotiq3f.md --plot $(EVAL)/selection_robotiq3f_reliability.png
 LOSS_NAME = $(shell echo $(1) | tr a-z A-Z)
 $(K8)/%_s0/CALIBRATED: | $(VENV)/.installed
 	$(MG) train --data $(DATA)/train --loss $* $(TRAIN_ARGS) --seed 0 --hypotheses 8 --out $(K8)/$*_s0 \

@@ -101,6 +101,8 @@ class EvaluateSelectionArgs:
     """Every candidate with its verdict and scores (.npz), to judge other rankers offline."""
     report: Path | None = None
     """Markdown report."""
+    plot: Path | None = None
+    """The learned score's reliability diagram (PNG), one panel per hand."""
     from_candidates: Path | None = None
     """Judge ``--checkpoint``'s score on the candidates and verdicts of an earlier run's candidates file,
     without hold-testing anything again (the objects, proposals and candidates are that run's)."""
@@ -125,6 +127,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
         add_beside,
         check_score,
         load_candidates,
+        render_reliability,
         render_selection,
         rescore,
         run_reproduction,
@@ -181,5 +184,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
     report = render_selection(out)
     if args.report is not None:
         atomic_write_text(args.report, report)
+    if args.plot is not None:
+        render_reliability(out, args.plot)
     print(report)
     return 0

@@ -182,8 +182,13 @@ def test_evaluate_selection_judges_every_ranker_on_stored_verdicts(
         "--reproduction",
         "3",
     ]
-    assert main([*argv, "--workers", "1", "--out", str(out), "--candidates", str(cand)]) == 0
+    plot = tmp_path / "reliability.png"
+    assert (
+        main([*argv, "--workers", "1", "--out", str(out), "--candidates", str(cand), "--plot", str(plot)])
+        == 0
+    )
     assert "Selection (strict, unseen objects)" in capsys.readouterr().out
+    assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     res = json.loads(out.read_text())
     r = res["per_hand"]["barrett"]
     assert r["objects"] == 2 and set(r["methods"]) == {f"{p} / {k}" for p in METHODS for k in RANKERS}
@@ -346,3 +351,20 @@ def test_the_bundled_scored_pair_for_a_hand(hand: str, stem: str) -> None:
         m = MachaGrasp.from_checkpoint(path)
         assert m.net.score is not None and m.net.cfg.amplitude.n_hypotheses == 8
         assert m.name.startswith(f"{name}-K8")
+
+
+def test_the_reliability_diagram_has_a_panel_per_hand(tmp_path) -> None:
+    """One panel per hand with reliability bins: the shipped three-hand report's diagram is about three times
+    as wide as the one-hand report's, at the same height."""
+    import imageio.v3 as iio
+
+    from machagrasp.selection import render_reliability
+
+    eval_dir = Path(__file__).resolve().parent.parent / "static_assets/checkpoints/eval"
+    sizes = {}
+    for name in ("selection", "selection_robotiq3f"):
+        out = json.loads((eval_dir / f"{name}.json").read_text())
+        render_reliability(out, tmp_path / f"{name}.png")
+        sizes[name] = iio.imread(tmp_path / f"{name}.png").shape[:2]
+    (h3, w3), (h1, w1) = sizes["selection"], sizes["selection_robotiq3f"]
+    assert h3 == h1 and 2.5 < w3 / w1 < 3.5

@@ -8,7 +8,7 @@ them, and the selection metric.
 * :mod:`._candidates`: every generator's candidates through one decode;
 * :mod:`._rank`: ranking by the score, and :func:`best` (no physics);
 * :mod:`._evaluate`: the selection metric (every candidate hold-tested once, rankers judged offline) and
-  :mod:`._report` its Markdown;
+  :mod:`._report` its Markdown and the score's reliability diagram;
 * :mod:`._metrics`: AUC, calibration error, reliability.
 """
 
@@ -36,6 +36,7 @@ from ._rank import check_score as check_score
 from ._rank import rank as rank
 from ._rank import score_candidates as score_candidates
 from ._rank import score_hypotheses as score_hypotheses
+from ._report import render_reliability as render_reliability
 from ._report import render_selection as render_selection
 from ._report import selection_rows as selection_rows
 from ._scored import GENERATORS as GENERATORS

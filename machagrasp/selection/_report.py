@@ -1,9 +1,11 @@
-"""The selection metric's Markdown report."""
+"""The selection metric's Markdown report and the score's reliability diagram."""
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
+from .._io import atomic_write
 from ._evaluate import METHODS, RANKERS
 
 
@@ -139,3 +141,45 @@ def selection_rows(per_hand: dict[str, Any], reproduction: dict[str, Any]) -> li
         for pool, v in r.items()
     ]
     return rows
+
+
+def render_reliability(out: dict[str, Any], path: Path) -> None:
+    """The learned score's reliability diagram, one panel per hand: for each probability bin of the candidates
+    that pass the placement check, the observed strict success against the mean predicted probability (on the
+    diagonal when calibrated), over a histogram of how many candidates fall in the bin. Written atomically as
+    an image in the format ``path``'s suffix names (PNG by default)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    hands = [h for h, r in out["per_hand"].items() if r.get("score_reliability")]
+    fig, axes = plt.subplots(1, max(1, len(hands)), figsize=(3.4 * max(1, len(hands)), 3.6), squeeze=False)
+    for ax, hand in zip(axes[0], hands):
+        r = out["per_hand"][hand]
+        bins = r["score_reliability"]
+        n = sum(b["n"] for b in bins)
+        share = ax.twinx()
+        share.bar([(b["bin"] + 0.5) / 10 for b in bins], [b["n"] / n for b in bins], width=0.09, color="0.85")
+        share.set_ylim(0, 1)
+        share.set_yticks([])
+        ax.set_zorder(share.get_zorder() + 1)
+        ax.patch.set_visible(False)
+        ax.plot([0, 1], [0, 1], "--", color="0.5", lw=1)
+        ax.plot([b["predicted"] for b in bins], [b["observed"] for b in bins], "o-", ms=4)
+        ax.set_xlim(0, 1)
+        ax.set_ylim(0, 1)
+        ax.set_xlabel("predicted P(hold)")
+        ax.set_ylabel("observed success")
+        ax.set_title(
+            f"{hand}: ECE {r['score_ece_placed']:.3f}, AUC {r['score_auc_placed'] or 0:.3f}", fontsize=9
+        )
+        ax.grid(alpha=0.3)
+    version = out.get("protocol_versions", {}).get("strict", "?")
+    fig.suptitle(
+        f"learned score on placed candidates (strict/{version}); bars: share of candidates", fontsize=9
+    )
+    fig.tight_layout()
+    fmt = Path(path).suffix.lstrip(".").lower() or "png"
+    atomic_write(path, lambda f: fig.savefig(f, format=fmt, dpi=110))
+    plt.close(fig)
