@@ -126,6 +126,9 @@ $(MH)/kal_written/CALIBRATED: $(MH)/data/DONE
 # training set), absent from the data, the eigengrasps and the decode calibration; each zero-shot on the real
 # hand and its twin, beside the checkpoint trained on everything, the constant start and the oracle.
 LOO_HANDS := allegro barrett shadowhand
+# ... and the real hands no training set has a twin of: for them the checkpoint trained on everything is the
+# one left without them.
+LOO_UNSEEN := shared:robotiq_3finger more:schunk_svh_hand more:panda_gripper
 $(MH)/loo_%/CALIBRATED: $(MH)/data/DONE
 	$(MG) train --data $(DATA)/train $(MH)/data --hands $(filter-out $*,$(MH_HANDS)) $(MH_TRAIN) --canonical-signs \
 	  --out $(MH)/loo_$* --name "KAL multi-hand canonical, without $*"
@@ -136,6 +139,8 @@ loo: $(foreach h,$(LOO_HANDS),$(MH)/loo_$(h)/CALIBRATED)
 	$(foreach h,$(LOO_HANDS),$(MG) evaluate --checkpoint $(MH)/loo_$(h)/best.safetensors \
 	  --compare $(CKPT)/multihand_kal_canonical.safetensors --hands shared:$(h) $(h) $(ZS) --baselines oracle mid \
 	  $(EV) $(call report,loo_$(h)) &&) true
+	$(MG) evaluate --checkpoint $(CKPT)/multihand_kal_canonical.safetensors --hands $(LOO_UNSEEN) $(ZS) \
+	  --baselines oracle mid $(EV) $(call report,loo_unseen)
 
 # Any hand: 540 procedural hands (jaws included; each movable joint written with the opposite sign convention
 # with chance 0.3), up to 3 stable grasps from the best of 2 pre-shapes on each of 48 training-family objects

@@ -302,3 +302,20 @@ def test_resolve_hands_notes_missing_real_hands():
     assert notes and "no_such_hand" in notes[0]
     with pytest.raises(ConfigError):
         resolve_hands(("shared:no_such_hand",), [])
+
+
+def test_resolve_hands_finds_the_more_hands_by_name(monkeypatch, tmp_path):
+    """``more:NAME`` is a hand of ../shared/assets/more_hands and ``more`` all of them; where the folder is
+    absent each is skipped with a note naming it."""
+    from machagrasp.hand import more_hands
+
+    table = more_hands()
+    if table:
+        name = sorted(table)[0]
+        notes: list[str] = []
+        assert resolve_hands((f"more:{name}",), notes) == {f"more:{name}": table[name]} and not notes
+        assert list(resolve_hands(("more",), [])) == [f"more:{n}" for n in sorted(table)]
+    monkeypatch.setenv("MACHAGRASP_SHARED_ASSETS", str(tmp_path))  # an empty folder: no real hands
+    notes = []
+    assert list(resolve_hands(("barrett", "more:panda_gripper"), notes)) == ["barrett"]
+    assert notes == ["skipped more:panda_gripper: the real hands in ../shared/assets/more_hands are absent"]

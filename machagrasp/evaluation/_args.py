@@ -26,8 +26,9 @@ class EvaluateArgs:
     compare: tuple[Path, ...] = ()
     """Further checkpoints measured side by side (e.g. the MSE ablation)."""
     hands: tuple[str, ...] = ("allegro", "barrett", "shadowhand")
-    """Bundled hand names, URDF paths, ``shared:NAME`` for a real hand in ../shared/assets/hands, or
-    ``shared`` for all of them (skipped with a note where absent)."""
+    """Bundled hand names, URDF paths, ``shared:NAME`` for a real hand in ../shared/assets/hands (``shared``
+    for all of them), or ``more:NAME`` / ``more`` for ../shared/assets/more_hands (skipped with a note where
+    absent)."""
     objects: str | None = None
     """Objects for the proposal metric: a folder of meshes or ``procedural:N[,SEED]`` (default: the test
     data's objects)."""

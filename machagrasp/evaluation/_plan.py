@@ -17,22 +17,26 @@ from ._names import BASELINES, NN, PCA_MEAN
 
 
 def resolve_hands(specs: tuple[str, ...], notes: list[str]) -> dict[str, Path]:
-    """hand label -> URDF path; real hands that are absent are skipped with a note."""
-    from ..hand import resolve_hand_path, shared_hands
+    """hand label -> URDF path; real hands that are absent are skipped with a note. ``shared[:NAME]`` names
+    the real hands of ../shared/assets/hands, ``more[:NAME]`` those of ../shared/assets/more_hands."""
+    from ..hand import more_hands, resolve_hand_path, shared_hands
 
+    tables = {"shared": (shared_hands, "hands"), "more": (more_hands, "more_hands")}
     out: dict[str, Path] = {}
     for spec in specs:
-        if spec == "shared" or spec.startswith("shared:"):
-            table = shared_hands()
-            names = sorted(table) if spec == "shared" else [spec.split(":", 1)[1]]
+        kind = spec.split(":", 1)[0]
+        if kind in tables and (spec == kind or spec.startswith(f"{kind}:")):
+            find, folder = tables[kind]
+            table = find()
+            names = sorted(table) if spec == kind else [spec.split(":", 1)[1]]
             if not table:
-                notes.append(f"skipped {spec}: the real hands in ../shared/assets/hands are absent")
+                notes.append(f"skipped {spec}: the real hands in ../shared/assets/{folder} are absent")
                 continue
             for n in names:
                 if n not in table:
-                    notes.append(f"skipped shared:{n}: not among the real hands ({', '.join(sorted(table))})")
+                    notes.append(f"skipped {kind}:{n}: not among the real hands ({', '.join(sorted(table))})")
                     continue
-                out[f"shared:{n}"] = table[n]
+                out[f"{kind}:{n}"] = table[n]
             continue
         path = resolve_hand_path(spec)
         out[Path(spec).stem if spec.endswith(".urdf") else spec] = path
