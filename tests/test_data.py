@@ -446,6 +446,15 @@ def test_stats(data_dir, capsys):
         fam = s["per_family"][name]
         assert sum(f["attempts"] for f in fam.values()) == N_OBJECTS * 3
         assert sum(f["stable"] for f in fam.values()) == s["per_hand"][name]["stable"]
+    held = {name: set() for name in HANDS}  # (shard, object) pairs with a stable grasp, from the shards
+    names = [h["name"] for h in read_manifest(data_dir)["hands"]]
+    for path in list_shards(data_dir):
+        a = read_shard(path)
+        for h, o in zip(a["hand_index"][a["success"]], a["object_index"][a["success"]]):
+            held[names[h]].add((path.name, int(o)))
+    for name in HANDS:
+        assert s["per_hand"][name]["objects_with_stable"] == len(held[name]) <= N_OBJECTS
+    assert any(held.values()), "the fixture set should hold a stable grasp"
     assert sum(s["reasons"].get(r, 0) for r in REASONS) == s["attempts"]
     assert s["stable_per_cpu_hour"] > 0
     assert main(["stats", str(data_dir)]) == 0
@@ -453,6 +462,7 @@ def test_stats(data_dir, capsys):
     assert f"{N_OBJECTS}/{N_OBJECTS} shards" in text
     for name in HANDS:
         assert name in text
+        assert f"objects with one {len(held[name])} / {N_OBJECTS}" in text
     assert "yield" in text and "reasons:" in text
 
 

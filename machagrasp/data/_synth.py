@@ -493,10 +493,13 @@ def run_shards(
 
 
 def summarise(out: Path) -> dict[str, Any]:
-    """Counts per hand and per object family, from the shards on disk."""
+    """Counts per hand (attempts, stable grasps, objects with at least one stable grasp) and per object family,
+    from the shards on disk."""
     manifest = read_manifest(out)
     names = [h["name"] for h in manifest["hands"]]
-    per_hand: dict[str, dict[str, Any]] = {n: {"attempts": 0, "stable": 0} for n in names}
+    per_hand: dict[str, dict[str, Any]] = {
+        n: {"attempts": 0, "stable": 0, "objects_with_stable": 0} for n in names
+    }
     per_family: dict[str, dict[str, dict[str, int]]] = {}
     reasons: dict[str, int] = {}
     cpu = wall = 0.0
@@ -518,6 +521,7 @@ def summarise(out: Path) -> dict[str, Any]:
             sel = s["hand_index"] == h
             per_hand[n]["attempts"] += int(sel.sum())
             per_hand[n]["stable"] += int(s["success"][sel].sum())
+            per_hand[n]["objects_with_stable"] += len(np.unique(s["object_index"][sel & s["success"]]))
             if "anchors" in s and (s["anchors"][sel] >= 0).any():  # kept grasps under the anchor checks
                 kept = sel & s["success"] & (s["anchors"] >= 0)
                 entry = per_hand[n].setdefault("anchor_checks", {"checked": 0, "passed": 0})

@@ -85,6 +85,7 @@ def stats_main(argv: list[str]) -> int:
     for hand, c in s["per_hand"].items():
         print(
             f"  {hand:<14} {c['stable']:>7} stable / {c['attempts']:>7}  yield {c['stable'] / max(c['attempts'], 1):.1%}"
+            f"  objects with one {c['objects_with_stable']} / {s['objects']}"
         )
         if "anchor_checks" in c:
             a = c["anchor_checks"]
