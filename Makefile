@@ -153,6 +153,19 @@ $(AH)/data/DONE: | $(VENV)/.installed
 	touch $@
 anyhand-data: $(AH)/data/DONE
 
+# Parallel jaws in synthesis: the 9 jaws among 80 procedural hands of seed 11 and the Panda gripper, on 24
+# training-family objects (seed 6), at the any-hand settings (8 proposals, best of 2 pre-shapes) and at the
+# train set's generator (16 proposals, best of 4); `stats` counts the objects with a stable grasp per hand.
+JAWS := $(RUNS)/jaws
+JAW_SYNTH = $(MG) synth --hands $(JAWS)/hands/*.urdf ../shared/assets/more_hands/panda_gripper/panda_gripper.urdf \
+	  --objects procedural:24,6 --families $(TRAIN_FAMILIES) --max-stable-per-object 3 --objects-per-shard 4 --workers 2
+jaws: | $(VENV)/.installed
+	$(MG) hand generate $(JAWS)/all 80 --seed 11 --jaws > /dev/null
+	mkdir -p $(JAWS)/hands && cp $(JAWS)/all/proc_jaw_*.urdf $(JAWS)/hands/
+	$(JAW_SYNTH) --out $(JAWS)/p8x2 --proposals-per-object 8 --preshapes 2
+	$(JAW_SYNTH) --out $(JAWS)/p16x4 --proposals-per-object 16 --preshapes 4
+	$(MG) stats $(JAWS)/p8x2 && $(MG) stats $(JAWS)/p16x4
+
 # Generate and select: KAL and MSE with 8 hypotheses, the scored decodes on KAL's training objects, a success
 # score on each, the pair fine-tuned on robotiq3f with its own score, and the selection reports
 # (static_assets/checkpoints/*_select.safetensors and eval/selection*.*).
@@ -241,5 +254,5 @@ adapt-eval: $(VENV)/.installed
 card: $(VENV)/.installed
 	$(MG) card
 
-.PHONY: data train eval card select adapt-eval anyhand-data loo
+.PHONY: data train eval card select adapt-eval anyhand-data loo jaws
 .SECONDARY:  # keep every run's files: they are what a rerun resumes from
