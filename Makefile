@@ -144,14 +144,14 @@ loo: $(foreach h,$(LOO_HANDS),$(MH)/loo_$(h)/CALIBRATED)
 
 # Any hand: 540 procedural hands (jaws included; each movable joint written with the opposite sign convention
 # with chance 0.3), up to 3 stable grasps from the best of 2 pre-shapes on each of 48 training-family objects
-# (at most 144 per hand). Resumable: rerun to continue an interrupted synthesis.
-AH := $(RUNS)/anyhand
-$(AH)/data/DONE: | $(VENV)/.installed
-	$(MG) hand generate $(AH)/hands 540 --seed 9 --jaws --reverse-share 0.3 > /dev/null
-	$(MG) synth --out $(AH)/data --hands $(AH)/hands/*.urdf --objects procedural:48,6 --families $(TRAIN_FAMILIES) \
-	  --proposals-per-object 8 --max-stable-per-object 3 --objects-per-shard 8 --preshapes 2 --workers 2
-	touch $@
-anyhand-data: $(AH)/data/DONE
+# (at most 144 per hand), into static_assets/data/anyhand in 24 shards, the hands' URDFs beside them in its
+# hands/ (made again from their seed each time: the same files). The synthesis resumes: rerun to continue it,
+# over several sittings.
+AH_HANDS := $(DATA)/anyhand/hands
+anyhand-data: | $(VENV)/.installed
+	$(MG) hand generate $(AH_HANDS) 540 --seed 9 --jaws --reverse-share 0.3 > /dev/null
+	$(MG) synth --out $(DATA)/anyhand --hands $(AH_HANDS)/*.urdf --objects procedural:48,6 --families $(TRAIN_FAMILIES) \
+	  --proposals-per-object 8 --max-stable-per-object 3 --objects-per-shard 2 --preshapes 2 --workers 2
 
 # Parallel jaws in synthesis: the 9 jaws among 80 procedural hands of seed 11 and the Panda gripper, on 24
 # training-family objects (seed 6), at the any-hand settings (8 proposals, best of 2 pre-shapes) and at the

@@ -247,14 +247,16 @@ def test_a_strict_2_data_set_with_a_prismatic_hand_must_be_relabelled(tmp_path, 
 @pytest.mark.parametrize(
     "data", sorted(p.parent for p in Path("static_assets/data").glob("*/manifest.json")), ids=lambda p: p.name
 )
-def test_every_shipped_data_set_keeps_its_label_under_strict_3(data: Path) -> None:
-    """No shipped set has a hand with a prismatic joint, so each stands as it was labelled (a scored-decode
-    set records no version: it was made by strict 2)."""
+def test_every_shipped_data_set_carries_the_labels_the_current_strict_test_gives(data: Path) -> None:
+    """A set of revolute hands stands as strict 2 labelled it (the compiled scenes are the same); a set with a
+    prismatic joint must be labelled by the current strict version (a scored-decode set records no version: it
+    was made by strict 2, on revolute hands)."""
     manifest = read_manifest(data)
-    assert not any(has_prismatic(load_hand(h["spec"])) for h in manifest["hands"])
-    assert strict_label_holds(int(manifest.get("protocol_version", 2)), prismatic=False)
+    prismatic = any(has_prismatic(load_hand(h["spec"])) for h in manifest["hands"])
+    version = int(manifest.get("protocol_version", 2))
+    assert strict_label_holds(version, prismatic=prismatic)
     if "protocol_version" in manifest:
-        assert strict_label_version(manifest, data, fix="-") == manifest["protocol_version"] == 2
+        assert strict_label_version(manifest, data, fix="-") == version
 
 
 def test_a_scored_decode_set_resumes_only_where_its_verdicts_stand(tmp_path, jaw_urdf) -> None:

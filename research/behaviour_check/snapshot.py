@@ -2,8 +2,8 @@
 
     python research/behaviour_check/snapshot.py OUT.json [--per-hand 20]
 
-For every shipped data set it hold-tests an even sample of each hand's stored stable grasps under every
-protocol and records each result field by field; for every shipped grasp checkpoint it records the network's
+For every shipped data set it hold-tests an even sample of each hand's stored stable grasps (of at most
+four hands, evenly, per set) under every protocol and records each result field by field; for every shipped grasp checkpoint it records the network's
 and the decode's articulation at a few stored wrist poses; and for every bundled hand the closing oracle's
 grasp at a few naive wrist proposals. Run it from two checkouts (``PYTHONPATH=CHECKOUT``) and compare the two
 files with ``compare.py``.
@@ -61,9 +61,14 @@ def _scored(data: Path) -> bool:
     return "schema" in json.loads((data / "manifest.json").read_text())
 
 
+HANDS_PER_SET = 4
+"""A set of more hands (the any-hand set) is sampled at this many, evenly: every set of the bundled hands whole."""
+
+
 def _sample(data: Path, per_hand: int):
     g = load_grasps(data)
-    for h, entry in enumerate(g.hands):
+    for h in _even(np.arange(len(g.hands)), HANDS_PER_SET):
+        entry = g.hands[int(h)]
         idx = _even(np.nonzero((g.hand_index == h) & g.success)[0], per_hand)
         yield entry, g, idx
 
