@@ -624,3 +624,38 @@ def test_data_made_with_other_mesh_making_versions_warns_and_names_them(data_dir
         grasps = load_grasps(copy)
     assert len(grasps) > 0
     assert "torch" not in str(caught[0].message)
+
+
+def test_a_set_of_more_than_128_hands_indexes_them_in_int16() -> None:
+    """``hand_index`` stays int8 (the same bytes as ever) up to 128 hands and is int16 past that, so the
+    129th hand of a set is not written as a negative index."""
+    from machagrasp.data import hand_index_dtype
+    from machagrasp.data._schema import CHOICE_KEYS, GRASP_KEYS
+    from machagrasp.data._synth import _shard_arrays
+
+    assert hand_index_dtype(1) is np.int8 and hand_index_dtype(128) is np.int8
+    assert hand_index_dtype(129) is np.int16 and hand_index_dtype(540) is np.int16
+    rows = {k: [] for k in (*GRASP_KEYS, *CHOICE_KEYS)}
+    for h in (0, 127, 128, 539):
+        for k, v in {
+            "hand_index": h,
+            "object_index": 0,
+            "wrist_pos": [0.0] * 3,
+            "wrist_quat": [1.0, 0, 0, 0],
+            "q": [0.0] * 24,
+            "success": True,
+            "reason": 0,
+            "translation": [0.0] * 6,
+            "rotation": [0.0] * 6,
+            "penetration": 0.0,
+            "robust": -1,
+            "margin": 1.0,
+            "tried": 1,
+            "anchors": -1,
+        }.items():
+            rows[k].append(v)
+    pts = [np.zeros((8, 3), np.float16)]
+    many = _shard_arrays(rows, ["procedural:box:1"], pts, 8, [0.0, 0.0], n_hands=540)
+    assert many["hand_index"].dtype == np.int16 and many["hand_index"].tolist() == [0, 127, 128, 539]
+    with pytest.raises(OverflowError):
+        _shard_arrays(rows, ["procedural:box:1"], pts, 8, [0.0, 0.0], n_hands=128)  # 539 cannot be int8

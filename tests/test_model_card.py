@@ -125,3 +125,27 @@ def test_the_adapt_table_has_a_row_per_run_with_its_choice_and_figures() -> None
         assert cells[6] == cells[4 if c["kept"] == "base" else 5]  # "after" is the kept checkpoint's
         assert cells[4].startswith(f"{100 * m['before']['rate']:.1f} %")
         assert out["protocol"] == "strict" and out["protocol_version"] >= 3
+
+
+def test_the_loo_table_has_a_row_per_hand_from_its_reports_checkpoints() -> None:
+    """A left-out report's first column is the checkpoint trained without the hand (whose hash list lacks it),
+    its second the one trained on everything; a one-checkpoint report has nothing to compare."""
+    names = sorted(p.stem for p in EVAL.glob("loo_*.json"))
+    assert {"loo_allegro", "loo_barrett", "loo_shadowhand"} <= set(names)
+    lines = render_table("loo " + " ".join(names), EVAL).splitlines()
+    reports = [json.loads((EVAL / f"{n}.json").read_text()) for n in names]
+    hands = [(out, h) for out in reports for h in out["hands"]]
+    assert len(lines) == 2 + len(hands)
+    for line, (out, hand) in zip(lines[2:], hands):
+        cells = [x.strip() for x in line.strip("|").split("|")]
+        info, ph = out["hands"][hand], out["per_hand"][hand]["proposal"]
+        first, *rest = [c["name"] for c in out["checkpoints"]]
+        assert not info["trained_on"][first]  # the left-out checkpoint never saw the hand (or its twin)
+        assert cells[1] == str(info["dof"])
+        assert cells[2].startswith(f"{100 * ph[first]['strict']['rate']:.1f} %")
+        assert cells[5].startswith(f"{100 * ph['oracle']['strict']['rate']:.1f} %")
+        if not rest:
+            assert cells[3] == "(the same)"
+        else:
+            assert cells[3].startswith(f"{100 * ph[rest[0]]['strict']['rate']:.1f} %")
+            assert info["trained_on"][rest[0]] == (":" not in hand), hand  # everything saw the twin only

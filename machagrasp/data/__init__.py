@@ -26,6 +26,7 @@ from ._schema import strict_label_version as strict_label_version
 from ._schema import write_manifest as write_manifest
 from ._schema import write_shard as write_shard
 from ._synth import SynthConfig as SynthConfig
+from ._synth import hand_index_dtype as hand_index_dtype
 from ._synth import pending_shards as pending_shards
 from ._synth import perturb as perturb
 from ._synth import prepare as prepare

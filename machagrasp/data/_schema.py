@@ -14,7 +14,7 @@ key                shape, dtype    meaning
 object_ids         (n,) str        ids from which the objects are rebuilt (``procedural:mug:17``)
 object_scales      (n,) float32
 points             (n, P, 3) f16   the object's surface point cloud (object frame), stored once
-hand_index         (G,) int8       index into ``manifest["hands"]``
+hand_index         (G,) int8       index into ``manifest["hands"]`` (int16 in a set of more than 128 hands)
 object_index       (G,) int16      index into this shard's objects
 wrist_pos          (G, 3) float32  T_object_wrist translation
 wrist_quat         (G, 4) float32  T_object_wrist rotation, wxyz

@@ -299,16 +299,27 @@ def _synthesise_pair(
                 return
 
 
+def hand_index_dtype(n_hands: int) -> type[np.signedinteger]:
+    """The dtype of a shard's ``hand_index`` in a set of ``n_hands`` hands: int8, or int16 past 128 hands (so
+    a set of fewer hands stores the same bytes as ever)."""
+    return np.int8 if n_hands <= np.iinfo(np.int8).max + 1 else np.int16
+
+
 def _shard_arrays(
-    rows: dict[str, list], ids: list[str], points: list[np.ndarray], n_points: int, seconds: list[float]
+    rows: dict[str, list],
+    ids: list[str],
+    points: list[np.ndarray],
+    n_points: int,
+    seconds: list[float],
+    n_hands: int,
 ) -> dict[str, np.ndarray]:
-    """The shard's columns as the arrays :func:`write_shard` stores."""
+    """The shard's columns as the arrays :func:`write_shard` stores, for a set of ``n_hands`` hands."""
     G = len(rows["success"])
     return {
         "object_ids": np.array(ids, dtype=str),
         "object_scales": np.array([resolve_scale(o) for o in ids], dtype=np.float32),
         "points": np.stack(points) if points else np.zeros((0, n_points, 3), np.float16),
-        "hand_index": np.array(rows["hand_index"], dtype=np.int8),
+        "hand_index": np.array(rows["hand_index"], dtype=hand_index_dtype(n_hands)),
         "object_index": np.array(rows["object_index"], dtype=np.int16),
         "wrist_pos": np.array(rows["wrist_pos"], dtype=np.float32).reshape(G, 3),
         "wrist_quat": np.array(rows["wrist_quat"], dtype=np.float32).reshape(G, 4),
@@ -346,7 +357,7 @@ def synthesise_shard(manifest: dict[str, Any], index: int) -> dict[str, np.ndarr
             tester = HoldTester(hand, obj, sim_cfg)
             _synthesise_pair(tester, pts, nrm, np.random.default_rng(key), cfg, rows, (hi, oi), key)
     seconds = [time.perf_counter() - t_wall, time.process_time() - t_cpu]
-    return _shard_arrays(rows, ids, points, cfg.n_points, seconds)
+    return _shard_arrays(rows, ids, points, cfg.n_points, seconds, len(hands))
 
 
 def shard_counts(arrays: dict[str, np.ndarray], index: int, n_hands: int) -> dict[str, Any]:

@@ -14,7 +14,9 @@ Kinds (ARGS are result names in the evaluation folder, then options):
 * ``selection_pools RESULT``: the learned ranker's top-1 within each generator's candidates, with coverage;
 * ``selection_reproduction RESULT``: the score's top candidate at each stored wrist pose, per candidate set;
 * ``selection_beside RESULT``: each ranker's top-1 judged on strict's verdicts and on those of the protocols
-  beside it (``--beside``).
+  beside it (``--beside``);
+* ``adapt RUN...``: one row per ``machagrasp adapt`` summary;
+* ``loo RESULT...``: leave one out on the real hands (``make loo``), a row per hand.
 
 Every protocol is named with the version the result ran (``strict/2``), so a result made before a protocol's
 version changed still says what it measured.
@@ -351,6 +353,38 @@ def adapt(*runs: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _loo_cells(out: dict[str, Any], hand: str, left_out: bool) -> list[str]:
+    """A hand's proposal success (strict) under the report's first checkpoint (+ decode), the checkpoint
+    trained on everything, the constant mid-range start + decode and the closing oracle."""
+    ph = out["per_hand"][hand]["proposal"]
+    names = [c["name"] for c in out["checkpoints"]]
+    first = cell(ph[names[0]].get("strict"))
+    everything = cell(ph[names[1]].get("strict")) if left_out else "(the same)"
+    return [first, everything, cell(ph["mid+decode"].get("strict")), cell(ph["oracle"].get("strict"))]
+
+
+def loo(*reports: dict[str, Any]) -> str:
+    """Leave one out: a row per real hand (and its bundled twin) of ``make loo``'s reports. A report of two
+    checkpoints is a left-out one (trained without the hand and its twin) beside the one trained on
+    everything; a report of one checkpoint is the one trained on everything, on real hands with no twin in any
+    training set (so it is the one left without them)."""
+    lines = [
+        "| hand | DoF | checkpoint without it (+ decode) | trained on everything (+ decode) "
+        "| constant mid + decode | closing oracle |",
+        "|---|---|---|---|---|---|",
+    ]
+    for out in reports:
+        left_out = len(out["checkpoints"]) > 1
+        for hand, info in out["hands"].items():
+            if "proposal" not in out["per_hand"].get(hand, {}):
+                continue
+            real = hand.split(":", 1)[1] if ":" in hand else None
+            name = f"{real} (real)" if real else f"{hand} (bundled twin)"
+            cells = _loo_cells(out, hand, left_out)
+            lines.append(f"| {name} | {info['dof']} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 Table = Callable[..., str]
 TABLES: dict[str, Table] = {
     "headline": headline,
@@ -363,6 +397,7 @@ TABLES: dict[str, Table] = {
     "selection_reproduction": selection_reproduction,
     "selection_beside": selection_beside,
     "adapt": adapt,
+    "loo": loo,
 }
 MARKER = re.compile(r"^<!-- table: (?P<spec>[^>]+?) -->\n(?P<body>.*?)^<!-- /table -->$", re.M | re.S)
 

@@ -195,7 +195,7 @@ def run_scored_shard(model: Any, out: Path, manifest: dict[str, Any], index: int
 
 def scored_shard_arrays(model: Any, manifest: dict[str, Any], index: int) -> dict[str, np.ndarray]:
     """Make and hold-test one shard's candidates with the generator ``model``; the shard's arrays."""
-    from ..data import cached_object
+    from ..data import cached_object, hand_index_dtype
     from ..geometry import matrix_to_quat_wxyz
     from ..hand import cached_hand
     from ..sim import HoldTester, hold_margin, propose_wrist_poses
@@ -224,7 +224,7 @@ def scored_shard_arrays(model: Any, manifest: dict[str, Any], index: int) -> dic
             qpad = np.zeros((len(c.q), Q_PAD), dtype=np.float32)
             qpad[:, : hand.dof] = c.q
             row: dict[str, np.ndarray] = {
-                "hand_index": np.full(len(c.q), hi, dtype=np.int8),
+                "hand_index": np.full(len(c.q), hi, dtype=hand_index_dtype(len(manifest["hands"]))),
                 "object_index": np.full(len(c.q), oi, dtype=np.int16),
                 "proposal": c.proposal.astype(np.int16),
                 "generator": c.generator.astype(np.int8),
