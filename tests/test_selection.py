@@ -368,3 +368,13 @@ def test_the_reliability_diagram_has_a_panel_per_hand(tmp_path) -> None:
         sizes[name] = iio.imread(tmp_path / f"{name}.png").shape[:2]
     (h3, w3), (h1, w1) = sizes["selection"], sizes["selection_robotiq3f"]
     assert h3 == h1 and 2.5 < w3 / w1 < 3.5
+
+
+@pytest.mark.parametrize("name", ["train", "fewshot_robotiq3f", "scored_train", "anyhand"])
+def test_no_shipped_training_set_holds_an_evaluation_object(name: str) -> None:
+    """Every set a shipped checkpoint or score trains on (or will) is disjoint from the unseen test sets."""
+    unseen = set()
+    for test in ("unseen_real", "unseen_proc"):
+        unseen |= set(read_manifest(DATA / test, check_versions=False)["object_ids"])
+    ids = set(read_manifest(DATA / name, check_versions=False)["object_ids"])
+    assert ids and unseen and not ids & unseen
