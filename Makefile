@@ -152,6 +152,16 @@ anyhand-data: | $(VENV)/.installed
 	$(MG) hand generate $(AH_HANDS) 540 --seed 9 --jaws --reverse-share 0.3 > /dev/null
 	$(MG) synth --out $(DATA)/anyhand --hands $(AH_HANDS)/*.urdf --objects procedural:48,6 --families $(TRAIN_FAMILIES) \
 	  --proposals-per-object 8 --max-stable-per-object 3 --objects-per-shard 2 --preshapes 2 --workers 2
+# ... and the canonical multi-hand recipe on it with the three hands (every any-hand hand with at least 20 stable
+# grasps), calibrated on the three hands: the candidate for the zero-shot default.
+AH_HAND_NAMES = shadowhand allegro barrett $$($(MG) stats $(DATA)/anyhand | awk '/stable \// && $$2 >= 20 {print $$1}')
+$(RUNS)/anyhand/kal_canonical/CALIBRATED: | anyhand-data
+	$(MG) train --data $(DATA)/train $(DATA)/anyhand --hands $(AH_HAND_NAMES) $(MH_TRAIN) --canonical-signs \
+	  --out $(RUNS)/anyhand/kal_canonical --name "KAL any-hand, canonical signs"
+	$(MG) calibrate --checkpoint $(RUNS)/anyhand/kal_canonical/best.safetensors --data $(DATA)/train \
+	  --max-grasps-per-hand 150 --margins 0 --threads 2
+	touch $@
+anyhand-train: $(RUNS)/anyhand/kal_canonical/CALIBRATED
 
 # Parallel jaws in synthesis: the 9 jaws among 80 procedural hands of seed 11 and the Panda gripper, on 24
 # training-family objects (seed 6), at the any-hand settings (8 proposals, best of 2 pre-shapes) and at the
@@ -254,5 +264,5 @@ adapt-eval: $(VENV)/.installed
 card: $(VENV)/.installed
 	$(MG) card
 
-.PHONY: data train eval card select adapt-eval anyhand-data loo jaws
+.PHONY: data train eval card select adapt-eval anyhand-data anyhand-train loo jaws
 .SECONDARY:  # keep every run's files: they are what a rerun resumes from
