@@ -3,7 +3,6 @@ built with ``canonical_signs``, so its articulation does not depend on how a URD
 
 from __future__ import annotations
 
-import re
 from dataclasses import replace
 
 import numpy as np
@@ -17,10 +16,6 @@ from machagrasp.objects import load_object
 from machagrasp.predict import DecodeMode, MachaGrasp
 
 
-def _axes(urdf: str) -> dict[str, str]:
-    return dict(re.findall(r'<joint name="([^"]+)"[^>]*>(?:(?!</joint>).)*?<axis xyz="([^"]+)"', urdf, re.S))
-
-
 def _pair(seed: int):
     """(plain hand, the same hand with about half its joints written reversed, sign per DoF between them)."""
     p, r = generate_hand(seed), generate_hand(seed, reverse_share=0.5)
@@ -28,8 +23,7 @@ def _pair(seed: int):
         load_hand_from_string(p.urdf, source="plain.urdf"),
         load_hand_from_string(r.urdf, source="rev.urdf"),
     )
-    axes_a, axes_b = _axes(p.urdf), _axes(r.urdf)
-    sign = np.array([1.0 if axes_a[n] == axes_b[n] else -1.0 for n in a.dof_names])
+    sign = np.array([-1.0 if n in r.reversed_joints else 1.0 for n in a.dof_names])
     return a, b, sign
 
 

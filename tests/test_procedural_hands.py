@@ -173,6 +173,7 @@ def test_a_reversed_sign_convention_is_the_same_hand_moving_the_same_way():
         ma, mb = _joint_motions(plain.urdf), _joint_motions(rev.urdf)
         assert ma.keys() == mb.keys()
         flipped = {j for j in ma if not np.allclose(ma[j][0], mb[j][0], atol=1e-5)}
+        assert rev.reversed_joints == flipped and plain.reversed_joints == frozenset()
         for j in ma:
             lo, hi = ma[j][1]
             if j in flipped:

@@ -6,8 +6,6 @@ articulation, decode included, is the plain writing's."""
 
 from __future__ import annotations
 
-import re
-
 import numpy as np
 import pytest
 
@@ -20,10 +18,6 @@ from machagrasp.sim import HoldTester, evaluation_proposals
 N_HANDS = 12
 
 
-def _axes(urdf: str) -> dict[str, str]:
-    return dict(re.findall(r'<joint name="([^"]+)"[^>]*>(?:(?!</joint>).)*?<axis xyz="([^"]+)"', urdf, re.S))
-
-
 def _reversed_thumb_pairs(n: int) -> list[tuple[str, str, set[str]]]:
     """(plain URDF, reversed URDF, the joints written reversed) of the first ``n`` row hands whose opposition
     joint is among them."""
@@ -33,8 +27,7 @@ def _reversed_thumb_pairs(n: int) -> list[tuple[str, str, set[str]]]:
         if plain.layout != "row" or "_opp_joint" not in plain.urdf:
             continue
         rev = generate_hand(seed, reverse_share=0.5)
-        a, b = _axes(plain.urdf), _axes(rev.urdf)
-        flipped = {j for j in a if a[j] != b[j]}
+        flipped = set(rev.reversed_joints)
         if any("_opp_" in j for j in flipped):
             out.append((plain.urdf, rev.urdf, flipped))
         if len(out) == n:

@@ -80,6 +80,8 @@ class ProceduralHand:
     """The URDF text (primitives only, no meshes)."""
     truth: HandTruth | None
     """The ground truth; ``None`` for an odd tree."""
+    reversed_joints: frozenset[str] = frozenset()
+    """The movable joints written with the opposite sign convention (``reverse_share``)."""
 
 
 # -----------------------------------------------------------------------------------------------------
@@ -718,7 +720,8 @@ def generate_hand(seed: int, layout: Layout | None = None, *, reverse_share: flo
         {k: v[1] for k, v in b.dofs.items()},
         b.frames[wrist][:3, :3].T @ normal,
     )
-    return ProceduralHand(b.name, seed, lay, b.text(), truth)
+    text = b.text()  # writing the joints draws which of them are reversed
+    return ProceduralHand(b.name, seed, lay, text, truth, frozenset(j for j, r in b.reversed.items() if r))
 
 
 def generate_hands(n: int, seed: int = 0, *, reverse_share: float = 0.0) -> list[ProceduralHand]:

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import re
 from pathlib import Path
 
 import numpy as np
@@ -27,10 +26,6 @@ from machagrasp.predict import DecodeMode, MachaGrasp
 from machagrasp.sim import HoldTester, evaluation_proposals
 
 
-def _axes(urdf: str) -> dict[str, str]:
-    return dict(re.findall(r'<joint name="([^"]+)"[^>]*>(?:(?!</joint>).)*?<axis xyz="([^"]+)"', urdf, re.S))
-
-
 def pairs(n: int) -> list[tuple[int, str, str, set[str]]]:
     out = []
     for seed in range(2000):
@@ -38,8 +33,7 @@ def pairs(n: int) -> list[tuple[int, str, str, set[str]]]:
         if plain.layout != "row" or "_opp_joint" not in plain.urdf:
             continue
         rev = generate_hand(seed, reverse_share=0.5)
-        a, b = _axes(plain.urdf), _axes(rev.urdf)
-        flipped = {j for j in a if a[j] != b[j]}
+        flipped = set(rev.reversed_joints)
         if any("_opp_" in j for j in flipped):
             out.append((seed, plain.urdf, rev.urdf, flipped))
         if len(out) == n:
