@@ -720,8 +720,8 @@ def generate_hand(seed: int, layout: Layout | None = None, *, reverse_share: flo
         {k: v[1] for k, v in b.dofs.items()},
         b.frames[wrist][:3, :3].T @ normal,
     )
-    text = b.text()  # writing the joints draws which of them are reversed
-    return ProceduralHand(b.name, seed, lay, text, truth, frozenset(j for j, r in b.reversed.items() if r))
+    reversed_joints = frozenset(j for j, r in b.reversed.items() if r)
+    return ProceduralHand(b.name, seed, lay, b.text(), truth, reversed_joints)
 
 
 def generate_hands(n: int, seed: int = 0, *, reverse_share: float = 0.0) -> list[ProceduralHand]:
