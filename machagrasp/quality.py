@@ -20,15 +20,35 @@ from scipy.spatial import ConvexHull, QhullError
 if TYPE_CHECKING:
     from .hand import HandModel
 
-__all__ = ["AnalyticQuality", "analytic_quality", "contact_wrenches", "ferrari_canny"]
+__all__ = ["AnalyticQuality", "analytic_quality", "contact_wrenches", "ferrari_canny", "ferrari_canny_batch"]
 
 
 def _tangents(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(C, 3) unit normals -> two (C, 3) unit tangents, orthogonal to each other and to the normal."""
-    helper = np.where(np.abs(n[:, :1]) < 0.9, np.array([[1.0, 0.0, 0.0]]), np.array([[0.0, 1.0, 0.0]]))
+    """(..., 3) unit normals -> two (..., 3) unit tangents, orthogonal to each other and to the normal."""
+    helper = np.where(np.abs(n[..., :1]) < 0.9, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]))
     t1 = np.cross(n, helper)
-    t1 /= np.linalg.norm(t1, axis=1, keepdims=True)
+    t1 /= np.linalg.norm(t1, axis=-1, keepdims=True)
     return t1, np.cross(n, t1)
+
+
+def _wrench_parts(
+    p: np.ndarray, n: np.ndarray, friction: float, torsion: float, radius: float, n_edges: int
+) -> list[np.ndarray]:
+    """The primitive wrenches of contacts ``p``, ``n`` (..., C, 3), as blocks (..., C * rows, 6): the
+    friction cone's edges, contact by contact, then (with ``torsion``) the twists one way and the other."""
+    n = n / np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), 1e-12)
+    t1, t2 = _tangents(n)
+    theta = 2 * np.pi * np.arange(n_edges) / n_edges
+    f = n[..., None, :] + friction * (
+        np.cos(theta)[:, None] * t1[..., None, :] + np.sin(theta)[:, None] * t2[..., None, :]
+    )  # (..., C, n_edges, 3)
+    tau = np.cross(np.broadcast_to(p[..., None, :], f.shape), f)
+    lead = f.shape[:-3]
+    parts = [np.concatenate([f, tau / radius], axis=-1).reshape(*lead, -1, 6)]
+    if torsion > 0:
+        for sign in (1.0, -1.0):
+            parts.append(np.concatenate([n, (np.cross(p, n) + sign * torsion * n) / radius], axis=-1))
+    return parts
 
 
 def contact_wrenches(
@@ -54,19 +74,74 @@ def contact_wrenches(
     """
     p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     n = np.asarray(normals, dtype=np.float64).reshape(-1, 3)
-    n = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
-    t1, t2 = _tangents(n)
-    theta = 2 * np.pi * np.arange(n_edges) / n_edges
-    f = n[:, None] + friction * (
-        np.cos(theta)[None, :, None] * t1[:, None] + np.sin(theta)[None, :, None] * t2[:, None]
-    )
-    f = f.reshape(-1, 3)  # (C * n_edges, 3)
-    tau = np.cross(np.repeat(p, n_edges, axis=0), f)
-    w = [np.concatenate([f, tau / radius], axis=1)]
-    if torsion > 0:
-        for sign in (1.0, -1.0):
-            w.append(np.concatenate([n, (np.cross(p, n) + sign * torsion * n) / radius], axis=1))
-    return np.concatenate(w)
+    return np.concatenate(_wrench_parts(p, n, friction, torsion, radius, n_edges))
+
+
+SEPARATION_STEPS = 48
+"""Gilbert steps spent per batch looking for a plane that puts every wrench on one side of the origin."""
+
+
+def _separated(w: np.ndarray, steps: int = SEPARATION_STEPS, tol: float = 1e-9) -> np.ndarray:
+    """(B,) bool for wrench sets ``w`` (B, R, 6): True where a direction ``u`` was found with ``u · w_j > tol
+    |u|`` for every wrench, which proves the origin lies outside their hull (no force closure, ε = 0).
+
+    Gilbert's algorithm walks from the sets' centroids towards each hull's point nearest the origin; every
+    iterate is such a direction where the origin is outside, so a few steps settle the clearly open grasps.
+    False proves nothing: those go to the exact hull."""
+    rows = np.arange(len(w))
+    x = w.mean(axis=1)
+    out = np.zeros(len(w), dtype=bool)
+    for _ in range(steps):
+        dots = np.einsum("brk,bk->br", w, x)
+        j = dots.argmin(axis=1)
+        out |= dots[rows, j] > tol * np.linalg.norm(x, axis=1)
+        step = x - w[rows, j]
+        gain = np.einsum("bk,bk->b", x, step) / np.maximum(np.einsum("bk,bk->b", step, step), 1e-30)
+        x = x - np.clip(gain, 0.0, 1.0)[:, None] * step
+    return out
+
+
+def _hull_epsilon(w: np.ndarray) -> float:
+    try:
+        hull = ConvexHull(w)
+    except (QhullError, ValueError):  # degenerate: the wrenches span fewer than 6 dimensions
+        return 0.0
+    offsets = -hull.equations[:, -1]  # facet planes a·x + b <= 0 inside, |a| = 1: distance = -b
+    return max(0.0, float(offsets.min()))
+
+
+def ferrari_canny_batch(
+    points: np.ndarray,
+    normals: np.ndarray,
+    valid: np.ndarray,
+    *,
+    friction: float = 1.0,
+    torsion: float = 0.0,
+    radius: float,
+    n_edges: int = 8,
+) -> np.ndarray:
+    """(B,) ε of B contact sets at once: set ``b`` is ``points[b][valid[b]]`` with its ``normals`` (points and
+    normals (B, C, 3), valid (B, C) bool), each exactly :func:`ferrari_canny` of that set with this
+    ``radius``. The sets an open half-space of wrenches proves out of force closure (:func:`_separated`)
+    skip the hull."""
+    p = np.asarray(points, dtype=np.float64).reshape(len(valid), -1, 3)
+    n = np.asarray(normals, dtype=np.float64).reshape(p.shape)
+    valid = np.asarray(valid, dtype=bool).reshape(p.shape[:2])
+    out = np.zeros(len(p))
+    todo = np.flatnonzero(valid.sum(axis=1) >= 2)
+    if not len(todo):
+        return out
+    v = valid[todo, :, None]
+    p, n = np.where(v, p[todo], 0.0), np.where(v, n[todo], np.array([0.0, 0.0, 1.0]))  # inert unused rows
+    parts = _wrench_parts(p, n, friction, torsion, radius, n_edges)
+    keep = [np.repeat(valid[todo], n_edges, axis=1)] + [valid[todo]] * (len(parts) - 1)
+    w = np.concatenate(parts, axis=1)  # (T, rows, 6)
+    mask = np.concatenate(keep, axis=1)
+    first = w[np.arange(len(w)), mask.argmax(axis=1)]
+    open_ = _separated(np.where(mask[..., None], w, first[:, None]))  # masked rows repeat a real one
+    for i in np.flatnonzero(~open_):
+        out[todo[i]] = _hull_epsilon(np.concatenate([b[i][k[i]] for b, k in zip(parts, keep)]))
+    return out
 
 
 def ferrari_canny(
@@ -87,12 +162,7 @@ def ferrari_canny(
         return 0.0
     rho = float(radius) if radius is not None else max(float(np.linalg.norm(p, axis=1).max()), 1e-6)
     w = contact_wrenches(p, normals, friction=friction, torsion=torsion, radius=rho, n_edges=n_edges)
-    try:
-        hull = ConvexHull(w)
-    except (QhullError, ValueError):  # degenerate: the wrenches span fewer than 6 dimensions
-        return 0.0
-    offsets = -hull.equations[:, -1]  # facet planes a·x + b <= 0 inside, |a| = 1: distance = -b
-    return max(0.0, float(offsets.min()))
+    return _hull_epsilon(w)
 
 
 @dataclass(frozen=True)
@@ -136,18 +206,7 @@ def analytic_quality(
     c = ContactRefiner(hand).contacts(q, T_object_wrist, points, normals, reach)
     rho = max(float(np.linalg.norm(np.asarray(points), axis=1).max()), 1e-6)
     touching = c.touching
-    eps = np.array(
-        [
-            ferrari_canny(
-                c.point[b][touching[b]],
-                -c.normal[b][touching[b]],
-                friction=friction,
-                torsion=torsion,
-                radius=rho,
-            )
-            for b in range(len(touching))
-        ]
-    )
+    eps = ferrari_canny_batch(c.point, -c.normal, touching, friction=friction, torsion=torsion, radius=rho)
     fingers = np.array([len(np.unique(c.link_finger[t])) for t in touching], dtype=np.int64)
     pen = (
         np.where(touching, np.maximum(c.depth, 0.0), 0.0).max(axis=1)

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from machagrasp.quality import contact_wrenches, ferrari_canny
+from machagrasp.quality import _separated, contact_wrenches, ferrari_canny, ferrari_canny_batch
 
 
 def _opposed(a: float = 0.03) -> tuple[np.ndarray, np.ndarray]:
@@ -58,6 +58,63 @@ def test_wrenches_are_unit_normal_forces_inside_the_cone() -> None:
     normal = np.repeat(n, 6, axis=0)
     assert np.allclose(np.sum(f * normal, axis=1), 1.0)
     assert np.allclose(np.linalg.norm(f - normal, axis=1), 0.5)
+
+
+def _contact_sets(seed: int, count: int = 400) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Random contact sets of 0-5 fingers on a sphere of 4 cm: normals into it, some turned away (open
+    grasps), some sets sharing one point (degenerate), padded to 5 with garbage rows marked invalid."""
+    rng = np.random.default_rng(seed)
+    p = rng.normal(size=(count, 5, 3))
+    p = 0.04 * p / np.linalg.norm(p, axis=2, keepdims=True)
+    n = -p / 0.04 + 0.4 * rng.normal(size=p.shape)
+    flip = rng.random((count, 5)) < 0.3
+    n = np.where(flip[..., None], -n, n)
+    p[: count // 10] = p[: count // 10, :1]  # every finger at one point
+    valid = rng.random((count, 5)) < rng.uniform(0.2, 1.0, size=(count, 1))
+    p[~valid], n[~valid] = 7.0, 0.0  # what an invalid row holds must not matter
+    return p, n, valid
+
+
+@pytest.mark.parametrize("torsion, n_edges", [(0.02, 4), (0.0, 8), (0.01, 6)])
+def test_the_batch_epsilon_equals_the_epsilon_of_each_set(torsion: float, n_edges: int) -> None:
+    p, n, valid = _contact_sets(int(100 * torsion) + n_edges)
+    got = ferrari_canny_batch(p, n, valid, friction=0.8, torsion=torsion, radius=0.04, n_edges=n_edges)
+    want = [
+        ferrari_canny(
+            p[b][valid[b]], n[b][valid[b]], friction=0.8, torsion=torsion, radius=0.04, n_edges=n_edges
+        )
+        for b in range(len(p))
+    ]
+    assert np.array_equal(got, want)  # bit for bit: the shipped score reads these values
+    assert 0.2 < np.mean(got > 0) < 0.8  # the cases mix closed and open grasps
+
+
+def test_a_separating_plane_is_claimed_only_for_open_grasps_and_found_for_clearly_open_ones() -> None:
+    p, n, valid = _contact_sets(3)
+    n = np.where(valid[..., None], n, -p)  # every row a real contact here
+    w = np.stack(
+        [
+            contact_wrenches(p[b], n[b], friction=0.8, torsion=0.02, radius=0.04, n_edges=4)
+            for b in range(len(p))
+        ]
+    )
+    eps = np.array(
+        [ferrari_canny(p[b], n[b], friction=0.8, torsion=0.02, radius=0.04, n_edges=4) for b in range(len(p))]
+    )
+    open_ = _separated(w)
+    assert not (open_ & (eps > 0)).any()
+    # two fingers pushing the same way are clearly open: found in the first steps
+    same = np.stack([contact_wrenches(*_opposed(), friction=0.5, torsion=0.02, radius=0.03, n_edges=4)])
+    same_way = contact_wrenches(
+        _opposed()[0],
+        np.array([[-1.0, 0, 0], [-1.0, 0, 0]]),
+        friction=0.5,
+        torsion=0.02,
+        radius=0.03,
+        n_edges=4,
+    )
+    assert _separated(same_way[None], steps=4).all()
+    assert not _separated(same, steps=200).any()  # opposed soft fingers are in closure
 
 
 def test_analytic_quality_of_oracle_grasps_tells_holds_from_drops() -> None:

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from ..quality import ferrari_canny
+from ..quality import ferrari_canny_batch
 
 MAX_FINGERS = 5
 PER_FINGER = ("touching", "depth_mm", "links_touching")
@@ -63,19 +63,32 @@ def _state_features(c: Any, n_fingers: int, rho: float) -> np.ndarray:
     g = MAX_FINGERS * len(PER_FINGER)
     out[:, g] = np.array([len(np.unique(c.link_finger[t])) for t in touch]) / max(n_fingers, 1)
     out[:, g + 1] = touch.sum(axis=1)
-    for b in range(C):
-        t = touch[b]
-        if t.sum() < 2:
-            continue
-        p, n = c.point[b][t], -c.normal[b][t]
-        fingers = c.link_finger[t]
-        keep = [
-            int(np.flatnonzero(fingers == f)[np.argmax(depth[b][t][fingers == f])])
-            for f in np.unique(fingers)
-        ]
-        out[b, g + 2] = ferrari_canny(p[keep], n[keep], friction=1.0, torsion=0.02, radius=rho, n_edges=4)
-        out[b, g + 4] = float(np.linalg.norm(n.sum(axis=0))) / len(n)
-        out[b, g + 5] = float(np.linalg.norm(p.mean(axis=0))) / rho
+    # ε of each grasp's fingers' deepest contacts, finger by finger in the hand's order
+    finger_ids = np.unique(c.link_finger)
+    deepest = np.where(touch, depth, -np.inf)
+    pick = np.stack(
+        [
+            np.flatnonzero(c.link_finger == f)[deepest[:, c.link_finger == f].argmax(axis=1)]
+            for f in finger_ids
+        ],
+        axis=1,
+    )  # (C, fingers): each finger's deepest touching link
+    rows = np.arange(C)[:, None]
+    several = touch.sum(axis=1) >= 2
+    out[:, g + 2] = ferrari_canny_batch(
+        c.point[rows, pick],
+        -c.normal[rows, pick],
+        touch[rows, pick] & several[:, None],
+        friction=1.0,
+        torsion=0.02,
+        radius=rho,
+        n_edges=4,
+    )
+    count = np.maximum(touch.sum(axis=1), 1)
+    inward = np.where(touch[..., None], -c.normal, 0.0).sum(axis=1)
+    centre = np.where(touch[..., None], c.point, 0.0).sum(axis=1) / count[:, None]
+    out[:, g + 4] = np.where(several, np.linalg.norm(inward, axis=1) / count, 0.0)
+    out[:, g + 5] = np.where(several, np.linalg.norm(centre, axis=1) / rho, 0.0)
     out[:, g + 3] = 1000.0 * np.where(touch, np.maximum(c.depth, 0.0), 0.0).max(axis=1, initial=0.0)
     return out
 
