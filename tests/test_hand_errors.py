@@ -343,3 +343,16 @@ def test_a_finger_without_a_closing_direction_is_a_warning():
     assert any("no clear closing direction" in m for m in messages)
     assert any("has no DoF that closes it" in m for m in messages)
     assert {w.key for w in hand.warnings} == {"closing.j1"}
+
+
+def test_a_real_hand_loads_by_its_shared_name_and_an_unknown_name_says_what_there_is():
+    from _support import hand_path
+
+    from machagrasp.errors import UnknownHandError
+    from machagrasp.hand import resolve_hand_path
+
+    path = hand_path("more:panda_gripper")  # skips where ../shared is absent
+    assert resolve_hand_path("more:panda_gripper") == path
+    assert load_hand("more:panda_gripper").urdf_hash == load_hand(path).urdf_hash
+    with pytest.raises(UnknownHandError, match=r"more:no_such_hand.*panda_gripper"):
+        resolve_hand_path("more:no_such_hand")

@@ -226,6 +226,8 @@ def cached_hand(spec: str) -> HandModel:
 
 
 def resolve_hand_path(hand: str | Path) -> Path:
+    """The URDF of ``hand``: a file, ``shared:NAME`` / ``more:NAME`` (a real hand of ../shared/assets), or a
+    bundled hand's name."""
     from ..paths import packed_path
     from ._bundled import bundled_hands
 
@@ -234,6 +236,9 @@ def resolve_hand_path(hand: str | Path) -> Path:
     p = Path(hand)
     if p.is_file():
         return p
+    kind, _, name = str(hand).partition(":")
+    if name and kind in ("shared", "more"):  # a real hand of ../shared/assets by name (see resolve_real_hand)
+        return resolve_real_hand(kind, name)
     bundled = bundled_hands()
     key = p.name[: -len(".urdf")] if p.name.endswith(".urdf") else p.name
     if str(hand) == p.name and key in bundled:
@@ -242,6 +247,22 @@ def resolve_hand_path(hand: str | Path) -> Path:
         f"{hand!r} is neither a URDF file nor a bundled hand",
         fix=f"give a path to a .urdf file or one of: {', '.join(sorted(bundled))}",
     )
+
+
+def resolve_real_hand(kind: str, name: str) -> Path:
+    """The URDF of the real hand ``shared:NAME`` (``../shared/assets/hands``) or ``more:NAME``
+    (``../shared/assets/more_hands``), or an UnknownHandError naming what there is."""
+    from ._bundled import more_hands, shared_hands
+
+    folder = "hands" if kind == "shared" else "more_hands"
+    table = shared_hands() if kind == "shared" else more_hands()
+    if name not in table:
+        have = ", ".join(sorted(table)) if table else "none: the folder is absent"
+        raise UnknownHandError(
+            f"{kind}:{name} is not a real hand in ../shared/assets/{folder}",
+            fix=f"name one of them ({have}), or give the URDF's path",
+        )
+    return table[name]
 
 
 def load_hand_from_string(
