@@ -162,6 +162,36 @@ $(RUNS)/anyhand/kal_canonical/CALIBRATED: | anyhand-data
 	  --max-grasps-per-hand 150 --margins 0 --threads 2
 	touch $@
 anyhand-train: $(RUNS)/anyhand/kal_canonical/CALIBRATED
+# ... zero-shot on hands no training set holds: the real hands (allegro, barrett and shadowhand have bundled
+# twins in the train set; the Robotiq, the Schunk hand and the Panda have none), 12 fresh procedural hands as
+# written and reversed, and the 9 jaws of seed 11; beside the shipped canonical checkpoint, the constant start
+# and the oracle.
+AH := $(RUNS)/anyhand
+AH_CKPT := $(AH)/kal_canonical/best.safetensors
+$(AH)/FRESH: | $(VENV)/.installed
+	$(MG) hand generate $(AH)/fresh 12 --seed 8 > /dev/null
+	$(MG) hand generate $(AH)/fresh_rev 12 --seed 8 --reverse-share 0.5 > /dev/null
+	for f in $(AH)/fresh_rev/proc_*.urdf; do sed 's/<robot name="proc_/<robot name="rev_proc_/' $$f \
+	  > $(AH)/fresh_rev/rev_$$(basename $$f) && rm $$f; done
+	$(MG) hand generate $(AH)/jaw_all 80 --seed 11 --jaws > /dev/null
+	mkdir -p $(AH)/jaws && cp $(AH)/jaw_all/proc_jaw_*.urdf $(AH)/jaws/
+	touch $@
+anyhand-eval: $(AH)/kal_canonical/CALIBRATED $(AH)/FRESH
+	$(MG) evaluate --checkpoint $(AH_CKPT) --compare $(CKPT)/multihand_kal_canonical.safetensors \
+	  --hands shared more $(AH)/fresh/*.urdf $(AH)/fresh_rev/*.urdf $(AH)/jaws/*.urdf $(ZS) --baselines oracle mid \
+	  $(EV) $(call report,zeroshot_anyhand)
+# ... and through the selection: a success score for it on the scored decodes (the three training hands'
+# candidates), then the selection metric zero-shot on the real hands (40 unseen objects each) and the jaws
+# (10 each), every ranker and generator on the same verdicts.
+AH_SELECT := --proposals 32 --prior 8 --reproduction 0 --workers 2
+$(AH)/score/scored.safetensors: $(AH)/kal_canonical/CALIBRATED
+	$(MG) train-score --checkpoint $(AH_CKPT) --data $(DATA)/scored_train --out $(AH)/score $(SCORE_ARGS)
+anyhand-select: $(AH)/score/scored.safetensors $(AH)/FRESH
+	$(MG) evaluate-selection --checkpoint $(AH)/score/scored.safetensors --hands shared:robotiq_3finger \
+	  more:schunk_svh_hand more:panda_gripper shared:allegro shared:barrett shared:shadowhand --max-objects 40 \
+	  $(AH_SELECT) --out $(EVAL)/selection_zeroshot.json --report $(EVAL)/selection_zeroshot.md
+	$(MG) evaluate-selection --checkpoint $(AH)/score/scored.safetensors --hands $(AH)/jaws/*.urdf --max-objects 10 \
+	  $(AH_SELECT) --out $(EVAL)/selection_zeroshot_jaws.json --report $(EVAL)/selection_zeroshot_jaws.md
 
 # Parallel jaws in synthesis: the 9 jaws among 80 procedural hands of seed 11 and the Panda gripper, on 24
 # training-family objects (seed 6), at the any-hand settings (8 proposals, best of 2 pre-shapes) and at the
@@ -264,5 +294,5 @@ adapt-eval: $(VENV)/.installed
 card: $(VENV)/.installed
 	$(MG) card
 
-.PHONY: data train eval card select adapt-eval anyhand-data anyhand-train loo jaws
+.PHONY: data train eval card select adapt-eval anyhand-data anyhand-train anyhand-eval anyhand-select loo jaws
 .SECONDARY:  # keep every run's files: they are what a rerun resumes from

@@ -149,3 +149,27 @@ def test_the_loo_table_has_a_row_per_hand_from_its_reports_checkpoints() -> None
         else:
             assert cells[3].startswith(f"{100 * ph[rest[0]]['strict']['rate']:.1f} %")
             assert info["trained_on"][rest[0]] == (":" not in hand), hand  # everything saw the twin only
+
+
+def test_the_zeroshot_table_has_a_row_per_real_hand_and_pools_each_procedural_group() -> None:
+    """On a shipped zero-shot report: a row per real hand with its own figures, then each group of procedural
+    hands pooled over its poses, with the Wilson interval of the pooled count."""
+    from machagrasp.evaluation._card import ZERO_SHOT_GROUPS
+    from machagrasp.stats import wilson_interval
+
+    out = json.loads((EVAL / "zeroshot_canonical.json").read_text())
+    lines = render_table("zeroshot zeroshot_canonical", EVAL).splitlines()[2:]
+    first = out["checkpoints"][0]["name"]
+    real = [h for h in out["per_hand"] if ":" in h]
+    assert len(lines) == len(real) + 2  # the reversed and the plain fresh hands (no jaws in this report)
+    for line, hand in zip(lines, real):
+        cells = [x.strip() for x in line.strip("|").split("|")]
+        r = out["per_hand"][hand]["proposal"][first]["strict"]
+        assert cells[1] == str(r["n"]) and cells[2].startswith(f"{100 * r['rate']:.1f} %")
+    plain = [h for h in out["per_hand"] if h.startswith("proc_") and not h.startswith("proc_jaw_")]
+    rs = [out["per_hand"][h]["proposal"]["oracle"]["strict"] for h in plain]
+    k, n = sum(r["successes"] for r in rs), sum(r["n"] for r in rs)
+    lo, hi = wilson_interval(k, n)
+    cells = [x.strip() for x in lines[-1].strip("|").split("|")]
+    assert cells[0].startswith(f"{len(plain)} {ZERO_SHOT_GROUPS[2][1]}")
+    assert cells[-1] == f"{100 * k / n:.1f} % [{100 * lo:.0f}–{100 * hi:.0f}]"

@@ -17,6 +17,8 @@ Kinds (ARGS are result names in the evaluation folder, then options):
   beside it (``--beside``);
 * ``adapt RUN...``: one row per ``machagrasp adapt`` summary;
 * ``loo RESULT...``: leave one out on the real hands (``make loo``), a row per hand.
+* ``zeroshot RESULT``: proposal success zero-shot, a row per real hand and one per pooled group of procedural
+  hands (fresh, written reversed, jaws), for each checkpoint, the constant start and the oracle.
 
 Every protocol is named with the version the result ran (``strict/2``), so a result made before a protocol's
 version changed still says what it measured.
@@ -385,6 +387,60 @@ def loo(*reports: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+ZERO_SHOT_GROUPS = (
+    ("rev_proc_", "fresh procedural hands, joints written reversed"),
+    ("proc_jaw_", "fresh parallel jaws"),
+    ("proc_", "fresh procedural hands"),
+)
+"""Pooled rows of the zero-shot table: hand labels by prefix (the first that matches), and their name."""
+
+
+def _pooled(results: list[dict[str, Any]]) -> dict[str, Any] | None:
+    """One result of several hands' proposals: their successes over their poses, with its Wilson interval."""
+    from ..stats import wilson_interval
+
+    if not results:
+        return None
+    k, n = sum(r["successes"] for r in results), sum(r["n"] for r in results)
+    return {"rate": k / max(n, 1), "ci95": wilson_interval(k, n), "n": n}
+
+
+def zeroshot(out: dict[str, Any]) -> str:
+    """Proposal success (strict) zero-shot: a row per real hand, then each group of
+    :data:`ZERO_SHOT_GROUPS` pooled, under each checkpoint (+ its decode), the constant mid-range start +
+    decode and the closing oracle."""
+    names = [c["name"] for c in out["checkpoints"]]
+    methods = [*names, "mid+decode", "oracle"]
+    per = {h: out["per_hand"][h].get("proposal", {}) for h in out["per_hand"]}
+    tag = protocol_tag(out, "strict")
+    lines = [
+        f"| hands ({tag}) | poses | "
+        + " | ".join(f"{n} + decode" for n in names)
+        + " | constant mid + decode | closing oracle |",
+        "|---|---|" + "---|" * len(methods),
+    ]
+    groups: dict[str, list[str]] = {label: [] for _, label in ZERO_SHOT_GROUPS}
+    for hand in per:
+        if ":" in hand:
+            info = out["hands"][hand]
+            n = per[hand][names[0]]["strict"]["n"] if names[0] in per[hand] else 0
+            cells = [cell(per[hand].get(m, {}).get("strict")) for m in methods]
+            lines.append(
+                f"| {hand.split(':', 1)[1]} (real, {info['dof']} DoF) | {n} | " + " | ".join(cells) + " |"
+            )
+            continue
+        label = next((lb for prefix, lb in ZERO_SHOT_GROUPS if hand.startswith(prefix)), None)
+        if label is not None:
+            groups[label].append(hand)
+    for label, hands in groups.items():
+        if not hands:
+            continue
+        pooled = [_pooled([per[h][m]["strict"] for h in hands if m in per[h]]) for m in methods]
+        n = pooled[0]["n"] if pooled[0] else 0
+        lines.append(f"| {len(hands)} {label}, pooled | {n} | " + " | ".join(cell(r) for r in pooled) + " |")
+    return "\n".join(lines)
+
+
 Table = Callable[..., str]
 TABLES: dict[str, Table] = {
     "headline": headline,
@@ -398,6 +454,7 @@ TABLES: dict[str, Table] = {
     "selection_beside": selection_beside,
     "adapt": adapt,
     "loo": loo,
+    "zeroshot": zeroshot,
 }
 MARKER = re.compile(r"^<!-- table: (?P<spec>[^>]+?) -->\n(?P<body>.*?)^<!-- /table -->$", re.M | re.S)
 
