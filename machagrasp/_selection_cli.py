@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import tyro
 
@@ -90,7 +90,8 @@ class EvaluateSelectionArgs:
     """Test data sets whose objects are used (never trained on)."""
     hands: tuple[str, ...] = ("shadowhand", "allegro", "barrett")
     max_objects: int = 40
-    """Objects per hand, spread evenly over the test sets' objects."""
+    """Objects per hand, spread evenly over the test sets' objects (with ``--from-candidates``, over the
+    file's objects of each hand)."""
     proposals: int = 32
     prior: int = 8
     seed: int = 0
@@ -115,6 +116,17 @@ class EvaluateSelectionArgs:
     ray: str | None = None
     """``auto`` or a Ray cluster's ADDRESS (host:6379): run the units on that cluster (``--workers`` is then
     unused), with the checkpoint's, hands' and objects' files sent along."""
+
+
+def _spread(units: dict[str, list[Any]], most: int) -> dict[str, list[Any]]:
+    """At most ``most`` of each hand's units (objects, in the file's order), spread evenly over them."""
+    import numpy as np
+
+    out = {}
+    for h, us in units.items():
+        keep = np.linspace(0, len(us) - 1, most).round().astype(int) if len(us) > most else range(len(us))
+        out[h] = [us[i] for i in keep]
+    return out
 
 
 def evaluate_selection_main(argv: list[str]) -> int:
@@ -148,7 +160,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
     job = SelectionJob(str(args.checkpoint), args.proposals, args.prior, args.seed, beside=tuple(args.beside))
     if args.from_candidates is not None:
         units = rescore(
-            load_candidates(args.from_candidates),
+            _spread(load_candidates(args.from_candidates), args.max_objects),
             str(args.checkpoint),
             load_generator,
             workers=args.workers,

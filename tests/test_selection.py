@@ -238,6 +238,15 @@ def test_evaluate_selection_judges_every_ranker_on_stored_verdicts(
     assert list(with_paper["barrett"][0]["success_paper"][:3]) == paper
     assert any(row["protocol"] == "paper" for row in b["results"])
 
+    # a subset of the stored objects: the same units, judged alone
+    sub = tmp_path / "sub.json"
+    argv_sub = [*argv[:7], "--max-objects", "1", *argv[9:], "--workers", "1", "--from-candidates", str(cand)]
+    assert main([*argv_sub, "--out", str(sub)]) == 0
+    rs = json.loads(sub.read_text())["per_hand"]["barrett"]
+    assert rs["objects"] == 1
+    alone = summarise_selection({"barrett": units["barrett"][:1]})["barrett"]
+    assert rs["methods"]["all candidates / heuristic"] == alone["methods"]["all candidates / heuristic"]
+
 
 def test_best_needs_a_score() -> None:
     from machagrasp.errors import ConfigError
