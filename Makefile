@@ -244,6 +244,13 @@ $(CKPT)/robotiq3f_%_select.safetensors: $(K8)/%_s0/CALIBRATED $(K8)/SCORED
 	  $(SCORE_ARGS)
 	cp $(K8)/ft_$*_score/scored.safetensors $@
 
+# The rankers judged under paper and dro beside strict, on 10 of the stored selection's 40 objects per hand
+# (every candidate of those hold-tested under both; about 18,000 hold tests).
+select-beside: | $(VENV)/.installed
+	$(MG) evaluate-selection --checkpoint $(CKPT)/kal_select.safetensors --from-candidates $(EVAL)/selection_candidates.npz \
+	  --max-objects 10 --beside paper dro --reproduction 0 --workers 2 --out $(EVAL)/selection_beside.json \
+	  --report $(EVAL)/selection_beside.md
+
 # The reports in static_assets/checkpoints/eval (JSON, Markdown and plot), from the shipped checkpoints.
 EV := --workers 2 --no-progress
 BASE := --checkpoint $(CKPT)/kal.safetensors --compare $(CKPT)/mse.safetensors --hands shadowhand allegro barrett
@@ -294,5 +301,5 @@ adapt-eval: $(VENV)/.installed
 card: $(VENV)/.installed
 	$(MG) card
 
-.PHONY: data train eval card select adapt-eval anyhand-data anyhand-train anyhand-eval anyhand-select loo jaws
+.PHONY: data train eval card select adapt-eval anyhand-data anyhand-train anyhand-eval anyhand-select select-beside loo jaws
 .SECONDARY:  # keep every run's files: they are what a rerun resumes from

@@ -66,13 +66,10 @@ def _state_features(c: Any, n_fingers: int, rho: float) -> np.ndarray:
     # ε of each grasp's fingers' deepest contacts, finger by finger in the hand's order
     finger_ids = np.unique(c.link_finger)
     deepest = np.where(touch, depth, -np.inf)
-    pick = np.stack(
-        [
-            np.flatnonzero(c.link_finger == f)[deepest[:, c.link_finger == f].argmax(axis=1)]
-            for f in finger_ids
-        ],
-        axis=1,
-    )  # (C, fingers): each finger's deepest touching link
+    pick = np.zeros((C, len(finger_ids)), dtype=np.int64)  # each finger's deepest touching link
+    for i, f in enumerate(finger_ids):
+        links = np.flatnonzero(c.link_finger == f)
+        pick[:, i] = links[deepest[:, links].argmax(axis=1)]
     rows = np.arange(C)[:, None]
     several = touch.sum(axis=1) >= 2
     out[:, g + 2] = ferrari_canny_batch(
