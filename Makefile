@@ -153,7 +153,7 @@ anyhand-data: | $(VENV)/.installed
 	$(MG) synth --out $(DATA)/anyhand --hands $(AH_HANDS)/*.urdf --objects procedural:48,6 --families $(TRAIN_FAMILIES) \
 	  --proposals-per-object 8 --max-stable-per-object 3 --objects-per-shard 2 --preshapes 2 --workers 2
 # ... and the canonical multi-hand recipe on it with the three hands (every any-hand hand with at least 20 stable
-# grasps), calibrated on the three hands: the candidate for the zero-shot default.
+# grasps), calibrated on the three hands: the zero-shot default (predict.ZERO_SHOT).
 AH_HAND_NAMES = shadowhand allegro barrett $$($(MG) stats $(DATA)/anyhand | awk '/stable \// && $$2 >= 20 {print $$1}')
 $(RUNS)/anyhand/kal_canonical/CALIBRATED: | anyhand-data
 	$(MG) train --data $(DATA)/train $(DATA)/anyhand --hands $(AH_HAND_NAMES) $(MH_TRAIN) --canonical-signs \
@@ -161,7 +161,9 @@ $(RUNS)/anyhand/kal_canonical/CALIBRATED: | anyhand-data
 	$(MG) calibrate --checkpoint $(RUNS)/anyhand/kal_canonical/best.safetensors --data $(DATA)/train \
 	  --max-grasps-per-hand 150 --margins 0 --threads 2
 	touch $@
-anyhand-train: $(RUNS)/anyhand/kal_canonical/CALIBRATED
+$(CKPT)/anyhand_kal_canonical.safetensors: $(RUNS)/anyhand/kal_canonical/CALIBRATED
+	cp $(RUNS)/anyhand/kal_canonical/best.safetensors $@
+anyhand-train: $(CKPT)/anyhand_kal_canonical.safetensors
 # ... zero-shot on hands no training set holds: the real hands (allegro, barrett and shadowhand have bundled
 # twins in the train set; the Robotiq, the Schunk hand and the Panda have none), 12 fresh procedural hands as
 # written and reversed, and the 9 jaws of seed 11; beside the shipped canonical checkpoint, the constant start

@@ -59,15 +59,17 @@ def trained_on(checkpoint: Path, hand: HandModel) -> bool:
     return checkpoint.is_file() and hand.urdf_hash in read_meta(checkpoint).get("hand_hashes", [])
 
 
-ZERO_SHOT = "multihand_kal_canonical"
-"""The checkpoint for a hand that no shipped checkpoint was trained on: the one trained on the most hands, with
-canonical joint signs, so that its articulation does not depend on how the URDF writes its joints."""
+ZERO_SHOT = "anyhand_kal_canonical"
+"""The checkpoint for a hand that no other shipped checkpoint was trained on: the one trained on the most hands
+(the three training hands and the any-hand set's procedural ones), with canonical joint signs, so that its
+articulation does not depend on how the URDF writes its joints."""
 
 
 def default_checkpoints(hand: HandModel) -> tuple[Path, Path, str]:
     """(main checkpoint, compare checkpoint, label) for a hand, chosen by its URDF hash: its own fine-tuned
-    KAL/MSE pair where one ships and was trained on this URDF; else the base pair where that was; else, for a
-    hand no checkpoint was trained on, the multi-hand checkpoint (:data:`ZERO_SHOT`) beside the base KAL."""
+    KAL/MSE pair where one ships and was trained on this URDF; else the base pair where that was; else the
+    any-hand checkpoint (:data:`ZERO_SHOT`) beside the base KAL: trained on the hand if it is one of its
+    procedural hands, zero-shot otherwise."""
     d = checkpoints_dir()
     own = (d / f"{hand.name}_kal.safetensors", d / f"{hand.name}_mse.safetensors")
     if own[1].is_file() and trained_on(own[0], hand):
@@ -76,8 +78,10 @@ def default_checkpoints(hand: HandModel) -> tuple[Path, Path, str]:
     if trained_on(kal, hand):
         return kal, mse, "trained on this hand"
     zero_shot = d / f"{ZERO_SHOT}.safetensors"
+    if trained_on(zero_shot, hand):  # one of the any-hand set's procedural hands
+        return zero_shot, kal, "trained on this hand (the any-hand checkpoint)"
     if zero_shot.is_file():
-        return zero_shot, kal, "zero-shot (not trained on this hand): the multi-hand checkpoint"
+        return zero_shot, kal, "zero-shot (not trained on this hand): the any-hand checkpoint"
     return kal, mse, "zero-shot (not trained on this hand)"
 
 

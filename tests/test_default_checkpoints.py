@@ -17,7 +17,7 @@ from machagrasp.data import read_manifest
 from machagrasp.hand import bundled_hands, load_hand, load_hand_from_string
 from machagrasp.hand.procedural import generate_hand
 from machagrasp.paths import static_assets
-from machagrasp.predict import default_checkpoints, default_scored_checkpoints, trained_on
+from machagrasp.predict import ZERO_SHOT, default_checkpoints, default_scored_checkpoints, trained_on
 
 CKPT = static_assets() / "checkpoints"
 MODELS = sorted(p for p in CKPT.glob("*.safetensors") if p.stem != "pointnet_ae")
@@ -40,7 +40,7 @@ def test_a_hand_with_its_own_pair_gets_it_and_a_training_hand_the_base_pair() ->
 def test_a_hand_no_checkpoint_was_trained_on_gets_the_multi_hand_checkpoint() -> None:
     hand = load_hand_from_string(generate_hand(424_242).urdf, source="fresh.urdf")
     main_ckpt, compare, label = default_checkpoints(hand)
-    assert _stems((main_ckpt, compare)) == ["multihand_kal_canonical", "kal"]
+    assert _stems((main_ckpt, compare)) == [ZERO_SHOT, "kal"]
     assert label.startswith("zero-shot (not trained on this hand)")
     assert not any(trained_on(p, hand) for p in MODELS)
     assert _stems(default_scored_checkpoints(hand)) == ["kal_select", "mse_select"]
@@ -58,12 +58,12 @@ def test_the_choice_is_by_urdf_not_by_name(tmp_path: Path) -> None:
             (tmp_path / mesh_dir.name).symlink_to(mesh_dir)
     hand = load_hand(path)
     assert hand.name == "allegro" and hand.urdf_hash != load_hand("allegro").urdf_hash
-    assert _stems(default_checkpoints(hand)[:2]) == ["multihand_kal_canonical", "kal"]
+    assert _stems(default_checkpoints(hand)[:2]) == [ZERO_SHOT, "kal"]
 
 
 def test_the_real_robotiq_gets_the_multi_hand_checkpoint() -> None:
     hand = get_hand("shared:robotiq_3finger")
-    assert _stems(default_checkpoints(hand)[:2]) == ["multihand_kal_canonical", "kal"]
+    assert _stems(default_checkpoints(hand)[:2]) == [ZERO_SHOT, "kal"]
 
 
 def test_predict_says_which_checkpoint_it_picked(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -72,7 +72,7 @@ def test_predict_says_which_checkpoint_it_picked(tmp_path: Path, capsys: pytest.
     argv = ["predict", "--hand", str(path), "--object", "box", "--proposals", "1"]
     assert main([*argv, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert Path(out["checkpoint"]).stem == "multihand_kal_canonical"
+    assert Path(out["checkpoint"]).stem == ZERO_SHOT
     assert out["checkpoint_choice"] == "default for this hand: " + default_checkpoints(load_hand(path))[2]
     assert main(argv) == 0
     assert "zero-shot (not trained on this hand)" in capsys.readouterr().out
@@ -90,7 +90,7 @@ def test_the_viewer_follows_the_hands_default_and_shows_why() -> None:
     state = ViewState(hand, load_object("box"))
     slots = ModelSlots(state, ViewerConfig(hand="fresh.urdf"), None, None)
     assert slots.use_default_checkpoints and slots.model_errors == []
-    assert state.primary.checkpoint is not None and state.primary.checkpoint.stem == "multihand_kal_canonical"
+    assert state.primary.checkpoint is not None and state.primary.checkpoint.stem == ZERO_SHOT
     assert state.compare.checkpoint is not None and state.compare.checkpoint.stem == "kal"
     assert slots.checkpoint_label.startswith("zero-shot (not trained on this hand)")
     slots.setup(None, None, load_hand("allegro"))
@@ -115,3 +115,21 @@ def test_the_base_pair_lists_exactly_its_training_sets_hands() -> None:
         assert sorted(read_meta(CKPT / f"{stem}.safetensors")["hand_hashes"]) == used, stem
     multi = set(read_meta(CKPT / "multihand_kal.safetensors")["hand_hashes"])
     assert set(used) <= multi and len(multi) > len(used)
+
+
+def test_the_zero_shot_default_lists_the_training_hands_and_the_any_hand_sets() -> None:
+    """The any-hand checkpoint was trained on the train set's three hands and 500+ of the any-hand set's
+    procedural hands, nothing else; one of those procedural hands is "trained on", not zero-shot."""
+    train = {h["urdf_hash"] for h in read_manifest(static_assets() / "data" / "train")["hands"]}
+    anyhand_dir = static_assets() / "data" / "anyhand"
+    procedural = {h["urdf_hash"] for h in read_manifest(anyhand_dir)["hands"]}
+    used = set(read_meta(CKPT / f"{ZERO_SHOT}.safetensors")["hand_hashes"])
+    assert train <= used <= train | procedural
+    assert len(used & procedural) >= 500
+    jaw = next(
+        h for h in read_manifest(anyhand_dir)["hands"] if h["urdf_hash"] in used and "jaw" in h["name"]
+    )
+    hand = load_hand(anyhand_dir / "hands" / f"{jaw['name']}.urdf")
+    assert hand.urdf_hash == jaw["urdf_hash"]
+    main_ckpt, _, label = default_checkpoints(hand)
+    assert main_ckpt.stem == ZERO_SHOT and label == "trained on this hand (the any-hand checkpoint)"

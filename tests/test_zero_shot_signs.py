@@ -12,7 +12,7 @@ import pytest
 from machagrasp.hand import load_hand_from_string
 from machagrasp.hand.procedural import generate_hand
 from machagrasp.objects import load_object
-from machagrasp.predict import MachaGrasp, default_checkpoints
+from machagrasp.predict import ZERO_SHOT, MachaGrasp, default_checkpoints
 from machagrasp.sim import HoldTester, evaluation_proposals
 
 N_HANDS = 12
@@ -45,7 +45,7 @@ def predictions() -> list[dict[str, np.ndarray]]:
         plain = load_hand_from_string(plain_urdf, source="plain.urdf")
         rev = load_hand_from_string(rev_urdf, source="reversed.urdf")
         ckpt, _, label = default_checkpoints(rev)
-        assert label.startswith("zero-shot") and ckpt.stem == "multihand_kal_canonical"
+        assert label.startswith("zero-shot") and ckpt.stem == ZERO_SHOT
         model = MachaGrasp.from_checkpoint(ckpt)
         props, _ = evaluation_proposals(HoldTester(plain, obj).scene, obj, "box", 4, 0)
         T = props.T_object_wrist
