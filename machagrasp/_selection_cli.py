@@ -137,6 +137,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
     from .selection import (
         SelectionJob,
         add_beside,
+        candidate_versions,
         check_score,
         load_candidates,
         render_reliability,
@@ -148,7 +149,6 @@ def evaluate_selection_main(argv: list[str]) -> int:
         selection_rows,
         summarise_selection,
     )
-    from .sim import PROTOCOL_VERSIONS
 
     args = tyro.cli(EvaluateSelectionArgs, args=argv, prog="machagrasp evaluate-selection")
     check_score(load_generator(str(args.checkpoint)))  # a missing file or score is an error before any work
@@ -178,7 +178,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
     out = {
         "kind": "selection",
         "protocols": ["strict", *args.beside],
-        "protocol_versions": {p: PROTOCOL_VERSIONS[p] for p in ("strict", *args.beside)},
+        "protocol_versions": candidate_versions(units, ("strict", *args.beside)),
         "checkpoint": str(args.checkpoint),
         "data": [str(d) for d in args.data],
         "objects_per_hand": len(ids),

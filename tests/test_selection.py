@@ -247,6 +247,21 @@ def test_evaluate_selection_judges_every_ranker_on_stored_verdicts(
     alone = summarise_selection({"barrett": units["barrett"][:1]})["barrett"]
     assert rs["methods"]["all candidates / heuristic"] == alone["methods"]["all candidates / heuristic"]
 
+    # the report names the version that made the stored verdicts, not the running one; a file that does not
+    # say is refused
+    from machagrasp.selection import save_candidates
+    from machagrasp.sim import PROTOCOL_VERSIONS
+
+    assert b["protocol_versions"] == {p: PROTOCOL_VERSIONS[p] for p in ("strict", "paper")}
+    older = tmp_path / "older.npz"
+    save_candidates(older, {"barrett": [{**u, "version_strict": np.array(1)} for u in units["barrett"]]})
+    assert main([*argv_sub[:-1], str(older), "--out", str(sub)]) == 0
+    assert json.loads(sub.read_text())["protocol_versions"] == {"strict": 1}
+    unsaid = {k: v for k, v in units["barrett"][0].items() if k != "version_strict"}
+    save_candidates(older, {"barrett": [unsaid]})
+    assert main([*argv_sub[:-1], str(older), "--out", str(sub)]) != 0
+    assert "which version of strict" in capsys.readouterr().err
+
 
 def test_best_needs_a_score() -> None:
     from machagrasp.errors import ConfigError

@@ -110,6 +110,7 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
     beside = {f"success_{b}": _verdicts(tester, T, q, b) for b in job.beside}
     return {
         **beside,
+        **_versions((job.protocols[0], *job.beside)),
         "n_proposals": np.array(P),
         "source": source.astype(np.int8),
         "proposal": proposal.astype(np.int16),
@@ -226,11 +227,35 @@ def _beside_task(
 
     hand_spec, u, protocols = item
     tester = HoldTester(cached_hand(hand_spec), cached_object(str(u["object_id"])))
-    return (
-        hand_spec,
-        str(u["object_id"]),
-        {f"success_{b}": _verdicts(tester, u["T_object_wrist"], u["q"], b) for b in protocols},
-    )
+    verdicts = {f"success_{b}": _verdicts(tester, u["T_object_wrist"], u["q"], b) for b in protocols}
+    return hand_spec, str(u["object_id"]), {**verdicts, **_versions(protocols)}
+
+
+def _versions(protocols: Sequence[str]) -> dict[str, np.ndarray]:
+    """A unit's record of the version of each protocol its verdicts were made under (``version_<protocol>``)."""
+    from ..sim import PROTOCOL_VERSIONS
+
+    return {f"version_{p}": np.array(PROTOCOL_VERSIONS[p]) for p in protocols}
+
+
+def candidate_versions(
+    units: dict[str, list[dict[str, np.ndarray]]], protocols: Sequence[str]
+) -> dict[str, int]:
+    """protocol -> the version every unit's verdicts under it were made with; a DataError where a unit does
+    not say (a candidates file written before units recorded it) or the units disagree."""
+    from ..errors import DataError
+
+    out: dict[str, int] = {}
+    for p in protocols:
+        seen = {int(u[f"version_{p}"]) if f"version_{p}" in u else None for us in units.values() for u in us}
+        if None in seen or len(seen) != 1:
+            raise DataError(
+                f"the candidates do not all say which version of {p} judged them (found {sorted(seen, key=str)})",
+                fix="record it: machagrasp evaluate-selection --candidates writes it; "
+                "an older file needs version_<protocol> added to each unit",
+            )
+        out[p] = seen.pop()  # type: ignore[assignment]
+    return out
 
 
 def add_beside(
