@@ -247,7 +247,7 @@ $(CKPT)/robotiq3f_%_select.safetensors: $(K8)/%_s0/CALIBRATED $(K8)/SCORED
 	cp $(K8)/ft_$*_score/scored.safetensors $@
 
 # The rankers judged under paper and dro beside strict, on 10 of the stored selection's 40 objects per hand
-# (every candidate of those hold-tested under both; about 18,000 hold tests).
+# (every candidate of those hold-tested under both: 36,480 hold tests).
 select-beside: | $(VENV)/.installed
 	$(MG) evaluate-selection --checkpoint $(CKPT)/kal_select.safetensors --from-candidates $(EVAL)/selection_candidates.npz \
 	  --max-objects 10 --beside paper dro --reproduction 0 --workers 2 --out $(EVAL)/selection_beside.json \
