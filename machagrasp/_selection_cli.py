@@ -134,6 +134,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
 
     from ._io import atomic_write_json, atomic_write_text
     from .data import read_manifest
+    from .errors import ConfigError
     from .selection import (
         SelectionJob,
         add_beside,
@@ -149,6 +150,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
         selection_rows,
         summarise_selection,
     )
+    from .sim import PROTOCOL_VERSIONS
 
     args = tyro.cli(EvaluateSelectionArgs, args=argv, prog="machagrasp evaluate-selection")
     check_score(load_generator(str(args.checkpoint)))  # a missing file or score is an error before any work
@@ -171,6 +173,13 @@ def evaluate_selection_main(argv: list[str]) -> int:
         units = run_selection(
             job, {h: ids for h in args.hands}, load_generator, workers=args.workers, ray=args.ray
         )
+    versions = candidate_versions(units, ("strict", *args.beside))
+    if args.reproduction and versions["strict"] != PROTOCOL_VERSIONS["strict"]:
+        raise ConfigError(
+            f"the stored verdicts are strict/{versions['strict']}, and reproduction with K would run "
+            f"strict/{PROTOCOL_VERSIONS['strict']}: one report cannot hold both",
+            fix="pass --reproduction 0, or make the candidates again with this version",
+        )
     repro = run_reproduction(
         job, args.data, args.hands, args.reproduction, load_generator, workers=args.workers, ray=args.ray
     )
@@ -178,7 +187,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
     out = {
         "kind": "selection",
         "protocols": ["strict", *args.beside],
-        "protocol_versions": candidate_versions(units, ("strict", *args.beside)),
+        "protocol_versions": versions,
         "checkpoint": str(args.checkpoint),
         "data": [str(d) for d in args.data],
         "objects_per_hand": len(ids),
@@ -187,7 +196,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
         "command": "machagrasp evaluate-selection " + " ".join(argv),
         "per_hand": per_hand,
         "reproduction": repro,
-        "results": selection_rows(per_hand, repro),
+        "results": selection_rows(per_hand, repro, versions),
     }
     if args.candidates is not None:
         save_candidates(args.candidates, units)

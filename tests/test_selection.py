@@ -255,8 +255,13 @@ def test_evaluate_selection_judges_every_ranker_on_stored_verdicts(
     assert b["protocol_versions"] == {p: PROTOCOL_VERSIONS[p] for p in ("strict", "paper")}
     older = tmp_path / "older.npz"
     save_candidates(older, {"barrett": [{**u, "version_strict": np.array(1)} for u in units["barrett"]]})
-    assert main([*argv_sub[:-1], str(older), "--out", str(sub)]) == 0
-    assert json.loads(sub.read_text())["protocol_versions"] == {"strict": 1}
+    assert main([*argv_sub[:-1], str(older), "--reproduction", "0", "--out", str(sub)]) == 0
+    judged = json.loads(sub.read_text())
+    assert judged["protocol_versions"] == {"strict": 1}
+    assert {r["protocol_version"] for r in judged["results"]} == {1}
+    # ... and reproduction with K, which runs now, cannot share a report with verdicts of another version
+    assert main([*argv_sub[:-1], str(older), "--out", str(sub)]) != 0
+    assert "one report cannot hold both" in capsys.readouterr().err
     unsaid = {k: v for k, v in units["barrett"][0].items() if k != "version_strict"}
     save_candidates(older, {"barrett": [unsaid]})
     assert main([*argv_sub[:-1], str(older), "--out", str(sub)]) != 0

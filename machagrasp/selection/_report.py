@@ -111,12 +111,13 @@ def render_selection(out: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def selection_rows(per_hand: dict[str, Any], reproduction: dict[str, Any]) -> list[dict[str, Any]]:
+def selection_rows(
+    per_hand: dict[str, Any], reproduction: dict[str, Any], versions: dict[str, int]
+) -> list[dict[str, Any]]:
     """The results as flat rows (one per hand, pool and ranker; one per hand and pool of reproduction with
-    K), each with its protocol and version."""
-    from ..sim import PROTOCOL_VERSIONS
-
-    tag = {"protocol": "strict", "protocol_version": PROTOCOL_VERSIONS["strict"]}
+    K), each with its protocol and the version in ``versions`` (protocol -> version) its verdicts were made
+    under."""
+    tag = {"protocol": "strict", "protocol_version": versions["strict"]}
     rows = [
         {**tag, "hand": hand, "metric": "selection", "method": name, **m}
         for hand, r in per_hand.items()
@@ -125,7 +126,7 @@ def selection_rows(per_hand: dict[str, Any], reproduction: dict[str, Any]) -> li
     rows += [
         {
             "protocol": b,
-            "protocol_version": PROTOCOL_VERSIONS[b],
+            "protocol_version": versions[b],
             "hand": hand,
             "metric": "selection",
             "method": name,
