@@ -118,19 +118,21 @@ class EvaluateSelectionArgs:
     unused), with the checkpoint's, hands' and objects' files sent along."""
 
 
-def _spread(units: dict[str, list[Any]], most: int) -> dict[str, list[Any]]:
-    """At most ``most`` of each hand's units (objects, in the file's order), spread evenly over them."""
+def _even(items: list[Any], most: int) -> list[Any]:
+    """At most ``most`` of ``items``, spread evenly over them in their order."""
     import numpy as np
 
-    out = {}
-    for h, us in units.items():
-        keep = np.linspace(0, len(us) - 1, most).round().astype(int) if len(us) > most else range(len(us))
-        out[h] = [us[i] for i in keep]
-    return out
+    if len(items) <= most:
+        return list(items)
+    return [items[i] for i in np.linspace(0, len(items) - 1, most).round().astype(int)]
+
+
+def _spread(units: dict[str, list[Any]], most: int) -> dict[str, list[Any]]:
+    """At most ``most`` of each hand's units (objects, in the file's order), spread evenly over them."""
+    return {h: _even(us, most) for h, us in units.items()}
 
 
 def evaluate_selection_main(argv: list[str]) -> int:
-    import numpy as np
 
     from ._io import atomic_write_json, atomic_write_text
     from .data import read_manifest
@@ -157,8 +159,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
     ids: list[str] = []
     for d in args.data:
         ids += [o for o in read_manifest(d)["object_ids"] if o not in ids]
-    if len(ids) > args.max_objects:
-        ids = [ids[i] for i in np.linspace(0, len(ids) - 1, args.max_objects).round().astype(int)]
+    ids = _even(ids, args.max_objects)
     job = SelectionJob(str(args.checkpoint), args.proposals, args.prior, args.seed, beside=tuple(args.beside))
     if args.from_candidates is not None:
         units = rescore(
