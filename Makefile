@@ -250,7 +250,7 @@ $(CKPT)/robotiq3f_%_select.safetensors: $(K8)/%_s0/CALIBRATED $(K8)/SCORED
 # (every candidate of those hold-tested under both: 36,480 hold tests).
 select-beside: | $(VENV)/.installed
 	$(MG) evaluate-selection --checkpoint $(CKPT)/kal_select.safetensors --from-candidates $(EVAL)/selection_candidates.npz \
-	  --max-objects 10 --beside paper dro --reproduction 0 --workers 2 --out $(EVAL)/selection_beside.json \
+	  --max-objects 40 --beside paper dro --reproduction 0 --workers 2 --out $(EVAL)/selection_beside.json \
 	  --report $(EVAL)/selection_beside.md --candidates $(EVAL)/selection_beside_candidates.npz
 
 # The reports in static_assets/checkpoints/eval (JSON, Markdown and plot), from the shipped checkpoints.

@@ -99,7 +99,9 @@ class EvaluateSelectionArgs:
     out: Path | None = None
     """Results (JSON)."""
     candidates: Path | None = None
-    """Every candidate with its verdict and scores (.npz), to judge other rankers offline."""
+    """Every candidate with its verdict and scores (.npz), to judge other rankers offline. With
+    ``--from-candidates`` and ``--beside`` it is written as the verdicts beside strict come in, and an
+    existing one is resumed: the verdicts it holds are not made again."""
     report: Path | None = None
     """Markdown report."""
     plot: Path | None = None
@@ -133,6 +135,7 @@ def _spread(units: dict[str, list[Any]], most: int) -> dict[str, list[Any]]:
 
 
 def evaluate_selection_main(argv: list[str]) -> int:
+    from functools import partial
 
     from ._io import atomic_write_json, atomic_write_text
     from .data import read_manifest
@@ -143,6 +146,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
         candidate_versions,
         check_score,
         load_candidates,
+        merge_verdicts,
         render_reliability,
         render_selection,
         rescore,
@@ -169,7 +173,14 @@ def evaluate_selection_main(argv: list[str]) -> int:
             workers=args.workers,
             ray=args.ray,
         )
-        units = add_beside(units, args.beside, workers=args.workers, ray=args.ray)
+        save = None
+        if args.candidates is not None:
+            if args.candidates.exists():
+                units, resumed = merge_verdicts(units, load_candidates(args.candidates))
+                if resumed:
+                    print(f"resuming: {resumed} objects' verdicts beside strict from {args.candidates}")
+            save = partial(save_candidates, args.candidates)
+        units = add_beside(units, args.beside, workers=args.workers, ray=args.ray, save=save)
     else:
         units = run_selection(
             job, {h: ids for h in args.hands}, load_generator, workers=args.workers, ray=args.ray

@@ -407,3 +407,57 @@ def test_no_shipped_training_set_holds_an_evaluation_object(name: str) -> None:
         unseen |= set(read_manifest(DATA / test, check_versions=False)["object_ids"])
     ids = set(read_manifest(DATA / name, check_versions=False)["object_ids"])
     assert ids and unseen and not ids & unseen
+
+
+def test_an_interrupted_run_beside_strict_resumes_from_the_file_it_saved(tmp_path, monkeypatch) -> None:
+    """``add_beside`` saves the units as verdicts come in; ``merge_verdicts`` takes back what a stopped run
+    saved, so only the objects it had not reached are hold-tested again, and refuses another run's file."""
+    from machagrasp.errors import DataError
+    from machagrasp.selection import _evaluate, add_beside, load_candidates, merge_verdicts, save_candidates
+
+    rng = np.random.default_rng(0)
+    units = {
+        "barrett": [
+            {
+                "object_id": np.array(f"obj{i}"),
+                "n_proposals": np.array(2),
+                "T_object_wrist": rng.normal(size=(3, 4, 4)),
+                "q": rng.normal(size=(3, 7)),
+                "success": np.array([True, False, True]),
+            }
+            for i in range(3)
+        ]
+    }
+    tested: list[str] = []
+    stop_at = [2]
+
+    def fake(item):  # the hold test: a verdict per candidate from its first joint
+        h, u, protocols = item
+        tested.append(str(u["object_id"]))
+        if len(tested) == stop_at[0]:
+            raise RuntimeError("stopped")  # the run stops during its second object
+        v = {f"success_{p}": u["q"][:, 0] > 0 for p in protocols}
+        return h, str(u["object_id"]), {**v, **_evaluate._versions(protocols)}
+
+    monkeypatch.setattr(_evaluate, "_beside_task", fake)
+    path = tmp_path / "beside.npz"
+    save = lambda us: save_candidates(path, us)  # noqa: E731
+    with pytest.raises(RuntimeError, match="stopped"):
+        add_beside(units, ["paper"], workers=1, progress=False, save=save, save_every_s=0.0)
+    saved = load_candidates(path)["barrett"]
+    assert "success_paper" in saved[0] and "success_paper" not in saved[1]
+
+    resumed, n = merge_verdicts(units, load_candidates(path))
+    assert n == 1 and np.array_equal(
+        resumed["barrett"][0]["success_paper"], units["barrett"][0]["q"][:, 0] > 0
+    )
+    tested.clear()
+    stop_at[0] = 0  # no further interruption
+    done = add_beside(resumed, ["paper"], workers=1, progress=False, save=save)
+    assert tested == ["obj1", "obj2"]  # the saved object is not hold-tested again
+    assert all("success_paper" in u and int(u["version_paper"]) >= 1 for u in done["barrett"])
+    assert all("success_paper" in u for u in load_candidates(path)["barrett"])
+
+    other = {"barrett": [{**units["barrett"][0], "q": units["barrett"][0]["q"] + 1.0}]}
+    with pytest.raises(DataError, match="not these candidates"):
+        merge_verdicts(other, load_candidates(path))

@@ -16,6 +16,7 @@ from ._evaluate import METHODS as METHODS
 from ._evaluate import RANKERS as RANKERS
 from ._evaluate import SelectionJob as SelectionJob
 from ._evaluate import add_beside as add_beside
+from ._evaluate import merge_verdicts as merge_verdicts
 from ._evaluate import candidate_versions as candidate_versions
 from ._evaluate import judge as judge
 from ._evaluate import load_candidates as load_candidates

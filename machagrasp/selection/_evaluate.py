@@ -265,10 +265,16 @@ def add_beside(
     workers: int = 2,
     progress: bool = True,
     ray: str | None = None,
+    save: Callable[[dict[str, list[dict[str, np.ndarray]]]], None] | None = None,
+    save_every_s: float = 120.0,
 ) -> dict[str, list[dict[str, np.ndarray]]]:
     """The units with every candidate's verdict under each of ``protocols`` too (``success_<protocol>``),
     hold-testing only the ones a unit does not hold yet (an earlier run's candidates file keeps its own);
-    in ``workers`` processes, or on the Ray cluster at ``ray``."""
+    in ``workers`` processes, or on the Ray cluster at ``ray``. ``save``, where given, is called with the
+    units as they stand at most every ``save_every_s`` seconds and once at the end, so that a long run
+    that stops loses only its last minutes (:func:`merge_verdicts` resumes from what it saved)."""
+    import time
+
     from tqdm import tqdm
 
     from ..procs import map_unordered, single_thread_worker
@@ -284,13 +290,55 @@ def add_beside(
     files = (
         cluster_files(None, (t[0] for t in tasks), (str(t[1]["object_id"]) for t in tasks)) if ray else None
     )
+
+    def merged() -> dict[str, list[dict[str, np.ndarray]]]:
+        return {h: [{**u, **new.get((h, str(u["object_id"])), {})} for u in us] for h, us in units.items()}
+
+    saved = time.monotonic()
     for h, oid, v in map_unordered(
         _beside_task, tasks, workers, initializer=single_thread_worker, ray=ray, files=files
     ):
         new[(h, oid)] = v
         bar.update(1)
+        if save is not None and time.monotonic() - saved >= save_every_s:
+            save(merged())
+            saved = time.monotonic()
     bar.close()
-    return {h: [{**u, **new.get((h, str(u["object_id"])), {})} for u in us] for h, us in units.items()}
+    out = merged()
+    if save is not None and tasks:
+        save(out)
+    return out
+
+
+def merge_verdicts(
+    units: dict[str, list[dict[str, np.ndarray]]], earlier: dict[str, list[dict[str, np.ndarray]]]
+) -> tuple[dict[str, list[dict[str, np.ndarray]]], int]:
+    """``units`` with the verdicts (``success_<protocol>``, ``version_<protocol>``) that ``earlier`` units of
+    the same (hand, object) hold and they lack, and how many units gained some: an interrupted
+    :func:`add_beside` run resumes from the candidates file it saved. A DataError where the same (hand,
+    object) has other candidates there (another run's file)."""
+    from ..errors import DataError
+
+    old = {(h, str(u["object_id"])): u for h, us in earlier.items() for u in us}
+    out: dict[str, list[dict[str, np.ndarray]]] = {}
+    gained = 0
+    for h, us in units.items():
+        out[h] = []
+        for u in us:
+            e = old.get((h, str(u["object_id"])))
+            if e is not None and not all(
+                k in e and np.array_equal(e[k], u[k]) for k in ("T_object_wrist", "q")
+            ):
+                raise DataError(
+                    f"the earlier candidates of {h} on {u['object_id']} are not these candidates",
+                    fix="resume from the file this run wrote, or write its candidates to a new path",
+                )
+            add = {
+                k: v for k, v in (e or {}).items() if k.startswith(("success_", "version_")) and k not in u
+            }
+            gained += bool(add)
+            out[h].append({**u, **add})
+    return out, gained
 
 
 def _unit_task(
