@@ -102,17 +102,22 @@ class _Tree:
     nearest its centre (its representative)."""
     reps: np.ndarray
     """(C, 4, 1) each leaf's representative point."""
+    index: np.ndarray
+    """(C, LEAF) int: each leaf point's index in the points the cloud was built from."""
     slack: float
     """m: added to every bounding test in this precision, so that pruning never drops a point inside."""
 
     @classmethod
-    def of(cls, grouped: np.ndarray, sizes: list[int], dtype: type, slack: float) -> _Tree:
-        """(N, 3) points grouped into nested runs of ``sizes`` points (top nodes first, leaves last) -> the
-        tree in ``dtype`` with ``slack``."""
+    def of(
+        cls, grouped: np.ndarray, index: np.ndarray, sizes: list[int], dtype: type, slack: float
+    ) -> _Tree:
+        """(N, 3) points grouped into nested runs of ``sizes`` points (top nodes first, leaves last), with
+        their (N,) indices in the built-from points -> the tree in ``dtype`` with ``slack``."""
         levels = [
             _children(grouped, parent, size, dtype, slack) for parent, size in itertools.pairwise(sizes)
         ]
-        leaves = _nearest_first(grouped.reshape(-1, LEAF, 3))
+        order = _nearest_first(grouped.reshape(-1, LEAF, 3))
+        leaves = np.take_along_axis(grouped.reshape(-1, LEAF, 3), order[..., None], axis=1)
         points = np.concatenate([leaves, np.ones((*leaves.shape[:2], 1))], axis=2).transpose(0, 2, 1)
         return cls(
             _children(grouped, len(grouped), sizes[0], dtype, slack),
@@ -120,6 +125,7 @@ class _Tree:
             _children(grouped, sizes[0], LEAF, dtype, slack),
             np.ascontiguousarray(points, dtype=dtype),
             np.ascontiguousarray(points[:, :, :1], dtype=dtype),
+            np.take_along_axis(index.reshape(-1, LEAF), order, axis=1),
             slack,
         )
 
@@ -160,20 +166,21 @@ class ObjectCloud:
         for parent, size in itertools.pairwise(sizes):  # split each parent's run on its own: nodes nest
             runs = [order[i : i + parent] for i in range(0, len(order), parent)]
             order = np.concatenate([_median_groups(padded, run, size) for run in runs])
-        grouped = padded[order]
+        grouped, index = padded[order], order % len(p)
         eps = 2e-6 * (1.0 + float(np.abs(p).max()))
-        exact = _Tree.of(grouped, sizes, np.float64, EXACT_SLACK)
-        return cls(exact, _Tree.of(grouped, sizes, np.float32, 10 * eps), eps, len(p))
+        exact = _Tree.of(grouped, index, sizes, np.float64, EXACT_SLACK)
+        return cls(exact, _Tree.of(grouped, index, sizes, np.float32, 10 * eps), eps, len(p))
 
 
 def _nearest_first(leaves: np.ndarray) -> np.ndarray:
-    """(C, K, 3) leaves -> the same with each leaf's point nearest its bounding-box centre first."""
+    """(C, K, 3) leaves -> (C, K) each leaf's order with its point nearest its bounding-box centre first
+    (swapped with the first)."""
     centre = (leaves.min(axis=1) + leaves.max(axis=1)) / 2
     first = np.square(leaves - centre[:, None]).sum(-1).argmin(axis=1)  # (C,)
-    out = leaves.copy()
+    order = np.tile(np.arange(leaves.shape[1]), (len(leaves), 1))
     rows = np.arange(len(leaves))
-    out[rows, 0], out[rows, first] = leaves[rows, first], leaves[rows, 0]
-    return out
+    order[rows, 0], order[rows, first] = first, 0
+    return order
 
 
 def _median_groups(points: np.ndarray, index: np.ndarray, size: int) -> np.ndarray:
@@ -476,6 +483,10 @@ class ContactRefiner:
         """Where the links of grasps touch the object: for each grasp and tested link, the object point
         deepest in (or, within ``reach`` m, nearest to) the link's primitive, with its surface normal.
 
+        The points near each primitive come from the cloud's tree (its box grown by ``reach``), and only
+        they are measured, in float64 as a test of every point would: the result is that test's, the
+        first point in ``points`` order among equally deep ones included.
+
         Args:
             q: (B, D) articulations; T_object_wrist: (B, 4, 4) wrist poses.
             points, normals: (N, 3) object surface points and outward unit normals (object frame).
@@ -490,18 +501,31 @@ class ContactRefiner:
                 np.full((B, L), -np.inf), np.zeros((B, L, 3)), np.zeros((B, L, 3)), self.link_finger
             )
         W = self._chain.inverse_poses(q, _inverse(T))  # (B, n_frames, 4, 4) object -> frames
-        M = self._prim_link[None] @ W[:, self._chain.frame_of]  # (B, L, 3, 4): object -> primitive frames
-        best = np.zeros((B, L), dtype=np.int64)
-        d = np.zeros((B, L))
-        for i in range(0, B, 16):  # bounds the (b, L, 3, N) working set
-            Mi = M[i : i + 16]
-            local = np.einsum("blij,nj->blin", Mi[..., :3], P) + Mi[..., 3][..., None]  # (b, L, 3, N)
-            depth = np.stack(
-                [self._exact.inside_depth(np.full(len(Mi), k), local[:, k]) for k in range(L)], axis=1
-            )  # (b, L, N) signed depth inside each primitive
-            best[i : i + 16] = depth.argmax(axis=2)
-            d[i : i + 16] = np.take_along_axis(depth, best[i : i + 16, :, None], axis=2)[..., 0]
-        return Contacts(np.where(d >= -reach, d, -np.inf), P[best], N[best], self.link_finger)
+        M = (self._prim_link[None] @ W[:, self._chain.frame_of]).reshape(B * L, 3, 4)  # object -> primitives
+        link = np.tile(np.arange(L), B)
+        tree = object_cloud(P).exact
+        half = (self._exact.half[link] + (reach + 2 * tree.slack))[:, :, None]  # depth >= -reach lies inside
+        m, node = _near_children(M, half, np.arange(B * L), np.zeros(B * L, dtype=np.int64), tree.top)
+        for level in (tree.shortcut,) if len(m) <= SHORTCUT else tree.levels:
+            m, node = _near_children(M, half, m, node, level)
+        idx = tree.index[node]  # (K, LEAF) the near leaves' points, by their index in P
+        local = np.einsum("kij,knj->kin", M[m, :, :3], P[idx]) + M[m, :, 3][..., None]
+        depth = self._exact.inside_depth(link[m], local)  # (K, LEAF) signed depth inside the primitive
+        pair, depth, idx = np.repeat(m, LEAF), depth.ravel(), idx.ravel()
+        d = np.full(B * L, -np.inf)
+        np.maximum.at(d, pair, depth)
+        best = np.full(B * L, len(P))
+        np.minimum.at(best, pair, np.where(depth == d[pair], idx, len(P)))  # the first of the deepest
+        touching = d >= -reach
+        pick = np.where(touching, best, 0)
+        point = np.where(touching[:, None], P[pick], 0.0)
+        normal = np.where(touching[:, None], N[pick], 0.0)
+        return Contacts(
+            np.where(touching, d, -np.inf).reshape(B, L),
+            point.reshape(B, L, 3),
+            normal.reshape(B, L, 3),
+            self.link_finger,
+        )
 
     def _decided_depth(
         self, q: np.ndarray, root: np.ndarray, cloud: ObjectCloud, groups: np.ndarray, per_link: bool = False
@@ -645,9 +669,9 @@ class Contacts:
     """(B, L) m the contact point lies inside the link's primitive (negative: outside, by at most the reach;
     -inf: no contact)."""
     point: np.ndarray
-    """(B, L, 3) the contact point (object frame)."""
+    """(B, L, 3) the contact point (object frame; zeros where the link does not touch)."""
     normal: np.ndarray
-    """(B, L, 3) the object's outward surface normal there."""
+    """(B, L, 3) the object's outward surface normal there (zeros where the link does not touch)."""
     link_finger: np.ndarray
     """(L,) the finger of each tested link."""
 

@@ -538,6 +538,50 @@ def test_contacts_agree_with_the_refinements_depth(hand_name):
     assert (c.depth[c.touching] >= -0.003).all()
 
 
+def dense_contacts(ref, q, T, pts, normals, reach):
+    """Every point measured against every link (float64, as the tree's leaves are): per grasp and link the
+    deepest point's depth, the first in ``pts`` order among equally deep ones, or -inf beyond ``reach``."""
+    from machagrasp.refine import _inverse
+
+    W = ref._chain.inverse_poses(q, _inverse(T))
+    M = ref._prim_link[None] @ W[:, ref._chain.frame_of]  # (B, L, 3, 4)
+    local = np.einsum("blij,nj->blin", M[..., :3], pts) + M[..., 3][..., None]
+    L = len(ref.link_finger)
+    depth = np.stack([ref._exact.inside_depth(np.full(len(q), k), local[:, k]) for k in range(L)], axis=1)
+    best = depth.argmax(axis=2)
+    d = np.take_along_axis(depth, best[..., None], axis=2)[..., 0]
+    return np.where(d >= -reach, d, -np.inf), pts[best], normals[best]
+
+
+@pytest.mark.parametrize("clouds", ["object", "random points with repeats"])
+@pytest.mark.parametrize("hand_name", ["allegro", "barrett", "shadowhand"])
+def test_contacts_equal_measuring_every_point(hand_name, clouds):
+    """The tree-pruned contacts are bit for bit those of measuring every point against every link: the
+    same depth, and the same point (the first of equally deep ones) wherever a link touches."""
+    g = np.random.default_rng(3)
+    if clouds == "object":
+        hand, pts, T, q_open = _scene(hand_name, *OBJECTS[hand_name][0])
+        q, Tb = _grasps(hand, T, q_open, 24, seed=2)
+    else:  # the hand's workspace full of points, each of a third of them twice (ties)
+        hand = load_hand(hand_name)
+        base = (g.random((900, 3)) - 0.5) * 0.25
+        pts = np.concatenate([base, base[::3]])[g.permutation(1200)]
+        q = hand.lower + (hand.upper - hand.lower) * g.random((24, hand.dof))
+        Tb = np.tile(np.eye(4), (24, 1, 1))
+        Tb[:, :3, :3] = np.linalg.qr(g.normal(size=(24, 3, 3)))[0]
+        Tb[:, :3, 3] = -np.einsum("bij,j->bi", Tb[:, :3, :3], [0.0, 0.0, 0.08])
+    normals = g.normal(size=pts.shape)
+    ref = ContactRefiner(hand)
+    for reach in (0.0, 0.003, 0.02):
+        c = ref.contacts(q, Tb, pts, normals, reach=reach)
+        d, p, n = dense_contacts(ref, q, Tb, pts, normals, reach)
+        np.testing.assert_array_equal(c.depth, d)
+        assert c.touching.any() and (reach > 0 or (~c.touching).any())
+        np.testing.assert_array_equal(c.point[c.touching], p[c.touching])
+        np.testing.assert_array_equal(c.normal[c.touching], n[c.touching])
+        assert not c.point[~c.touching].any() and not c.normal[~c.touching].any()
+
+
 @pytest.mark.parametrize("n_hyp", [1, 3])
 def test_hypotheses_are_each_decoded_as_predict_decodes_the_first(allegro_on_sphere, n_hyp):
     """MachaGrasp.hypotheses decodes every hypothesis with the calibrated decode; the first is predict's q,
