@@ -77,8 +77,14 @@ def contact_wrenches(
     return np.concatenate(_wrench_parts(p, n, friction, torsion, radius, n_edges))
 
 
-SEPARATION_STEPS = 48
-"""Gilbert steps spent per batch looking for a plane that puts every wrench on one side of the origin."""
+SEPARATION_STEPS = 512
+"""Gilbert steps spent at most per wrench set looking for a plane that puts every wrench on one side of the
+origin."""
+_STALLED = 1e-3
+"""A set whose Gilbert iterate is this short (the wrenches are of order 1) has the origin inside its hull or
+within this of it: it stops walking and goes to the hull."""
+_COMPACT = 16
+"""Steps between dropping the settled sets from the walk."""
 
 
 def _separated(w: np.ndarray, steps: int = SEPARATION_STEPS, tol: float = 1e-9) -> np.ndarray:
@@ -86,15 +92,25 @@ def _separated(w: np.ndarray, steps: int = SEPARATION_STEPS, tol: float = 1e-9) 
     |u|`` for every wrench, which proves the origin lies outside their hull (no force closure, ε = 0).
 
     Gilbert's algorithm walks from the sets' centroids towards each hull's point nearest the origin; every
-    iterate is such a direction where the origin is outside, so a few steps settle the clearly open grasps.
-    False proves nothing: those go to the exact hull."""
-    rows = np.arange(len(w))
-    x = w.mean(axis=1)
+    iterate is such a direction where the origin is outside, so the clearly open grasps settle in a few
+    steps and the nearly open ones in a few hundred. A set leaves the walk once proven, or once its iterate
+    is shorter than :data:`_STALLED` (the origin is inside or at the boundary). False proves nothing: those
+    go to the exact hull."""
     out = np.zeros(len(w), dtype=bool)
-    for _ in range(steps):
+    idx = np.arange(len(w))
+    x = w.mean(axis=1)
+    for step_no in range(steps):
+        rows = np.arange(len(idx))
         dots = np.einsum("brk,bk->br", w, x)
         j = dots.argmin(axis=1)
-        out |= dots[rows, j] > tol * np.linalg.norm(x, axis=1)
+        norm = np.linalg.norm(x, axis=1)
+        proven = dots[rows, j] > tol * norm
+        out[idx[proven]] = True
+        if (step_no + 1) % _COMPACT == 0:
+            keep = ~proven & (norm >= _STALLED)
+            if not keep.any():
+                break
+            idx, w, x, j, rows = idx[keep], w[keep], x[keep], j[keep], rows[: int(keep.sum())]
         step = x - w[rows, j]
         gain = np.einsum("bk,bk->b", x, step) / np.maximum(np.einsum("bk,bk->b", step, step), 1e-30)
         x = x - np.clip(gain, 0.0, 1.0)[:, None] * step

@@ -117,6 +117,23 @@ def test_a_separating_plane_is_claimed_only_for_open_grasps_and_found_for_clearl
     assert not _separated(same, steps=200).any()  # opposed soft fingers are in closure
 
 
+def test_nearly_open_wrench_sets_are_proven_open_by_the_longer_walk() -> None:
+    """Sets whose wrenches all lie 0.02 to one side of a plane through the origin: some outlast a short walk,
+    every one is proven open by the full one (which drops settled sets as it goes), and sets with the origin
+    inside are never claimed."""
+    g = np.random.default_rng(0)
+    o = g.normal(size=(64, 30, 6))
+    o[..., 0] = 0.0
+    o /= np.linalg.norm(o, axis=-1, keepdims=True)
+    near = o + 0.02 * np.eye(6)[0]
+    assert not _separated(near, steps=48).all()
+    assert _separated(near).all()
+    inside = np.concatenate([o[:, :15], -o[:, :15]], axis=1)  # symmetric: the origin is their centroid
+    order = g.permutation(128)
+    proven = _separated(np.concatenate([near, inside])[order])
+    np.testing.assert_array_equal(proven, order < 64)
+
+
 def test_analytic_quality_of_oracle_grasps_tells_holds_from_drops() -> None:
     """On closing-oracle grasps of a box, ε is 0 wherever fewer than two fingers touch, and the grasps that
     hold have the larger ε on average."""
