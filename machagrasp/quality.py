@@ -80,6 +80,9 @@ def contact_wrenches(
 SEPARATION_STEPS = 512
 """Gilbert steps spent at most per wrench set looking for a plane that puts every wrench on one side of the
 origin."""
+_SURE_STEPS = 48
+"""Steps every set gets; after them the walk goes on only while its last :data:`_COMPACT` steps proved a set
+open (a step of the batch costs far less than the hull it can save)."""
 _STALLED = 1e-3
 """A set whose Gilbert iterate is this short (the wrenches are of order 1) has the origin inside its hull or
 within this of it: it stops walking and goes to the hull."""
@@ -94,11 +97,12 @@ def _separated(w: np.ndarray, steps: int = SEPARATION_STEPS, tol: float = 1e-9) 
     Gilbert's algorithm walks from the sets' centroids towards each hull's point nearest the origin; every
     iterate is such a direction where the origin is outside, so the clearly open grasps settle in a few
     steps and the nearly open ones in a few hundred. A set leaves the walk once proven, or once its iterate
-    is shorter than :data:`_STALLED` (the origin is inside or at the boundary). False proves nothing: those
-    go to the exact hull."""
+    is shorter than :data:`_STALLED` (the origin is inside or at the boundary); after :data:`_SURE_STEPS`
+    the walk stops once it stops paying. False proves nothing: those go to the exact hull."""
     out = np.zeros(len(w), dtype=bool)
     idx = np.arange(len(w))
     x = w.mean(axis=1)
+    found = 0
     for step_no in range(steps):
         rows = np.arange(len(idx))
         dots = np.einsum("brk,bk->br", w, x)
@@ -108,8 +112,10 @@ def _separated(w: np.ndarray, steps: int = SEPARATION_STEPS, tol: float = 1e-9) 
         out[idx[proven]] = True
         if (step_no + 1) % _COMPACT == 0:
             keep = ~proven & (norm >= _STALLED)
-            if not keep.any():
+            settled = int(out.sum())
+            if not keep.any() or (step_no + 1 >= _SURE_STEPS and settled == found):
                 break
+            found = settled
             idx, w, x, j, rows = idx[keep], w[keep], x[keep], j[keep], rows[: int(keep.sum())]
         step = x - w[rows, j]
         gain = np.einsum("bk,bk->b", x, step) / np.maximum(np.einsum("bk,bk->b", step, step), 1e-30)

@@ -108,9 +108,7 @@ class _Tree:
     """m: added to every bounding test in this precision, so that pruning never drops a point inside."""
 
     @classmethod
-    def of(
-        cls, grouped: np.ndarray, index: np.ndarray, sizes: list[int], dtype: type, slack: float
-    ) -> _Tree:
+    def of(cls, grouped: np.ndarray, index: np.ndarray, sizes: list[int], dtype: type, slack: float) -> _Tree:
         """(N, 3) points grouped into nested runs of ``sizes`` points (top nodes first, leaves last), with
         their (N,) indices in the built-from points -> the tree in ``dtype`` with ``slack``."""
         levels = [

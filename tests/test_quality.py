@@ -118,20 +118,21 @@ def test_a_separating_plane_is_claimed_only_for_open_grasps_and_found_for_clearl
 
 
 def test_nearly_open_wrench_sets_are_proven_open_by_the_longer_walk() -> None:
-    """Sets whose wrenches all lie 0.02 to one side of a plane through the origin: some outlast a short walk,
-    every one is proven open by the full one (which drops settled sets as it goes), and sets with the origin
-    inside are never claimed."""
+    """Sets whose wrenches all lie 0.005 to one side of a plane through the origin: the
+    full walk (which drops settled sets as it goes and stops once it stops proving) proves every set a short
+    walk proves and more, and never claims a set with the origin inside."""
     g = np.random.default_rng(0)
     o = g.normal(size=(64, 30, 6))
     o[..., 0] = 0.0
     o /= np.linalg.norm(o, axis=-1, keepdims=True)
-    near = o + 0.02 * np.eye(6)[0]
-    assert not _separated(near, steps=48).all()
-    assert _separated(near).all()
+    near = o + 0.005 * np.eye(6)[0]
     inside = np.concatenate([o[:, :15], -o[:, :15]], axis=1)  # symmetric: the origin is their centroid
     order = g.permutation(128)
-    proven = _separated(np.concatenate([near, inside])[order])
-    np.testing.assert_array_equal(proven, order < 64)
+    mixed = np.concatenate([near, inside])[order]
+    short, full = _separated(mixed, steps=48), _separated(mixed)
+    assert not (full & (order >= 64)).any()
+    assert (full >= short).all() and full.sum() >= short.sum() + 4
+    assert full.sum() >= 0.9 * 64
 
 
 def test_analytic_quality_of_oracle_grasps_tells_holds_from_drops() -> None:
