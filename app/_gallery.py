@@ -76,14 +76,14 @@ class GalleryCallbacks:
 def ranked_row(task: GalleryTask, rank_no: int, g: RankedGrasp) -> Grasp:
     """An untested gallery row from the score's ``rank_no``-th (1-based) pick: its probability, predicted
     margin, generator, member and proposal go to ``extra``."""
-    extra = {
+    extra: dict[str, Any] = {
         "rank": rank_no,
-        "probability": g.probability,
-        "predicted_margin": g.margin,
         "generator": g.generator,
         "member": g.member,
         "proposal": g.proposal,
     }
+    ranked_by = (("probability", g.probability), ("predicted_margin", g.margin), ("epsilon", g.epsilon))
+    extra.update({k: v for k, v in ranked_by if v is not None})
     return Grasp(task.hand, task.obj, g.T_object_wrist, g.q, model=task.model, extra=extra)
 
 
@@ -184,13 +184,17 @@ class GalleryJobs:
         cb.progress(100.0, "done")
 
     def _fill_ranked(self, task: GalleryTask, token: int, cb: GalleryCallbacks) -> None:
-        """The score's ``n`` best candidates at ``n`` proposals, reported untested, then hold-tested in order."""
+        """The ranking's ``n`` best candidates at ``n`` proposals, reported untested, then hold-tested in order:
+        by the success score on a hand the model was trained on, by ε on another (``MachaGrasp.best_ranker``)."""
         cb.progress(0.0, "preparing the MuJoCo scene")
         tester = self.scenes.tester(task.hand, task.obj)
-        cb.progress(0.0, f"ranking the candidates at {task.n} wrist proposals by the success score")
+        by = task.ranker.best_ranker(task.hand)
+        what = "the success score" if by == "score" else "ε (the score was not trained on this hand)"
+        cb.progress(0.0, f"ranking the candidates at {task.n} wrist proposals by {what}")
         ranking = best(
-            task.ranker, task.hand, task.obj, n_wrist=task.n, top=task.n, seed=task.seed, scene=tester.scene
-        )
+            task.ranker, task.hand, task.obj, n_wrist=task.n, top=task.n, seed=task.seed, scene=tester.scene,
+            ranker=by,
+        )  # fmt: skip
         if not ranking.grasps:
             raise _no_proposal()
         if not self.current(token):

@@ -74,11 +74,15 @@ def predicted_success(g: Grasp) -> PredictedSuccess | None:
 
 
 def row_label(rank_no: int, g: Grasp, selected: bool) -> str:
-    """A row of the ranked list: rank, P(hold) when a score picked it, verdict, margin and contacts."""
+    """A row of the ranked list: rank, P(hold) when a score picked it (ε when ε did), verdict, margin and
+    contacts."""
     r = g.result
     mark = "▶ " if selected else ""
     s = predicted_success(g)
-    score = f"P(hold) {s.probability:.2f} · " if s is not None else ""
+    if s is not None:
+        score = f"P(hold) {s.probability:.2f} · "
+    else:
+        score = f"ε {float(g.extra['epsilon']):.3f} · " if "epsilon" in g.extra else ""
     if r is None:
         return f"{mark}{rank_no}. {score}not tested"
     verdict = "✓ holds" if r.success else f"✗ {r.reason}"

@@ -7,7 +7,7 @@ import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
 import tyro
@@ -15,7 +15,7 @@ import tyro
 from .errors import CheckpointError
 from .hand import HandModel, load_hand
 from .objects import ObjectModel, load_object
-from .predict import MachaGrasp, Prediction, default_checkpoints, default_scored_checkpoints
+from .predict import MachaGrasp, Prediction, default_best_checkpoint, default_checkpoints
 
 
 @dataclass(frozen=True)
@@ -42,11 +42,15 @@ class PredictArgs:
     protocol: str = "strict"
     """The hold test of ``--export``: ``strict``, ``paper`` or ``dro``."""
     best: int | None = None
-    """Return the N grasps the checkpoint's success score rates most likely to hold, best first, each with
-    its probability: candidates at ``--wrist-proposals`` naive wrist poses, no physics. With ``--export``
-    only these N are hold-tested, and they keep the score's order."""
+    """Return the N grasps most likely to hold, best first: candidates at ``--wrist-proposals`` naive wrist
+    poses, no physics, ranked by the checkpoint's success score (each with its probability) on a hand it was
+    trained on, by the Ferrari–Canny ε (each with its ε) on any other (``--ranker``). With ``--export`` only
+    these N are hold-tested, and they keep the ranking's order."""
     wrist_proposals: int = 32
     """With ``--best``: naive wrist proposals ranked over."""
+    ranker: Literal["auto", "score", "epsilon"] = "auto"
+    """With ``--best``: ``auto`` (the score on a hand the checkpoint was trained on, else ε), ``score`` or
+    ``epsilon``."""
 
 
 def predict_main(argv: list[str]) -> int:
@@ -58,7 +62,7 @@ def predict_main(argv: list[str]) -> int:
     if args.checkpoint is not None:
         ckpt, chosen = args.checkpoint, "given"
     elif args.best is not None:
-        ckpt, chosen = default_scored_checkpoints(hand)[0], "the hand's default scored checkpoint"
+        ckpt, chosen = default_best_checkpoint(hand)
     else:
         ckpt, _, chosen = default_checkpoints(hand)
         chosen = f"default for this hand: {chosen}"
@@ -159,13 +163,17 @@ def _best_main(args: PredictArgs, hand: HandModel, obj: ObjectModel, model: Mach
     if args.best is None or args.best < 1:
         raise ConfigError(f"--best {args.best}: ask for at least one grasp", fix="e.g. --best 5")
     t0 = time.perf_counter()
-    ranking = model.best(hand, obj, n_wrist=args.wrist_proposals, top=args.best, seed=args.seed)
+    ranker = None if args.ranker == "auto" else args.ranker
+    ranking = model.best(
+        hand, obj, n_wrist=args.wrist_proposals, top=args.best, seed=args.seed, ranker=ranker
+    )
     dt = time.perf_counter() - t0
     rows = [
         {
             "rank": i + 1,
-            "probability": round(g.probability, 4),
-            "predicted_margin": round(g.margin, 4),
+            "probability": _round(g.probability),
+            "predicted_margin": _round(g.margin),
+            "epsilon": _round(g.epsilon),
             "generator": g.generator,
             "proposal": g.proposal,
             "q": g.q.round(6).tolist(),
@@ -182,6 +190,7 @@ def _best_main(args: PredictArgs, hand: HandModel, obj: ObjectModel, model: Mach
         "checkpoint": str(ckpt),
         "model": model.name,
         "joint_names": list(hand.dof_names),
+        "ranker": ranking.ranker,
         "candidates": ranking.candidates,
         "proposals": ranking.proposals,
         "seconds": round(dt, 4),
@@ -192,14 +201,13 @@ def _best_main(args: PredictArgs, hand: HandModel, obj: ObjectModel, model: Mach
     if args.json:
         print(json.dumps(out))
         return 0
+    by = "its success score" if ranking.ranker == "score" else "Ferrari–Canny ε (no score for this hand)"
     print(
         f"{hand.name} on {obj.name} with {model.name}: {len(rows)} best of {ranking.candidates} candidates at "
-        f"{ranking.proposals} wrist proposals, {dt * 1000:.0f} ms (no physics)"
+        f"{ranking.proposals} wrist proposals, ranked by {by}, {dt * 1000:.0f} ms (no physics)"
     )
-    for r in rows:
-        print(
-            f"  #{r['rank']}  P(hold) {r['probability']:.2f}  {r['generator']:<8} wrist {r['T_object_wrist']}"
-        )
+    for r, g in zip(rows, ranking.grasps):
+        print(f"  #{r['rank']}  {g.quality_text()}  {r['generator']:<8} wrist {r['T_object_wrist']}")
     if "export" in out:
         e = out["export"]
         print(f"hold-tested the {e['grasps']} ({e['successes']} hold, {args.protocol}) into {args.export}:")
@@ -219,7 +227,10 @@ def _export_ranked(
     out = []
     for i, g in enumerate(grasps):
         result = tester.run(g.T_object_wrist, g.q, protocol=cfg.name)
-        extra = {"rank": i + 1, "probability": g.probability, "generator": g.generator}
+        extra = {"rank": i + 1, "generator": g.generator}
+        extra.update(
+            {k: v for k, v in (("probability", g.probability), ("epsilon", g.epsilon)) if v is not None}
+        )
         out.append(
             Grasp(
                 hand,
@@ -244,3 +255,7 @@ def _export_ranked(
         "hold": [bool(g.success) for g in out],
         "files": {k: str(v) for k, v in files.items()},
     }
+
+
+def _round(x: float | None) -> float | None:
+    return None if x is None else round(x, 4)

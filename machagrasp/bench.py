@@ -546,8 +546,9 @@ class BenchPredictArgs:
     seed: int = 0
     best: int = 0
     """Time the selection instead: N naive wrist proposals, the network's hypotheses at each, every candidate
-    decoded and scored, from the mesh file to the top-1 (0: the prediction figures). Needs a checkpoint with
-    a success score (default: the bundled one for the hand, ``kal_select.safetensors`` or its own fine-tuned one)."""
+    decoded and ranked, from the mesh file to the top-1 (0: the prediction figures). The checkpoint is
+    ``predict --best``'s for the hand (``kal_select.safetensors`` or its own fine-tuned one, ranked by the
+    score; the any-hand checkpoint, ranked by ε, on a hand no score was trained on)."""
     k: int | None = None
     """With ``--best``: hypotheses per proposal (default: all the network has)."""
     prior: int = 0
@@ -691,14 +692,12 @@ def bench_best(args: BenchPredictArgs) -> dict[str, Any]:
 
     from .hand import load_hand
     from .objects import demo_objects_dir, load_object
-    from .predict import MachaGrasp, default_scored_checkpoints
-    from .selection import check_score
+    from .predict import MachaGrasp, default_best_checkpoint
 
     torch.set_num_threads(max(1, args.threads))
     hand = load_hand(args.hand)
-    ckpt = args.checkpoint or default_scored_checkpoints(hand)[0]
+    ckpt = args.checkpoint or default_best_checkpoint(hand)[0]
     model = MachaGrasp.from_checkpoint(ckpt)
-    check_score(model)
     mesh = args.mesh or demo_objects_dir() / "mug.obj"
 
     def once() -> Any:
@@ -740,7 +739,8 @@ def bench_best(args: BenchPredictArgs) -> dict[str, Any]:
         "stage_ms": stages,
         "mesh_load_ms": round(total - sum(1000 * v for v in r.seconds.values()), 1),
         "candidates_per_second": round(r.candidates / walls[i], 1),
-        "top1_probability": None if top is None else round(top.probability, 4),
+        "ranker": r.ranker,
+        "top1": None if top is None else top.quality_text(),
         "target_per_object_ms": SELECTION_TARGET_MS,
         "meets": {"per_object": round(total, 1) <= SELECTION_TARGET_MS},
     }
@@ -759,7 +759,7 @@ def _bench_best_main(args: BenchPredictArgs) -> int:
         f"  stages: mesh load {r['mesh_load_ms']:.1f} ms, proposals {st['proposals']:.1f} ms, candidates "
         f"(network + decode + placement check) {st['candidates']:.1f} ms, contact features {st['features']:.1f} ms, "
         f"score + rank {st['score']:.1f} ms",
-        f"  top-1 predicted success: {r['top1_probability']}",
+        f"  top-1 ({'by its success score' if r['ranker'] == 'score' else 'by ε'}): {r['top1']}",
         f"  target: {'met' if r['meets']['per_object'] else 'NOT met'}",
     ]
     _emit(r, args.json, lines)

@@ -244,7 +244,8 @@ def gallery_arrays(grasps: Sequence[Grasp]) -> dict[str, np.ndarray]:
     Keys: ``T_object_wrist`` (N, 4, 4), ``q`` (N, D), ``amplitudes`` (N, K; NaN rows where unknown), ``tested``,
     ``success`` (N,) bool, ``margin``, ``penetration_m`` (N,), ``translation_m``, ``rotation_deg`` (N, 6; NaN
     where not measured), ``contacts``, ``protocol_version`` (N,) int (-1 untested), ``reason``, ``protocol``,
-    ``model`` (N,) str, ``probability`` (N,: a success score's P(hold), NaN where none) and ``generator`` (N,
+    ``model`` (N,) str, ``probability`` (N,: a success score's P(hold), NaN where none), ``epsilon`` (N,: the
+    Ferrari–Canny ε that ranked it, NaN where none) and ``generator`` (N,
     str: the candidate generator that proposed it, "" where none), ``dof_names`` (D,) str, and the scalars
     ``hand``, ``urdf_hash``, ``object_id``, ``format``, ``format_version``.
 
@@ -286,6 +287,7 @@ def gallery_arrays(grasps: Sequence[Grasp]) -> dict[str, np.ndarray]:
         "protocol": np.array(["" if r is None else r.protocol for r in res]),
         "model": np.array([g.model or "" for g in grasps]),
         "probability": np.array([float(g.extra.get("probability", np.nan)) for g in grasps]),
+        "epsilon": np.array([float(g.extra.get("epsilon", np.nan)) for g in grasps]),
         "generator": np.array([str(g.extra.get("generator", "")) for g in grasps]),
         "dof_names": np.array(hand.dof_names),
         "hand": np.array(hand.name),
@@ -345,6 +347,12 @@ def python_snippet(
             "",
             f"# chosen by {grasp.model or 'the'} success score (P(hold) {float(grasp.extra['probability']):.2f}) among "
             f"the candidates of MachaGrasp.best; re-rank with model.best(hand, obj)",
+        ]
+    elif "epsilon" in grasp.extra:  # chosen by ε among the candidates of a checkpoint's network
+        lines += [
+            "",
+            f"# chosen by Ferrari–Canny ε ({float(grasp.extra['epsilon']):.3f}) among the candidates of "
+            f"MachaGrasp.best with {grasp.model or 'the checkpoint'}; re-rank with model.best(hand, obj)",
         ]
     elif grasp.model is not None and checkpoint is not None:
         lines += [

@@ -85,6 +85,23 @@ def default_checkpoints(hand: HandModel) -> tuple[Path, Path, str]:
     return kal, mse, "zero-shot (not trained on this hand)"
 
 
+def default_best_checkpoint(hand: HandModel) -> tuple[Path, str]:
+    """(checkpoint, why) that :meth:`MachaGrasp.best` uses for a hand by default: a scored checkpoint trained
+    on this URDF (ranked by its score); else the any-hand checkpoint (:data:`ZERO_SHOT`), whose candidates are
+    ranked by ε, because no score was trained on the hand (the model card's zero-shot selection: ε ranks as
+    well or better there, and the score is not calibrated)."""
+    scored = default_scored_checkpoints(hand)[0]
+    if trained_on(scored, hand):
+        return scored, "the hand's default scored checkpoint, ranked by its success score"
+    zero_shot = checkpoints_dir() / f"{ZERO_SHOT}.safetensors"
+    if zero_shot.is_file():
+        return (
+            zero_shot,
+            "zero-shot (no score was trained on this hand): the any-hand checkpoint, ranked by ε",
+        )
+    return scored, "zero-shot (no score was trained on this hand): ranked by ε"
+
+
 def default_scored_checkpoints(hand: HandModel) -> tuple[Path, Path]:
     """(KAL, MSE) checkpoints with several hypotheses and a success score, for :meth:`MachaGrasp.best`: the
     hand's own fine-tuned pair where one ships and was trained on this URDF, else the base pair."""
@@ -276,16 +293,34 @@ class MachaGrasp:
         prior: int = 8,
         constants: bool = True,
         seed: int = 0,
+        ranker: str | None = None,
     ):  # -> selection.Ranking
-        """The ``top`` grasps on ``obj`` the checkpoint's success score rates most likely to hold, best
-        first, each with its calibrated probability: ``n_wrist`` naive wrist proposals, the network's first
-        ``k`` hypotheses at each (default: all), ``prior`` prior pre-shapes and the constant poses, one
-        decode; no physics (:func:`machagrasp.selection.best`)."""
+        """The ``top`` grasps on ``obj`` most likely to hold, best first: ``n_wrist`` naive wrist proposals,
+        the network's first ``k`` hypotheses at each (default: all), ``prior`` prior pre-shapes and the
+        constant poses, one decode; no physics (:func:`machagrasp.selection.best`). ``ranker``: ``score``
+        (each with its calibrated probability), ``epsilon`` (each with its Ferrari–Canny ε), or None: the
+        score where this checkpoint has one and was trained on this URDF, ε otherwise (:meth:`best_ranker`)."""
         from .selection import best
 
         return best(
-            self, hand, obj, n_wrist=n_wrist, k=k, prior=prior, constants=constants, top=top, seed=seed
+            self,
+            hand,
+            obj,
+            n_wrist=n_wrist,
+            k=k,
+            prior=prior,
+            constants=constants,
+            top=top,
+            seed=seed,
+            ranker=ranker or self.best_ranker(hand),
         )
+
+    def best_ranker(self, hand: HandModel) -> str:
+        """``score`` where this checkpoint has a success score and was trained on this exact URDF (its
+        metadata lists the hash), else ``epsilon``: a score does not carry over to a hand it has not seen
+        (the model card's zero-shot selection)."""
+        trained = hand.urdf_hash in self.meta.get("hand_hashes", [])
+        return "score" if self.net.score is not None and trained else "epsilon"
 
     @torch.no_grad()
     def predict(

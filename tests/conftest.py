@@ -53,7 +53,8 @@ def checkpoints(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
 
 @pytest.fixture(scope="session")
 def scored_checkpoint(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """An untrained cpu-preset network with two hypotheses and an (untrained) success score."""
+    """An untrained cpu-preset network with two hypotheses and an (untrained) success score, whose metadata
+    says it was trained on the three bundled training hands (so that ``best`` ranks by the score there)."""
     import dataclasses
 
     import torch
@@ -70,6 +71,9 @@ def scored_checkpoint(tmp_path_factory: pytest.TempPathFactory) -> Path:
     net.score = SuccessScore(
         net.cfg.score, morph_dim=cfg.morphology.morph_dim, obj_dim=cfg.pointnet.out_dim, d_max=24
     )
+    from machagrasp.hand import load_hand
+
     path = tmp_path_factory.mktemp("scored") / "scored.safetensors"
-    save_checkpoint(path, net, {"name": "K2", "loss": "kal", "n_points": 1024})
+    trained = [load_hand(h).urdf_hash for h in ("shadowhand", "allegro", "barrett")]  # as the shipped ones
+    save_checkpoint(path, net, {"name": "K2", "loss": "kal", "n_points": 1024, "hand_hashes": trained})
     return path

@@ -117,13 +117,12 @@ def test_bench_predict_best_times_the_selection_per_stage(capsys):
     assert set(r["stage_ms"]) == {"proposals", "candidates", "features", "score"}
     assert r["per_object_ms"] >= sum(r["stage_ms"].values()) - 0.5
     assert r["meets"]["per_object"] == (r["per_object_ms"] <= r["target_per_object_ms"])
-    assert 0.0 <= r["top1_probability"] <= 1.0
+    assert r["ranker"] == "score" and r["top1"].startswith("P(hold) 0.")
 
 
-def test_bench_predict_best_needs_a_checkpoint_with_a_score(capsys):
+def test_bench_predict_best_ranks_by_epsilon_without_a_score(capsys):
     from machagrasp.predict import checkpoints_dir
 
     plain = checkpoints_dir() / "kal.safetensors"
-    assert main(["bench", "predict", "--best", "2", "--checkpoint", str(plain)]) != 0
-    err = capsys.readouterr().err
-    assert "score" in err and "train-score" in err
+    r = _run_json(capsys, "predict", "--best", "2", "--best-repeats", "1", "--checkpoint", str(plain))
+    assert r["ranker"] == "epsilon" and r["top1"].startswith("ε ")

@@ -268,14 +268,78 @@ def test_evaluate_selection_judges_every_ranker_on_stored_verdicts(
     assert "which version of strict" in capsys.readouterr().err
 
 
-def test_best_needs_a_score() -> None:
+def test_best_ranks_by_epsilon_on_a_hand_the_score_has_not_seen(monkeypatch, scored_checkpoint) -> None:
+    """On a hand its checkpoint was not trained on, best() ranks by the Ferrari–Canny ε of each decoded grasp
+    (the candidates that fail placement last), without physics: each grasp carries its ε, which is
+    analytic_quality's on the ε ranker's points, and no probability. On a trained hand it ranks by the
+    score; a ranker can also be asked for, and an unknown one is a ConfigError."""
+    import mujoco
+
+    from machagrasp.errors import ConfigError
+    from machagrasp.hand import load_hand, load_hand_from_string
+    from machagrasp.hand.procedural import generate_hand
+    from machagrasp.objects import procedural
+    from machagrasp.predict import MachaGrasp
+    from machagrasp.quality import analytic_quality
+    from machagrasp.selection import EPSILON_POINTS
+
+    model = MachaGrasp.from_checkpoint(scored_checkpoint)
+    unseen = load_hand_from_string(generate_hand(424_242).urdf, source="fresh.urdf")
+    obj = procedural.generate("box", 3)
+    assert model.best_ranker(load_hand("barrett")) == "score"
+    assert model.best_ranker(unseen) == "epsilon"
+    assert MachaGrasp.untrained().best_ranker(load_hand("barrett")) == "epsilon"  # no score at all
+
+    def no_physics(*a, **k):
+        raise AssertionError("best() stepped the simulator")
+
+    monkeypatch.setattr(mujoco, "mj_step", no_physics)
+    r = model.best(unseen, obj, n_wrist=6, prior=2, top=6)
+    assert r.ranker == "epsilon" and len(r.grasps) >= 3
+    assert all(g.probability is None and g.margin is None and g.epsilon is not None for g in r.grasps)
+    eps = [g.epsilon for g in r.grasps]
+    assert eps == sorted(eps, reverse=True)
+    pts, nrm = obj.sample_surface(EPSILON_POINTS, seed=0)
+    for g in r.grasps:
+        a = analytic_quality(unseen, g.q[None], g.T_object_wrist[None], pts, nrm)
+        assert a.epsilon[0] == g.epsilon or g.epsilon == 0.0  # one that fails placement reads 0
+    assert r.grasps[0].quality_text().startswith("ε ")
+    by_score = model.best(unseen, obj, n_wrist=6, prior=2, top=3, ranker="score")
+    assert by_score.ranker == "score" and all(g.probability is not None for g in by_score.grasps)
+    with pytest.raises(ConfigError, match="unknown ranker"):
+        model.best(unseen, obj, n_wrist=2, ranker="luck")
+
+
+def test_predict_best_on_an_unseen_hand_uses_the_any_hand_checkpoint_ranked_by_epsilon(
+    tmp_path, capsys
+) -> None:
+    from machagrasp.cli import main
+    from machagrasp.hand import load_hand
+    from machagrasp.hand.procedural import generate_hand
+    from machagrasp.predict import ZERO_SHOT, default_best_checkpoint
+
+    urdf = tmp_path / "fresh.urdf"
+    urdf.write_text(generate_hand(424_242).urdf)
+    ckpt, why = default_best_checkpoint(load_hand(str(urdf)))
+    assert ckpt.stem == ZERO_SHOT and "ranked by ε" in why
+    assert default_best_checkpoint(load_hand("allegro"))[0].stem == "kal_select"
+    argv = ["predict", "--hand", str(urdf), "--object", "procedural:box:3", "--best", "2"]
+    assert main([*argv, "--wrist-proposals", "3", "--json"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    assert res["ranker"] == "epsilon" and Path(res["checkpoint"]).stem == ZERO_SHOT
+    assert all(r["probability"] is None and r["epsilon"] is not None for r in res["best"])
+    assert main([*argv, "--wrist-proposals", "3"]) == 0
+    assert "ranked by Ferrari–Canny ε" in capsys.readouterr().out
+
+
+def test_best_by_the_score_needs_a_score() -> None:
     from machagrasp.errors import ConfigError
     from machagrasp.hand import load_hand
     from machagrasp.objects import procedural
     from machagrasp.predict import MachaGrasp
 
     with pytest.raises(ConfigError, match="no success score"):
-        MachaGrasp.untrained().best(load_hand("barrett"), procedural.generate("box", 3))
+        MachaGrasp.untrained().best(load_hand("barrett"), procedural.generate("box", 3), ranker="score")
 
 
 def test_predict_best_exports_only_its_grasps_in_the_scores_order(

@@ -559,7 +559,7 @@ def summarise(out: Path) -> dict[str, Any]:
         "per_hand": per_hand,
         "per_family": per_family,
         "reasons": reasons,
-        "cpu_seconds": round(cpu, 1),
+        "cpu_seconds": round(cpu, 3),
         "worker_wall_seconds": round(wall, 1),
         "stable_per_cpu_hour": round(total / cpu * 3600, 1) if cpu > 0 else None,
         **({"per_node": per_node} if per_node else {}),

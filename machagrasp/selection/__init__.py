@@ -6,7 +6,7 @@ them, and the selection metric.
 * :mod:`._features`: the contact features the score reads;
 * :mod:`._train_score`: fitting and calibrating the score, saved inside a copy of the network's checkpoint;
 * :mod:`._candidates`: every generator's candidates through one decode;
-* :mod:`._rank`: ranking by the score, and :func:`best` (no physics);
+* :mod:`._rank`: ranking by the score (or by ε), and :func:`best` (no physics);
 * :mod:`._evaluate`: the selection metric (every candidate hold-tested once, rankers judged offline) and
   :mod:`._report` its Markdown and the score's reliability diagram;
 * :mod:`._metrics`: AUC, calibration error, reliability.
@@ -16,10 +16,10 @@ from ._evaluate import METHODS as METHODS
 from ._evaluate import RANKERS as RANKERS
 from ._evaluate import SelectionJob as SelectionJob
 from ._evaluate import add_beside as add_beside
-from ._evaluate import merge_verdicts as merge_verdicts
 from ._evaluate import candidate_versions as candidate_versions
 from ._evaluate import judge as judge
 from ._evaluate import load_candidates as load_candidates
+from ._evaluate import merge_verdicts as merge_verdicts
 from ._evaluate import rescore as rescore
 from ._evaluate import run_reproduction as run_reproduction
 from ._evaluate import run_selection as run_selection
@@ -30,6 +30,8 @@ from ._features import contact_features as contact_features
 from ._metrics import auc as auc
 from ._metrics import expected_calibration_error as expected_calibration_error
 from ._metrics import reliability as reliability
+from ._rank import EPSILON_POINTS as EPSILON_POINTS
+from ._rank import SELECTION_RANKERS as SELECTION_RANKERS
 from ._rank import RankedGrasp as RankedGrasp
 from ._rank import Ranking as Ranking
 from ._rank import ScoredHypotheses as ScoredHypotheses

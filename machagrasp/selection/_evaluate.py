@@ -20,7 +20,7 @@ import numpy as np
 
 from ._candidates import GENERATORS, decode_mode, generate_candidates
 from ._features import contact_features
-from ._rank import FEATURE_POINTS, placement_ok, rank, score_candidates
+from ._rank import EPSILON_POINTS, FEATURE_POINTS, placement_ok, rank, score_candidates
 from ._scored import cluster_files
 
 ORACLE = len(GENERATORS)
@@ -103,7 +103,7 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
     t = time.perf_counter()
     p, margin_pred = score_candidates(model, hand, obj, T, q, feats)
     t_score = time.perf_counter() - t
-    pts, nrm = obj.sample_surface(2048, seed=0)
+    pts, nrm = obj.sample_surface(EPSILON_POINTS, seed=0)
     a = analytic_quality(hand, q, T, pts, nrm)
     cfg = tester.config_for(job.protocols[0])
     results = [tester.run(T[i], q[i], protocol=job.protocols[0]) for i in range(len(q))]  # type: ignore[arg-type]

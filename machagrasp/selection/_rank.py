@@ -21,26 +21,42 @@ from ._features import contact_features
 
 FEATURE_POINTS = 1024
 """Surface points (with normals) the contact features are computed on (as in training)."""
+EPSILON_POINTS = 2048
+"""Surface points (with normals, seed 0) the ε ranker's contacts are found on (as evaluate-selection's)."""
+
+
+SELECTION_RANKERS = ("score", "epsilon")
+"""How :func:`best` orders candidates: the learned success score (calibrated on the hands its checkpoint was
+trained on), or the Ferrari–Canny ε of each decoded grasp's contacts with the contact-count heuristic breaking
+ties (evaluate-selection's ``epsilon`` ranker; needs no score, and ranks better on hands no score has seen)."""
 
 
 @dataclass(frozen=True)
 class RankedGrasp:
-    """One candidate, with its predicted success."""
+    """One candidate, with what ranked it."""
 
     T_object_wrist: np.ndarray
     """(4, 4) the wrist pose (a naive proposal)."""
     q: np.ndarray
     """(D,) the decoded articulation."""
-    probability: float
-    """Calibrated P(the strict hold test passes)."""
-    margin: float
-    """Predicted margin if it holds (1: the object does not move, 0: at the limits)."""
+    probability: float | None
+    """Calibrated P(the strict hold test passes) (ranked by the score; None when ranked by ε)."""
+    margin: float | None
+    """Predicted margin if it holds (1: the object does not move, 0: at the limits; None when ranked by ε)."""
+    epsilon: float | None
+    """The Ferrari–Canny ε of its contacts (ranked by ε; None when ranked by the score)."""
     generator: str
     """Which generator proposed it (:data:`~machagrasp.selection.GENERATORS`)."""
     member: int
     """The hypothesis, prior draw or constant within its generator."""
     proposal: int
     """Index of its wrist proposal."""
+
+    def quality_text(self) -> str:
+        """What ranked it, for a person: ``P(hold) 0.93`` or ``ε 0.142``."""
+        if self.probability is not None:
+            return f"P(hold) {self.probability:.2f}"
+        return f"ε {self.epsilon:.3f}" if self.epsilon is not None else "unranked"
 
 
 @dataclass(frozen=True)
@@ -50,7 +66,10 @@ class Ranking:
     candidates: int
     proposals: int
     seconds: dict[str, float]
-    """Wall time per stage: proposals, candidates (with the decode and the placement check), features, score."""
+    """Wall time per stage: proposals, candidates (with the decode and the placement check), features (ε's
+    contacts and hulls when ranked by ε), score."""
+    ranker: str = "score"
+    """Which of :data:`SELECTION_RANKERS` ordered them."""
 
 
 def check_score(model: Any) -> Any:
@@ -134,9 +153,11 @@ def best(
     max_per_pose: int = 2,
     seed: int = 0,
     scene: Any = None,
+    ranker: str = "score",
 ) -> Ranking:
-    """The ``top`` grasps on ``obj`` the score rates most likely to hold; a candidate that cuts into the object
-    (or itself) beyond the strict test's limits at placement gets probability 0.
+    """The ``top`` grasps on ``obj`` the ``ranker`` (:data:`SELECTION_RANKERS`) rates most likely to hold; a
+    candidate that cuts into the object (or itself) beyond the strict test's limits at placement gets
+    probability 0 (ε: comes after every placed one).
 
     Args:
         model: a :class:`~machagrasp.predict.MachaGrasp` with a success score.
@@ -150,7 +171,10 @@ def best(
     from ..refine import ContactRefiner
     from ..sim import build_scene, propose_wrist_poses
 
-    check_score(model)
+    if ranker == "score":
+        check_score(model)
+    elif ranker != "epsilon":
+        raise ConfigError(f"unknown ranker {ranker!r}", fix=f"use one of {', '.join(SELECTION_RANKERS)}")
     t0 = time.perf_counter()
     sc = scene if scene is not None else build_scene(hand, obj)
     pts, nrm = obj.sample_surface(2048, seed=0)
@@ -158,7 +182,8 @@ def best(
     props = propose_wrist_poses(sc, pts, nrm, n_wrist, rng)
     t1 = time.perf_counter()
     if not len(props.T_object_wrist):
-        return Ranking((), 0, 0, {"proposals": t1 - t0, "candidates": 0.0, "features": 0.0, "score": 0.0})
+        times = {"proposals": t1 - t0, "candidates": 0.0, "features": 0.0, "score": 0.0}
+        return Ranking((), 0, 0, times, ranker)
     mode = decode_mode(model, hand, 1.0, True)
     c = generate_candidates(
         model,
@@ -174,32 +199,55 @@ def best(
     )
     ok = placement_ok(sc, c.T_object_wrist, c.q)
     t2 = time.perf_counter()
-    # the strict test fails the others at placement: they keep probability 0 and are not featurised
+    # the strict test fails the others at placement: they are ranked last and are not featurised
     placed = np.flatnonzero(ok)
-    fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
-    feats = contact_features(ContactRefiner(hand), c.T_object_wrist[placed], c.q[placed], fp, fn)
-    t3 = time.perf_counter()
-    p, margin = np.zeros(len(c.q)), np.zeros(len(c.q))
-    if len(placed):
-        p[placed], margin[placed] = score_candidates(
-            model, hand, obj, c.T_object_wrist[placed], c.q[placed], feats
-        )
-    chosen = rank(p, margin, c.proposal, top, max_per_pose)
-    t4 = time.perf_counter()
+    C = len(c.q)
+    if ranker == "epsilon":
+        from ..quality import analytic_quality
+
+        eps, tie = np.full(C, -np.inf), np.zeros(C)
+        if len(placed):
+            pts, nrm = obj.sample_surface(EPSILON_POINTS, seed=0)
+            a = analytic_quality(hand, c.q[placed], c.T_object_wrist[placed], pts, nrm)
+            eps[placed], tie[placed] = a.epsilon, a.heuristic()
+        t3 = t4 = time.perf_counter()
+        chosen = rank(eps, tie, c.proposal, top, max_per_pose)
+        grasps = tuple(_ranked(c, i, epsilon=max(float(eps[i]), 0.0)) for i in chosen)  # unplaced: 0, last
+    else:
+        fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
+        feats = contact_features(ContactRefiner(hand), c.T_object_wrist[placed], c.q[placed], fp, fn)
+        t3 = time.perf_counter()
+        p, margin = np.zeros(C), np.zeros(C)
+        if len(placed):
+            p[placed], margin[placed] = score_candidates(
+                model, hand, obj, c.T_object_wrist[placed], c.q[placed], feats
+            )
+        chosen = rank(p, margin, c.proposal, top, max_per_pose)
+        t4 = time.perf_counter()
+        grasps = tuple(_ranked(c, i, probability=float(p[i]), margin=float(margin[i])) for i in chosen)
     return Ranking(
-        tuple(_ranked(c, p, margin, i) for i in chosen),
-        len(c.q),
+        grasps,
+        C,
         len(props.T_object_wrist),
         {"proposals": t1 - t0, "candidates": t2 - t1, "features": t3 - t2, "score": t4 - t3},
+        ranker,
     )
 
 
-def _ranked(c: Candidates, p: np.ndarray, margin: np.ndarray, i: int) -> RankedGrasp:
+def _ranked(
+    c: Candidates,
+    i: int,
+    *,
+    probability: float | None = None,
+    margin: float | None = None,
+    epsilon: float | None = None,
+) -> RankedGrasp:
     return RankedGrasp(
         c.T_object_wrist[i],
         c.q[i],
-        float(p[i]),
-        float(margin[i]),
+        probability,
+        margin,
+        epsilon,
         GENERATORS[int(c.generator[i])],
         int(c.member[i]),
         int(c.proposal[i]),
