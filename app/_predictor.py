@@ -89,10 +89,12 @@ def score_one(
     s = score_hypotheses(model, hand, obj, T)
     b, n = int(s.best[0]), int(s.q.shape[1])
     a = as_numpy(model.amplitude_hypotheses(hand, obj, T))[0, b]
+    trained = hand.urdf_hash in getattr(model, "meta", {}).get("hand_hashes", [])
+    caveat = "" if trained else "; not calibrated on this hand (the checkpoint was not trained on it)"
     success = PredictedSuccess(
         float(s.probability[0, b]),
         float(s.margin[0, b]),
-        f"hypothesis {b + 1} of {n}, the score's best at this pose",
+        f"hypothesis {b + 1} of {n}, the score's best at this pose{caveat}",
     )
     return a, np.asarray(s.q[0, b], dtype=np.float64), success
 

@@ -525,3 +525,27 @@ def test_an_interrupted_run_beside_strict_resumes_from_the_file_it_saved(tmp_pat
     other = {"barrett": [{**units["barrett"][0], "q": units["barrett"][0]["q"] + 1.0}]}
     with pytest.raises(DataError, match="not these candidates"):
         merge_verdicts(other, load_candidates(path))
+
+
+def test_the_live_score_says_when_it_is_not_calibrated_on_the_hand(scored_checkpoint) -> None:
+    """The viewer's live best-of-K: on a hand the checkpoint was trained on, the score's pick and its P(hold);
+    on another, the same pick with the caveat that the probability is not calibrated there."""
+    from app._predictor import score_one
+    from machagrasp.hand import load_hand, load_hand_from_string
+    from machagrasp.hand.procedural import generate_hand
+    from machagrasp.objects import procedural
+    from machagrasp.predict import MachaGrasp
+    from machagrasp.sim import build_scene, propose_wrist_poses
+
+    model = MachaGrasp.from_checkpoint(scored_checkpoint)
+    obj = procedural.generate("box", 3)
+    pts, nrm = obj.sample_surface(2048, 0)
+    for hand, caveat in (
+        (load_hand("barrett"), False),
+        (load_hand_from_string(generate_hand(424_242).urdf, source="fresh.urdf"), True),
+    ):
+        sc = build_scene(hand, obj)
+        T = propose_wrist_poses(sc, pts, nrm, 1, np.random.default_rng(0)).T_object_wrist[0]
+        _, q, success = score_one(model, hand, obj, T)
+        assert q.shape == (hand.dof,) and 0.0 <= success.probability <= 1.0
+        assert ("not calibrated on this hand" in success.source) == caveat
