@@ -134,22 +134,40 @@ def _spread(units: dict[str, list[Any]], most: int) -> dict[str, list[Any]]:
     return {h: _even(us, most) for h, us in units.items()}
 
 
-def evaluate_selection_main(argv: list[str]) -> int:
+def _judged_again(args: EvaluateSelectionArgs, path: Path) -> dict[str, list[Any]]:
+    """The units of an earlier run's candidates file, rescored by ``--checkpoint``, with the verdicts beside
+    strict that they lack (resumed from ``--candidates`` where it exists, and saved there as they come)."""
     from functools import partial
 
+    from .selection import add_beside, load_candidates, merge_verdicts, rescore, save_candidates
+
+    units = rescore(
+        _spread(load_candidates(path), args.max_objects),
+        str(args.checkpoint),
+        load_generator,
+        workers=args.workers,
+        ray=args.ray,
+    )
+    save = None
+    if args.candidates is not None:
+        if args.candidates.exists():
+            units, resumed = merge_verdicts(units, load_candidates(args.candidates))
+            if resumed:
+                print(f"resuming: {resumed} objects' verdicts beside strict from {args.candidates}")
+        save = partial(save_candidates, args.candidates)
+    return add_beside(units, args.beside, workers=args.workers, ray=args.ray, save=save)
+
+
+def evaluate_selection_main(argv: list[str]) -> int:
     from ._io import atomic_write_json, atomic_write_text
     from .data import read_manifest
     from .errors import ConfigError
     from .selection import (
         SelectionJob,
-        add_beside,
         candidate_versions,
         check_score,
-        load_candidates,
-        merge_verdicts,
         render_reliability,
         render_selection,
-        rescore,
         run_reproduction,
         run_selection,
         save_candidates,
@@ -166,21 +184,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
     ids = _even(ids, args.max_objects)
     job = SelectionJob(str(args.checkpoint), args.proposals, args.prior, args.seed, beside=tuple(args.beside))
     if args.from_candidates is not None:
-        units = rescore(
-            _spread(load_candidates(args.from_candidates), args.max_objects),
-            str(args.checkpoint),
-            load_generator,
-            workers=args.workers,
-            ray=args.ray,
-        )
-        save = None
-        if args.candidates is not None:
-            if args.candidates.exists():
-                units, resumed = merge_verdicts(units, load_candidates(args.candidates))
-                if resumed:
-                    print(f"resuming: {resumed} objects' verdicts beside strict from {args.candidates}")
-            save = partial(save_candidates, args.candidates)
-        units = add_beside(units, args.beside, workers=args.workers, ray=args.ray, save=save)
+        units = _judged_again(args, args.from_candidates)
     else:
         units = run_selection(
             job, {h: ids for h in args.hands}, load_generator, workers=args.workers, ray=args.ray

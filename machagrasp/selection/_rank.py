@@ -168,7 +168,6 @@ def best(
         scene: a compiled :class:`~machagrasp.sim.Scene` of the pair for the proposals' collision check
             (default: built here; no physics is stepped either way).
     """
-    from ..refine import ContactRefiner
     from ..sim import build_scene, propose_wrist_poses
 
     if ranker == "score":
@@ -200,38 +199,53 @@ def best(
     ok = placement_ok(sc, c.T_object_wrist, c.q)
     t2 = time.perf_counter()
     # the strict test fails the others at placement: they are ranked last and are not featurised
-    placed = np.flatnonzero(ok)
-    C = len(c.q)
-    if ranker == "epsilon":
-        from ..quality import analytic_quality
-
-        eps, tie = np.full(C, -np.inf), np.zeros(C)
-        if len(placed):
-            pts, nrm = obj.sample_surface(EPSILON_POINTS, seed=0)
-            a = analytic_quality(hand, c.q[placed], c.T_object_wrist[placed], pts, nrm)
-            eps[placed], tie[placed] = a.epsilon, a.heuristic()
-        t3 = t4 = time.perf_counter()
-        chosen = rank(eps, tie, c.proposal, top, max_per_pose)
-        grasps = tuple(_ranked(c, i, epsilon=max(float(eps[i]), 0.0)) for i in chosen)  # unplaced: 0, last
-    else:
-        fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
-        feats = contact_features(ContactRefiner(hand), c.T_object_wrist[placed], c.q[placed], fp, fn)
-        t3 = time.perf_counter()
-        p, margin = np.zeros(C), np.zeros(C)
-        if len(placed):
-            p[placed], margin[placed] = score_candidates(
-                model, hand, obj, c.T_object_wrist[placed], c.q[placed], feats
-            )
-        chosen = rank(p, margin, c.proposal, top, max_per_pose)
-        t4 = time.perf_counter()
-        grasps = tuple(_ranked(c, i, probability=float(p[i]), margin=float(margin[i])) for i in chosen)
+    pick = _by_epsilon if ranker == "epsilon" else _by_score
+    grasps, t3 = pick(model, hand, obj, c, np.flatnonzero(ok), top, max_per_pose)
+    t4 = time.perf_counter()
     return Ranking(
         grasps,
-        C,
+        len(c.q),
         len(props.T_object_wrist),
         {"proposals": t1 - t0, "candidates": t2 - t1, "features": t3 - t2, "score": t4 - t3},
         ranker,
     )
+
+
+def _by_score(
+    model: Any, hand: Any, obj: Any, c: Candidates, placed: np.ndarray, top: int, max_per_pose: int
+) -> tuple[tuple[RankedGrasp, ...], float]:
+    """The ``top`` candidates by the success score (the ``placed`` ones featurised and scored, the others at
+    probability 0), and the time the features were done."""
+    from ..refine import ContactRefiner
+
+    fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
+    feats = contact_features(ContactRefiner(hand), c.T_object_wrist[placed], c.q[placed], fp, fn)
+    t = time.perf_counter()
+    p, margin = np.zeros(len(c.q)), np.zeros(len(c.q))
+    if len(placed):
+        p[placed], margin[placed] = score_candidates(
+            model, hand, obj, c.T_object_wrist[placed], c.q[placed], feats
+        )
+    chosen = rank(p, margin, c.proposal, top, max_per_pose)
+    return tuple(_ranked(c, i, probability=float(p[i]), margin=float(margin[i])) for i in chosen), t
+
+
+def _by_epsilon(
+    model: Any, hand: Any, obj: Any, c: Candidates, placed: np.ndarray, top: int, max_per_pose: int
+) -> tuple[tuple[RankedGrasp, ...], float]:
+    """The ``top`` candidates by ε, the heuristic breaking ties (the ``placed`` ones measured, the others
+    last, reported at ε 0), and the time ε was done."""
+    from ..quality import analytic_quality
+
+    C = len(c.q)
+    eps, tie = np.full(C, -np.inf), np.zeros(C)
+    if len(placed):
+        pts, nrm = obj.sample_surface(EPSILON_POINTS, seed=0)
+        a = analytic_quality(hand, c.q[placed], c.T_object_wrist[placed], pts, nrm)
+        eps[placed], tie[placed] = a.epsilon, a.heuristic()
+    t = time.perf_counter()
+    chosen = rank(eps, tie, c.proposal, top, max_per_pose)
+    return tuple(_ranked(c, i, epsilon=max(float(eps[i]), 0.0)) for i in chosen), t
 
 
 def _ranked(
