@@ -155,7 +155,8 @@ class GalleryView:
         text = f"{len(g)} grasps, {ok} hold"
         if self.gallery.by_score:
             tested = sum(x.tested for x in g)
-            text = f"{len(g)} grasps ranked by P(hold), {tested} hold-tested, {ok} hold"
+            by = "ε" if g and all("probability" not in x.extra for x in g) else "P(hold)"
+            text = f"{len(g)} grasps ranked by {by}, {tested} hold-tested, {ok} hold"
         return text + (" (showing successes only)" if self.gallery.only_successes else "")
 
     def render(self) -> None:

@@ -54,7 +54,8 @@ def checkpoints(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
 @pytest.fixture(scope="session")
 def scored_checkpoint(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """An untrained cpu-preset network with two hypotheses and an (untrained) success score, whose metadata
-    says it was trained on the three bundled training hands (so that ``best`` ranks by the score there)."""
+    says it was trained on the three bundled training hands and robotiq3f, as the shipped
+    ``robotiq3f_kal_select`` was (so that ``best`` ranks by the score there, and by ε on any other hand)."""
     import dataclasses
 
     import torch
@@ -74,6 +75,6 @@ def scored_checkpoint(tmp_path_factory: pytest.TempPathFactory) -> Path:
     from machagrasp.hand import load_hand
 
     path = tmp_path_factory.mktemp("scored") / "scored.safetensors"
-    trained = [load_hand(h).urdf_hash for h in ("shadowhand", "allegro", "barrett")]  # as the shipped ones
+    trained = [load_hand(h).urdf_hash for h in ("shadowhand", "allegro", "barrett", "robotiq3f")]
     save_checkpoint(path, net, {"name": "K2", "loss": "kal", "n_points": 1024, "hand_hashes": trained})
     return path

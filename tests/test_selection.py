@@ -549,3 +549,21 @@ def test_the_live_score_says_when_it_is_not_calibrated_on_the_hand(scored_checkp
         _, q, success = score_one(model, hand, obj, T)
         assert q.shape == (hand.dof,) and 0.0 <= success.probability <= 1.0
         assert ("not calibrated on this hand" in success.source) == caveat
+
+
+def test_a_gallery_row_shows_what_ranked_it() -> None:
+    """A row the score picked shows its P(hold); one ε picked shows its ε and carries no probability."""
+    from app._gallery import GalleryTask, ranked_row
+    from app._gallery_panel import predicted_success, row_label
+    from machagrasp.hand import load_hand
+    from machagrasp.objects import procedural
+    from machagrasp.selection import RankedGrasp
+
+    hand = load_hand("barrett")
+    task = GalleryTask(hand, procedural.generate("box", 3), 3, "strict", 0, model="K2")
+    by_eps = ranked_row(task, 1, RankedGrasp(np.eye(4), hand.mid_q, None, None, 0.1234, "prior", 0, 2))
+    assert predicted_success(by_eps) is None and "probability" not in by_eps.extra
+    assert row_label(1, by_eps, False) == "1. ε 0.123 · not tested"
+    by_score = ranked_row(task, 2, RankedGrasp(np.eye(4), hand.mid_q, 0.5, 0.2, None, "network", 1, 0))
+    assert predicted_success(by_score).probability == 0.5  # type: ignore[union-attr]
+    assert row_label(2, by_score, False) == "2. P(hold) 0.50 · not tested"
