@@ -191,9 +191,11 @@ $(AH)/score/scored.safetensors: $(AH)/kal_canonical/CALIBRATED
 anyhand-select: $(AH)/score/scored.safetensors $(AH)/FRESH
 	$(MG) evaluate-selection --checkpoint $(AH)/score/scored.safetensors --hands shared:robotiq_3finger \
 	  more:schunk_svh_hand more:panda_gripper shared:allegro shared:barrett shared:shadowhand --max-objects 40 \
-	  $(AH_SELECT) --out $(EVAL)/selection_zeroshot.json --report $(EVAL)/selection_zeroshot.md
+	  $(AH_SELECT) --out $(EVAL)/selection_zeroshot.json --report $(EVAL)/selection_zeroshot.md \
+	  --candidates $(EVAL)/selection_zeroshot_candidates.npz
 	$(MG) evaluate-selection --checkpoint $(AH)/score/scored.safetensors --hands $(AH)/jaws/*.urdf --max-objects 10 \
-	  $(AH_SELECT) --out $(EVAL)/selection_zeroshot_jaws.json --report $(EVAL)/selection_zeroshot_jaws.md
+	  $(AH_SELECT) --out $(EVAL)/selection_zeroshot_jaws.json --report $(EVAL)/selection_zeroshot_jaws.md \
+	  --candidates $(EVAL)/selection_zeroshot_jaws_candidates.npz
 
 # Parallel jaws in synthesis: the 9 jaws among 80 procedural hands of seed 11 and the Panda gripper, on 24
 # training-family objects (seed 6), at the any-hand settings (8 proposals, best of 2 pre-shapes) and at the
