@@ -89,8 +89,8 @@ def score_one(
     s = score_hypotheses(model, hand, obj, T)
     b, n = int(s.best[0]), int(s.q.shape[1])
     a = as_numpy(model.amplitude_hypotheses(hand, obj, T))[0, b]
-    trained = hand.urdf_hash in getattr(model, "meta", {}).get("hand_hashes", [])
-    caveat = "" if trained else "; not calibrated on this hand (the checkpoint was not trained on it)"
+    calibrated = model.best_ranker(hand) == "score"  # it has a score: trained on this URDF
+    caveat = "" if calibrated else "; not calibrated on this hand (the checkpoint was not trained on it)"
     success = PredictedSuccess(
         float(s.probability[0, b]),
         float(s.margin[0, b]),

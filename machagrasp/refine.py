@@ -392,9 +392,7 @@ def _deepest(
     above ``query.decided``; at least ``query.decided`` (a point's depth) for the others."""
     out = np.full(n_groups, -np.inf, dtype=M.dtype)
     half = (prims.half[link] - (query.floor - 2 * tree.slack))[:, :, None]  # (Mi, 3, 1) the shrunk boxes
-    m, node = _near_children(M, half, np.arange(len(link)), np.zeros(len(link), dtype=np.int64), tree.top)
-    for level in (tree.shortcut,) if len(m) <= SHORTCUT else tree.levels:
-        m, node = _near_children(M, half, m, node, level)
+    m, node = _near_leaves(M, half, tree)
     if len(m) == 0:
         return out
     rep = prims.inside_depth(link[m], M[m] @ tree.reps[node])[:, 0]  # a lower bound per group
@@ -404,6 +402,15 @@ def _deepest(
     if len(m):
         np.maximum.at(out, group[m], prims.inside_depth(link[m], M[m] @ tree.points[node]).max(axis=1))
     return out
+
+
+def _near_leaves(M: np.ndarray, half: np.ndarray, tree: _Tree) -> tuple[np.ndarray, np.ndarray]:
+    """(Mi, 3, 4) primitive transforms and (Mi, 3, 1) half extents of their boxes -> every pair (m, leaf)
+    whose leaf sphere meets box ``m``: down the tree's levels, or straight to the leaves for few pairs."""
+    m, node = _near_children(M, half, np.arange(len(M)), np.zeros(len(M), dtype=np.int64), tree.top)
+    for level in (tree.shortcut,) if len(m) <= SHORTCUT else tree.levels:
+        m, node = _near_children(M, half, m, node, level)
+    return m, node
 
 
 def _near_children(
@@ -503,9 +510,7 @@ class ContactRefiner:
         link = np.tile(np.arange(L), B)
         tree = object_cloud(P).exact
         half = (self._exact.half[link] + (reach + 2 * tree.slack))[:, :, None]  # depth >= -reach lies inside
-        m, node = _near_children(M, half, np.arange(B * L), np.zeros(B * L, dtype=np.int64), tree.top)
-        for level in (tree.shortcut,) if len(m) <= SHORTCUT else tree.levels:
-            m, node = _near_children(M, half, m, node, level)
+        m, node = _near_leaves(M, half, tree)
         idx = tree.index[node]  # (K, LEAF) the near leaves' points, by their index in P
         local = np.einsum("kij,knj->kin", M[m, :, :3], P[idx]) + M[m, :, 3][..., None]
         depth = self._exact.inside_depth(link[m], local)  # (K, LEAF) signed depth inside the primitive
