@@ -201,7 +201,9 @@ def _best_main(args: PredictArgs, hand: HandModel, obj: ObjectModel, model: Mach
     if args.json:
         print(json.dumps(out))
         return 0
-    by = "its success score" if ranking.ranker == "score" else "Ferrari–Canny ε (no score for this hand)"
+    by = "its success score" if ranking.ranker == "score" else "Ferrari–Canny ε"
+    if ranking.ranker != "score" and model.best_ranker(hand) == "epsilon":
+        by += " (no score for this hand)"
     print(
         f"{hand.name} on {obj.name} with {model.name}: {len(rows)} best of {ranking.candidates} candidates at "
         f"{ranking.proposals} wrist proposals, ranked by {by}, {dt * 1000:.0f} ms (no physics)"
