@@ -197,6 +197,23 @@ anyhand-select: $(AH)/score/scored.safetensors $(AH)/FRESH
 	  $(AH_SELECT) --out $(EVAL)/selection_zeroshot_jaws.json --report $(EVAL)/selection_zeroshot_jaws.md \
 	  --candidates $(EVAL)/selection_zeroshot_jaws_candidates.npz
 
+# Leave one out through the selection: the any-hand recipe again without each twinned real hand's bundled twin
+# (absent from the data, the eigengrasps and the decode calibration; the real hands are in no training set),
+# then the selection metric zero-shot on the real hand (40 unseen objects, the same proposals as
+# anyhand-select). On a hand a checkpoint was not trained on the product ranks by ε, so no success score is
+# trained and none of the score's data can hold the hand.
+AH_PROC_NAMES = $$($(MG) stats $(DATA)/anyhand | awk '/stable \// && $$2 >= 20 {print $$1}')
+$(AH)/loo_%/CALIBRATED: | $(VENV)/.installed
+	$(MG) train --data $(DATA)/train $(DATA)/anyhand --hands $(filter-out $*,shadowhand allegro barrett) $(AH_PROC_NAMES) \
+	  $(MH_TRAIN) --canonical-signs --out $(AH)/loo_$* --name "KAL any-hand canonical, without $*"
+	$(MG) calibrate --checkpoint $(AH)/loo_$*/best.safetensors --data $(DATA)/train \
+	  --hands $(filter-out $*,shadowhand allegro barrett) --max-grasps-per-hand 150 --margins 0 --threads 2
+	touch $@
+$(EVAL)/selection_loo_%.json: $(AH)/loo_%/CALIBRATED
+	$(MG) evaluate-selection --checkpoint $(AH)/loo_$*/best.safetensors --hands shared:$* --max-objects 40 \
+	  $(AH_SELECT) --out $@ --report $(EVAL)/selection_loo_$*.md --candidates $(EVAL)/selection_loo_$*_candidates.npz
+loo-select: $(foreach h,$(LOO_HANDS),$(EVAL)/selection_loo_$(h).json)
+
 # Parallel jaws in synthesis: the 9 jaws among 80 procedural hands of seed 11 and the Panda gripper, on 24
 # training-family objects (seed 6), at the any-hand settings (8 proposals, best of 2 pre-shapes) and at the
 # train set's generator (16 proposals, best of 4); `stats` counts the objects with a stable grasp per hand.
@@ -305,5 +322,5 @@ adapt-eval: $(VENV)/.installed
 card: $(VENV)/.installed
 	$(MG) card
 
-.PHONY: data train eval card select adapt-eval anyhand-data anyhand-train anyhand-eval anyhand-select select-beside loo jaws
+.PHONY: data train eval card select adapt-eval anyhand-data anyhand-train anyhand-eval anyhand-select select-beside loo loo-select jaws
 .SECONDARY:  # keep every run's files: they are what a rerun resumes from

@@ -4,6 +4,7 @@ score, and its training (:mod:`machagrasp.selection`)."""
 from __future__ import annotations
 
 import json
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -85,7 +86,9 @@ class EvaluateSelectionArgs:
     candidates hold-tested once, every ranker judged on the same verdicts (docs/design.md, "Metrics")."""
 
     checkpoint: Path
-    """A network with a success score (``machagrasp train-score``)."""
+    """The network. With a success score (``machagrasp train-score``) the learned ranker is judged too;
+    without one, ε, the heuristic and random order are (how ``best()`` ranks on a hand its checkpoint was
+    not trained on), and ``--reproduction 0``, no ``--plot`` and no ``--from-candidates`` are needed."""
     data: tuple[Path, ...] = (Path("static_assets/data/unseen_real"), Path("static_assets/data/unseen_proc"))
     """Test data sets whose objects are used (never trained on)."""
     hands: tuple[str, ...] = ("shadowhand", "allegro", "barrett")
@@ -158,6 +161,35 @@ def _judged_again(args: EvaluateSelectionArgs, path: Path) -> dict[str, list[Any
     return add_beside(units, args.beside, workers=args.workers, ray=args.ray, save=save)
 
 
+def _check_args(args: EvaluateSelectionArgs) -> None:
+    """A ConfigError where ``--checkpoint`` cannot serve what the options ask: a missing file, or no success
+    score for an option that reads one (the check before any work)."""
+    from .errors import ConfigError
+
+    model = load_generator(str(args.checkpoint))
+    if model.net.score is not None:
+        return
+    needs = [
+        opt
+        for opt, on in (
+            (f"--reproduction {args.reproduction}", args.reproduction > 0),
+            ("--plot", args.plot is not None),
+            ("--from-candidates", args.from_candidates is not None),
+        )
+        if on
+    ]
+    if needs:
+        raise ConfigError(
+            f"the checkpoint {model.name!r} has no success score, and {', '.join(needs)} reads one",
+            fix="train one with `machagrasp train-score` and load the checkpoint it writes, or leave "
+            "out those options (--reproduction 0) to judge ε, the heuristic and random order",
+        )
+    print(
+        f"{args.checkpoint} has no success score: judging ε, the contact-count heuristic and random order",
+        file=sys.stderr,
+    )
+
+
 def evaluate_selection_main(argv: list[str]) -> int:
     from ._io import atomic_write_json, atomic_write_text
     from .data import read_manifest
@@ -165,7 +197,6 @@ def evaluate_selection_main(argv: list[str]) -> int:
     from .selection import (
         SelectionJob,
         candidate_versions,
-        check_score,
         render_reliability,
         render_selection,
         run_reproduction,
@@ -177,7 +208,7 @@ def evaluate_selection_main(argv: list[str]) -> int:
     from .sim import PROTOCOL_VERSIONS
 
     args = tyro.cli(EvaluateSelectionArgs, args=argv, prog="machagrasp evaluate-selection")
-    check_score(load_generator(str(args.checkpoint)))  # a missing file or score is an error before any work
+    _check_args(args)  # a missing file, or a missing score where one is needed, is an error before any work
     ids: list[str] = []
     for d in args.data:
         ids += [o for o in read_manifest(d)["object_ids"] if o not in ids]

@@ -567,3 +567,52 @@ def test_a_gallery_row_shows_what_ranked_it() -> None:
     by_score = ranked_row(task, 2, RankedGrasp(np.eye(4), hand.mid_q, 0.5, 0.2, None, "network", 1, 0))
     assert predicted_success(by_score).probability == 0.5  # type: ignore[union-attr]
     assert row_label(2, by_score, False) == "2. P(hold) 0.50 · not tested"
+
+
+def test_a_checkpoint_without_a_score_is_judged_by_the_analytic_rankers_on_the_same_candidates(
+    scored_checkpoint, tmp_path, capsys
+) -> None:
+    """The left-out checkpoints have no success score (the product ranks a hand they were not trained on by
+    ε): the selection then judges ε, the heuristic and random order on exactly the candidates and verdicts
+    the same network with a score makes, says so, and refuses the options that read a score."""
+    from machagrasp.checkpoint import load_checkpoint, read_meta
+    from machagrasp.cli import main
+    from machagrasp.evaluation._card import selection, selection_pools
+    from machagrasp.selection import METHODS, load_candidates
+
+    net, _ = load_checkpoint(scored_checkpoint)
+    net.score = None
+    net.cfg = dataclasses.replace(net.cfg, score=None)
+    bare = tmp_path / "bare.safetensors"
+    save_checkpoint(bare, net, {k: v for k, v in read_meta(scored_checkpoint).items() if k != "model_config"})
+    common = ["--data", str(DATA / "unseen_proc"), "--hands", "barrett", "--max-objects", "1"]
+    common += ["--proposals", "2", "--prior", "1", "--reproduction", "0", "--workers", "1"]
+    runs = {}
+    for name, ckpt in (("scored", scored_checkpoint), ("bare", bare)):
+        out, cand, report = (tmp_path / f"{name}.{ext}" for ext in ("json", "npz", "md"))
+        argv = ["evaluate-selection", "--checkpoint", str(ckpt), *common, "--out", str(out)]
+        assert main([*argv, "--candidates", str(cand), "--report", str(report)]) == 0
+        runs[name] = (json.loads(out.read_text()), load_candidates(cand)["barrett"][0], report.read_text())
+    assert "has no success score" in capsys.readouterr().err
+
+    (scored, us, _), (bare_out, ub, text) = runs["scored"], runs["bare"]
+    for key in ("T_object_wrist", "q", "source", "success", "epsilon", "heuristic", "placement_ok"):
+        assert np.array_equal(us[key], ub[key]), key
+    assert "probability" in us and "probability" not in ub
+    r = bare_out["per_hand"]["barrett"]
+    analytic = ("epsilon", "heuristic", "random")
+    assert set(r["methods"]) == {f"{p} / {k}" for p in METHODS for k in analytic}
+    assert all(r["methods"][k] == scored["per_hand"]["barrett"]["methods"][k] for k in r["methods"])
+    assert "score_auc" not in r and "No success score" in text and "| learned |" not in text
+    table = selection(bare_out)
+    assert "learned" not in table and "Ferrari–Canny ε" in table
+    assert selection_pools(bare_out).startswith("| candidates (ε) |")
+    assert "learned score" in selection(scored) and selection_pools(scored).startswith(
+        "| candidates (learned"
+    )
+
+    # the options that read a score are refused before any work, saying which
+    for extra in (["--reproduction", "3"], ["--plot", str(tmp_path / "r.png")]):
+        assert main(["evaluate-selection", "--checkpoint", str(bare), *common, *extra]) == 2
+        err = capsys.readouterr().err
+        assert "has no success score" in err and extra[0] in err and "train-score" in err

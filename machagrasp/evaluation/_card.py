@@ -256,11 +256,13 @@ def selection(out: dict[str, Any]) -> str:
         "|---|" + "---|---|" * len(hands),
     ]
     for key, label in SELECTION_RANKERS:
-        cells = []
-        for h in hands:
-            r = out["per_hand"][h]
-            m = r["methods"][f"all candidates / {key}"]
-            cells.append(f"{_top1(m, r['objects'])} | {100 * m['top5_precision']:.1f} %")
+        judged = [out["per_hand"][h]["methods"].get(f"all candidates / {key}") for h in hands]
+        if not any(judged):
+            continue  # no success score in the checkpoint: the learned rows are not there
+        cells = [
+            f"{_top1(m, out['per_hand'][h]['objects'])} | {100 * m['top5_precision']:.1f} %" if m else "– | –"
+            for h, m in zip(hands, judged)
+        ]
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
     ceiling = [f"{100 * out['per_hand'][h]['ceiling_top1']:.1f} % | –" for h in hands]
     lines.append("| ceiling (some candidate holds) | " + " | ".join(ceiling) + " |")
@@ -271,16 +273,19 @@ SELECTION_POOLS = ("network hypotheses", "prior pre-shapes", "constant poses", "
 
 
 def selection_pools(out: dict[str, Any]) -> str:
+    """Each pool's top-1 and coverage, ranked by the learned score (by ε where the checkpoint had none)."""
     hands = list(out["per_hand"])
+    scored = all("all candidates / learned" in out["per_hand"][h]["methods"] for h in hands)
+    key, label = ("learned", "learned score") if scored else ("epsilon", "ε")
     lines = [
-        "| candidates (learned score) | " + " | ".join(f"{h} top-1 | {h} coverage" for h in hands) + " |",
+        f"| candidates ({label}) | " + " | ".join(f"{h} top-1 | {h} coverage" for h in hands) + " |",
         "|---|" + "---|---|" * len(hands),
     ]
     for pool in SELECTION_POOLS:
         cells = []
         for h in hands:
             r = out["per_hand"][h]
-            m = r["methods"][f"{pool} / learned"]
+            m = r["methods"][f"{pool} / {key}"]
             cells.append(f"{_top1(m, r['objects'])} | {100 * m['coverage']:.1f} %")
         lines.append(f"| {pool} | " + " | ".join(cells) + " |")
     return "\n".join(lines)

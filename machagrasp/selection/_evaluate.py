@@ -96,13 +96,16 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
     t = time.perf_counter()
     ok = placement_ok(tester.scene, T, q)
     t_cand += time.perf_counter() - t
-    t = time.perf_counter()
-    fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
-    feats = contact_features(ContactRefiner(hand), T, q, fp, fn)
-    t_feat = time.perf_counter() - t
-    t = time.perf_counter()
-    p, margin_pred = score_candidates(model, hand, obj, T, q, feats)
-    t_score = time.perf_counter() - t
+    scored, t_feat, t_score = {}, 0.0, 0.0
+    if model.net.score is not None:  # without one, the rankers are the analytic ones (see RANKERS)
+        t = time.perf_counter()
+        fp, fn = obj.sample_surface(FEATURE_POINTS, seed=2)
+        feats = contact_features(ContactRefiner(hand), T, q, fp, fn)
+        t_feat = time.perf_counter() - t
+        t = time.perf_counter()
+        p, margin_pred = score_candidates(model, hand, obj, T, q, feats)
+        t_score = time.perf_counter() - t
+        scored = {"probability": p, "predicted_margin": margin_pred}
     pts, nrm = obj.sample_surface(EPSILON_POINTS, seed=0)
     a = analytic_quality(hand, q, T, pts, nrm)
     cfg = tester.config_for(job.protocols[0])
@@ -120,8 +123,7 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
         "success": np.array([r.success for r in results]),
         "reason": np.array([r.reason for r in results]),
         "margin": np.array([hold_margin(r, cfg) for r in results]),
-        "probability": p,
-        "predicted_margin": margin_pred,
+        **scored,
         "placement_ok": ok,
         "epsilon": a.epsilon,
         "heuristic": a.heuristic(),
@@ -134,6 +136,17 @@ def selection_unit(task: SelectionTask, loader: Callable[[str], Any]) -> dict[st
 RANKERS = ("learned", "epsilon", "heuristic", "random", "learned, no placement check")
 """The rankers judged. All but random order and the last skip candidates that fail the strict test's
 placement (penetration) check, which needs collision detection only."""
+SCORED_RANKERS = ("learned", "learned, no placement check")
+"""The rankers that read the success score: units made with a checkpoint that has none (a network judged on
+hands it was not trained on, as :meth:`MachaGrasp.best` ranks them by ε) are judged without them."""
+
+
+def unit_rankers(units: Sequence[dict[str, np.ndarray]]) -> tuple[str, ...]:
+    """The rankers every one of ``units`` can be judged by: all of :data:`RANKERS` where each holds the
+    score's probabilities, the analytic ones and random order otherwise."""
+    if all("probability" in u for u in units):
+        return RANKERS
+    return tuple(r for r in RANKERS if r not in SCORED_RANKERS)
 
 
 def _pool(u: dict[str, np.ndarray], sources: Sequence[int], k: int | None) -> np.ndarray:
@@ -177,6 +190,7 @@ def judge(
     units = [u for u in units if int(u["n_proposals"]) > 0]
     out: dict[str, Any] = {"objects": len(units)}
     rows = {}
+    rankers = unit_rankers(units)
     for name, (sources, k) in methods.items():
         cov = []
         for u in units:
@@ -184,7 +198,7 @@ def judge(
             ok = np.zeros(int(u["n_proposals"]), dtype=bool)
             np.logical_or.at(ok, u["proposal"][idx], u[verdict][idx])
             cov.append(ok.mean())
-        for ranker in RANKERS:
+        for ranker in rankers:
             top1, top5 = [], []
             for u in units:
                 idx = _pool(u, sources, k)
@@ -395,19 +409,20 @@ def summarise_selection(units: dict[str, list[dict[str, np.ndarray]]]) -> dict[s
             b: judge(us, {"all candidates": METHODS["all candidates"]}, verdict=f"success_{b}")
             for b in beside
         }
-        p = np.concatenate([u["probability"] for u in us]) if us else np.zeros(0)
         y = np.concatenate([u["success"] for u in us]) if us else np.zeros(0, bool)
         src = np.concatenate([u["source"] for u in us]) if us else np.zeros(0, int)
-        res["score_auc"] = auc(p, y)
-        res["score_ece"] = expected_calibration_error(p, y)
         placed = np.concatenate([u["placement_ok"] for u in us]) if us else np.zeros(0, bool)
         res["placed_share"] = float(placed.mean()) if len(placed) else None
-        res["score_auc_placed"] = auc(p[placed], y[placed])
-        res["score_ece_placed"] = expected_calibration_error(p[placed], y[placed])
-        res["score_reliability"] = reliability(p[placed], y[placed])
-        res["score_auc_per_source"] = {
-            s: auc(p[src == i], y[src == i]) for i, s in enumerate(SOURCES) if (src == i).any()
-        }
+        if "learned" in unit_rankers(us):
+            p = np.concatenate([u["probability"] for u in us]) if us else np.zeros(0)
+            res["score_auc"] = auc(p, y)
+            res["score_ece"] = expected_calibration_error(p, y)
+            res["score_auc_placed"] = auc(p[placed], y[placed])
+            res["score_ece_placed"] = expected_calibration_error(p[placed], y[placed])
+            res["score_reliability"] = reliability(p[placed], y[placed])
+            res["score_auc_per_source"] = {
+                s: auc(p[src == i], y[src == i]) for i, s in enumerate(SOURCES) if (src == i).any()
+            }
         eps = np.concatenate([u["epsilon"] for u in us]) if us else np.zeros(0)
         res["epsilon_auc"] = auc(eps, y)
         res["candidate_success"] = {

@@ -9,6 +9,11 @@ from .._io import atomic_write
 from ._evaluate import METHODS, RANKERS
 
 
+def _rankers(r: dict[str, Any]) -> list[str]:
+    """The rankers one hand's results were judged by (no learned score where the checkpoint had none)."""
+    return [k for k in RANKERS if f"all candidates / {k}" in r["methods"]]
+
+
 def _pct(x: float | None) -> str:
     return "–" if x is None else f"{100 * x:.1f} %"
 
@@ -30,7 +35,7 @@ def _beside_section(out: dict[str, Any]) -> list[str]:
             "|---|---|" + "---|" * len(tags),
         ]
         for hand, r in out["per_hand"].items():
-            for ranker in RANKERS:
+            for ranker in _rankers(r):
                 key = f"all candidates / {ranker}"
                 cells = [_pct(r["methods"][key]["top1"])]
                 cells += [
@@ -88,17 +93,23 @@ def render_selection(out: dict[str, Any]) -> str:
             "|---|---|---|---|---|",
         ]
         for pool in METHODS:
-            for ranker in RANKERS:
+            for ranker in _rankers(r):
                 m = r["methods"][f"{pool} / {ranker}"]
                 lines.append(
                     f"| {pool} | {ranker} | {_pct(m['top1'])} | {_pct(m['top5_precision'])} | {_pct(m['coverage'])} |"
                 )
         s = r["seconds_per_object"]
+        score = (
+            f"Learned score on the {_pct(r['placed_share'])} of candidates that pass the placement check: AUC "
+            f"{r['score_auc_placed'] or 0:.3f}, ECE {r['score_ece_placed']:.3f} (on every candidate "
+            f"{r['score_auc'] or 0:.3f}, {r['score_ece']:.3f})"
+            if "score_auc" in r
+            else f"No success score (the checkpoint has none); {_pct(r['placed_share'])} of candidates pass the "
+            "placement check"
+        )
         lines += [
             "",
-            f"Ceiling (some candidate holds): {_pct(r['ceiling_top1'])}. Learned score on the "
-            f"{_pct(r['placed_share'])} of candidates that pass the placement check: AUC {r['score_auc_placed'] or 0:.3f}, "
-            f"ECE {r['score_ece_placed']:.3f} (on every candidate {r['score_auc'] or 0:.3f}, {r['score_ece']:.3f}); "
+            f"Ceiling (some candidate holds): {_pct(r['ceiling_top1'])}. {score}; "
             f"ε's AUC on every candidate {r['epsilon_auc'] or 0:.3f}. Candidate "
             "success: " + ", ".join(f"{k} {_pct(v)}" for k, v in r["candidate_success"].items()) + ".",
             f"Compute per object (median, no physics): {1000 * s['ranking_total']:.0f} ms (proposals "
