@@ -192,6 +192,7 @@ def _check_args(args: EvaluateSelectionArgs) -> None:
 
 def evaluate_selection_main(argv: list[str]) -> int:
     from ._io import atomic_write_json, atomic_write_text
+    from .checkpoint import read_meta
     from .data import read_manifest
     from .errors import ConfigError
     from .selection import (
@@ -231,11 +232,15 @@ def evaluate_selection_main(argv: list[str]) -> int:
         job, args.data, args.hands, args.reproduction, load_generator, workers=args.workers, ray=args.ray
     )
     per_hand = summarise_selection(units)
+    meta = read_meta(args.checkpoint)
     out = {
         "kind": "selection",
         "protocols": ["strict", *args.beside],
         "protocol_versions": versions,
         "checkpoint": str(args.checkpoint),
+        # what the network was trained on, so that a zero-shot report shows the hand was not
+        "checkpoint_hands": meta.get("hands", []),
+        "checkpoint_hand_hashes": meta.get("hand_hashes", []),
         "data": [str(d) for d in args.data],
         "objects_per_hand": len(ids),
         "proposals": args.proposals,

@@ -604,6 +604,7 @@ def test_a_checkpoint_without_a_score_is_judged_by_the_analytic_rankers_on_the_s
     assert set(r["methods"]) == {f"{p} / {k}" for p in METHODS for k in analytic}
     assert all(r["methods"][k] == scored["per_hand"]["barrett"]["methods"][k] for k in r["methods"])
     assert "score_auc" not in r and "No success score" in text and "| learned |" not in text
+    assert bare_out["checkpoint_hand_hashes"] == read_meta(bare)["hand_hashes"]
     table = selection(bare_out)
     assert "learned" not in table and "Ferrari–Canny ε" in table
     assert selection_pools(bare_out).startswith("| candidates (ε) |")
