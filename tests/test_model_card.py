@@ -173,3 +173,36 @@ def test_the_zeroshot_table_has_a_row_per_real_hand_and_pools_each_procedural_gr
     cells = [x.strip() for x in lines[-1].strip("|").split("|")]
     assert cells[0].startswith(f"{len(plain)} {ZERO_SHOT_GROUPS[2][1]}")
     assert cells[-1] == f"{100 * k / n:.1f} % [{100 * lo:.0f}–{100 * hi:.0f}]"
+
+
+@pytest.mark.parametrize("hand", ["allegro", "barrett", "shadowhand"])
+def test_a_left_out_selection_report_was_made_without_the_hand_or_its_twin(hand: str) -> None:
+    """``make loo-select``: the report's checkpoint lists the URDF of every hand it was trained on; neither the
+    real hand it judged nor its bundled twin is among them, every other training hand is, and nothing else
+    went in but the any-hand set's procedural hands. The card's row for the hand is this report's."""
+    from machagrasp.data import read_manifest
+    from machagrasp.hand import load_hand
+    from machagrasp.paths import shared_assets, static_assets
+
+    out = json.loads((EVAL / f"selection_loo_{hand}.json").read_text())
+    assert list(out["per_hand"]) == [f"shared:{hand}"]
+    used, names = set(out["checkpoint_hand_hashes"]), out["checkpoint_hands"]
+    assert hand not in names and load_hand(hand).urdf_hash not in used
+    others = {h for h in ("shadowhand", "allegro", "barrett") if h != hand}
+    assert {load_hand(h).urdf_hash for h in others} <= used
+    data = static_assets() / "data"
+    known = {h["urdf_hash"] for d in ("train", "anyhand") for h in read_manifest(data / d)["hands"]}
+    assert used <= known and len(used) >= 500
+    if shared_assets() is not None:
+        assert load_hand(f"shared:{hand}").urdf_hash not in used
+    row = next(
+        r
+        for r in render_table(
+            "loo_selection selection_zeroshot "
+            + " ".join(f"selection_loo_{h}" for h in ("allegro", "barrett", "shadowhand")),
+            EVAL,
+        ).splitlines()
+        if r.startswith(f"| shared:{hand} |")
+    )
+    top1 = out["per_hand"][f"shared:{hand}"]["methods"]["all candidates / epsilon"]["top1"]
+    assert row.split(" | ")[2].startswith(f"{100 * top1:.1f} %")

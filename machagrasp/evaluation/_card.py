@@ -17,6 +17,8 @@ Kinds (ARGS are result names in the evaluation folder, then options):
   beside it (``--beside``);
 * ``adapt RUN...``: one row per ``machagrasp adapt`` summary;
 * ``loo RESULT...``: leave one out on the real hands (``make loo``), a row per hand.
+* ``loo_selection EVERYTHING LEFT_OUT...``: leave one out through the selection (``make loo-select``), ranked
+  by ε, a row per real hand of the selection of the checkpoint trained on everything.
 * ``zeroshot RESULT``: proposal success zero-shot, a row per real hand and one per pooled group of procedural
   hands (fresh, written reversed, jaws), for each checkpoint, the constant start and the oracle.
 
@@ -392,6 +394,36 @@ def loo(*reports: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def loo_selection(everything: dict[str, Any], *left_out: dict[str, Any]) -> str:
+    """Leave one out through the selection (``make loo-select``), a row per real hand of ``everything`` (the
+    selection of the checkpoint trained on everything): from the left-out report that holds the hand where
+    there is one (trained without its bundled twin), else from ``everything``, which no training set with the
+    hand went into. Every figure is ranked by ε, as ``best()`` ranks a hand its checkpoint was not trained on:
+    top-1 over every candidate with its interval, within each generator's candidates, and the ceiling."""
+    own = {h: out for out in left_out for h in out["per_hand"]}
+    lines = [
+        "| hand | objects | without it: top-1 | its hypotheses: top-1 · coverage | trained on everything: top-1 "
+        "| prior pre-shapes: top-1 · coverage | constant poses: top-1 | closing oracle: top-1 | ceiling |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for hand, base in everything["per_hand"].items():
+        r = own[hand]["per_hand"][hand] if hand in own else base
+        n, m = r["objects"], r["methods"]
+        pool = {p: m[f"{p} / epsilon"] for p in SELECTION_POOLS}
+        cells = [
+            str(n),
+            _top1(m["all candidates / epsilon"], n),
+            f"{_top1(pool['network hypotheses'], n)} · {100 * pool['network hypotheses']['coverage']:.1f} %",
+            _top1(base["methods"]["all candidates / epsilon"], base["objects"]) if hand in own else "(the same)",
+            f"{_top1(pool['prior pre-shapes'], n)} · {100 * pool['prior pre-shapes']['coverage']:.1f} %",
+            _top1(pool["constant poses"], n),
+            _top1(pool["closing oracle"], n),
+            f"{100 * r['ceiling_top1']:.1f} %",
+        ]
+        lines.append(f"| {hand} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 ZERO_SHOT_GROUPS = (
     ("rev_proc_", "fresh procedural hands, joints written reversed"),
     ("proc_jaw_", "fresh parallel jaws"),
@@ -459,6 +491,7 @@ TABLES: dict[str, Table] = {
     "selection_beside": selection_beside,
     "adapt": adapt,
     "loo": loo,
+    "loo_selection": loo_selection,
     "zeroshot": zeroshot,
 }
 MARKER = re.compile(r"^<!-- table: (?P<spec>[^>]+?) -->\n(?P<body>.*?)^<!-- /table -->$", re.M | re.S)
