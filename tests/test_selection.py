@@ -617,3 +617,17 @@ def test_a_checkpoint_without_a_score_is_judged_by_the_analytic_rankers_on_the_s
         assert main(["evaluate-selection", "--checkpoint", str(bare), *common, *extra]) == 2
         err = capsys.readouterr().err
         assert "has no success score" in err and extra[0] in err and "train-score" in err
+
+
+def test_matched_coverage_compares_the_network_with_as_many_prior_draws() -> None:
+    """Two wrist poses, two hypotheses and three prior draws each: the prior's third draw, which holds at
+    pose 1, is not counted against the network's two."""
+    from machagrasp.selection._evaluate import matched_coverage
+
+    source = np.array([0, 0, 1, 1, 1] * 2, dtype=np.int8)
+    member = np.array([0, 1, 0, 1, 2] * 2, dtype=np.int8)
+    proposal = np.repeat([0, 1], 5).astype(np.int16)
+    success = np.array([0, 1, 0, 0, 0, 0, 0, 0, 0, 1], dtype=bool)
+    unit = {"n_proposals": np.array(2), "source": source, "member": member, "proposal": proposal}
+    assert matched_coverage([{**unit, "success": success}]) == {"k": 2, "network": 0.5, "prior": 0.0}
+    assert matched_coverage([{**unit, "success": success, "member": np.where(source == 1, 0, member)}]) is None

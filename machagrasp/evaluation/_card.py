@@ -399,23 +399,28 @@ def loo_selection(everything: dict[str, Any], *left_out: dict[str, Any]) -> str:
     selection of the checkpoint trained on everything): from the left-out report that holds the hand where
     there is one (trained without its bundled twin), else from ``everything``, which no training set with the
     hand went into. Every figure is ranked by ε, as ``best()`` ranks a hand its checkpoint was not trained on:
-    top-1 over every candidate with its interval, within each generator's candidates, and the ceiling."""
+    top-1 over every candidate with its interval, and within each generator's candidates; the network's
+    coverage beside that of as many prior draws; the ceiling."""
     own = {h: out for out in left_out for h in out["per_hand"]}
     lines = [
-        "| hand | objects | without it: top-1 | its hypotheses: top-1 · coverage | trained on everything: top-1 "
-        "| prior pre-shapes: top-1 · coverage | constant poses: top-1 | closing oracle: top-1 | ceiling |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| hand | objects | without it: top-1 | trained on everything: top-1 | its hypotheses: top-1 "
+        f"| coverage at K: its K hypotheses · K prior draws | {everything['prior']} prior pre-shapes: top-1 "
+        "| constant poses: top-1 "
+        "| closing oracle: top-1 | ceiling |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for hand, base in everything["per_hand"].items():
         r = own[hand]["per_hand"][hand] if hand in own else base
         n, m = r["objects"], r["methods"]
         pool = {p: m[f"{p} / epsilon"] for p in SELECTION_POOLS}
+        mc = r.get("matched_coverage")
         cells = [
             str(n),
             _top1(m["all candidates / epsilon"], n),
-            f"{_top1(pool['network hypotheses'], n)} · {100 * pool['network hypotheses']['coverage']:.1f} %",
             _top1(base["methods"]["all candidates / epsilon"], base["objects"]) if hand in own else "(the same)",
-            f"{_top1(pool['prior pre-shapes'], n)} · {100 * pool['prior pre-shapes']['coverage']:.1f} %",
+            _top1(pool["network hypotheses"], n),
+            f"K = {mc['k']}: {100 * mc['network']:.1f} · {100 * mc['prior']:.1f} %" if mc else "–",
+            _top1(pool["prior pre-shapes"], n),
             _top1(pool["constant poses"], n),
             _top1(pool["closing oracle"], n),
             f"{100 * r['ceiling_top1']:.1f} %",

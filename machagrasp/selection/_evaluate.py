@@ -157,6 +157,13 @@ def _pool(u: dict[str, np.ndarray], sources: Sequence[int], k: int | None) -> np
     return np.flatnonzero(sel)
 
 
+def _coverage(u: dict[str, np.ndarray], idx: np.ndarray, verdict: str = "success") -> float:
+    """The share of the unit's wrist poses where one of candidates ``idx`` holds."""
+    ok = np.zeros(int(u["n_proposals"]), dtype=bool)
+    np.logical_or.at(ok, u["proposal"][idx], u[verdict][idx])
+    return float(ok.mean())
+
+
 def _ranked(u: dict[str, np.ndarray], idx: np.ndarray, ranker: str, top: int, seed: int) -> np.ndarray:
     """The ``top`` of candidates ``idx`` under ``ranker`` (random: a seeded shuffle), at most two per pose."""
     ok = u["placement_ok"][idx] if "placement_ok" in u else np.ones(len(idx), dtype=bool)
@@ -192,12 +199,7 @@ def judge(
     rows = {}
     rankers = unit_rankers(units)
     for name, (sources, k) in methods.items():
-        cov = []
-        for u in units:
-            idx = _pool(u, sources, k)
-            ok = np.zeros(int(u["n_proposals"]), dtype=bool)
-            np.logical_or.at(ok, u["proposal"][idx], u[verdict][idx])
-            cov.append(ok.mean())
+        cov = [_coverage(u, _pool(u, sources, k), verdict) for u in units]
         for ranker in rankers:
             top1, top5 = [], []
             for u in units:
@@ -395,6 +397,21 @@ def run_selection(
     return out
 
 
+def matched_coverage(units: Sequence[dict[str, np.ndarray]]) -> dict[str, Any] | None:
+    """The share of wrist poses where some candidate holds, among the network's K hypotheses and among the
+    first K prior pre-shapes (K, the network's hypotheses per pose): the two generators at the same number
+    of candidates. None without both."""
+    nets = [u["member"][u["source"] == 0] for u in units]
+    if not units or not all(len(n) for n in nets) or not all((u["source"] == 1).any() for u in units):
+        return None
+    k = int(max(n.max() for n in nets)) + 1
+    if any(int(u["member"][u["source"] == 1].max()) + 1 < k for u in units):
+        return None  # fewer prior draws than hypotheses: no matched pool
+    pools = {"network": ((0,), None), "prior": ((1,), k)}
+    cov = {g: float(np.mean([_coverage(u, _pool(u, *pool)) for u in units])) for g, pool in pools.items()}
+    return {"k": k, **cov}
+
+
 def summarise_selection(units: dict[str, list[dict[str, np.ndarray]]]) -> dict[str, Any]:
     """Per hand: :func:`judge` of every method, the score's AUC and calibration on all candidates, and the
     median compute per object (no physics) beside the oracle's closing time."""
@@ -428,6 +445,7 @@ def summarise_selection(units: dict[str, list[dict[str, np.ndarray]]]) -> dict[s
         res["candidate_success"] = {
             s: float(y[src == i].mean()) for i, s in enumerate(SOURCES) if (src == i).any()
         }
+        res["matched_coverage"] = matched_coverage(us)
         sec = np.stack([u["seconds"] for u in us]) if us else np.zeros((0, 5))
         res["seconds_per_object"] = {
             "proposals": float(np.median(sec[:, 0])),
