@@ -630,4 +630,6 @@ def test_matched_coverage_compares_the_network_with_as_many_prior_draws() -> Non
     success = np.array([0, 1, 0, 0, 0, 0, 0, 0, 0, 1], dtype=bool)
     unit = {"n_proposals": np.array(2), "source": source, "member": member, "proposal": proposal}
     assert matched_coverage([{**unit, "success": success}]) == {"k": 2, "network": 0.5, "prior": 0.0}
-    assert matched_coverage([{**unit, "success": success, "member": np.where(source == 1, 0, member)}]) is None
+    assert (
+        matched_coverage([{**unit, "success": success, "member": np.where(source == 1, 0, member)}]) is None
+    )

@@ -417,7 +417,9 @@ def loo_selection(everything: dict[str, Any], *left_out: dict[str, Any]) -> str:
         cells = [
             str(n),
             _top1(m["all candidates / epsilon"], n),
-            _top1(base["methods"]["all candidates / epsilon"], base["objects"]) if hand in own else "(the same)",
+            _top1(base["methods"]["all candidates / epsilon"], base["objects"])
+            if hand in own
+            else "(the same)",
             _top1(pool["network hypotheses"], n),
             f"K = {mc['k']}: {100 * mc['network']:.1f} · {100 * mc['prior']:.1f} %" if mc else "–",
             _top1(pool["prior pre-shapes"], n),
