@@ -212,7 +212,11 @@ $(AH)/loo_%/CALIBRATED: | $(VENV)/.installed
 $(EVAL)/selection_loo_%.json: $(AH)/loo_%/CALIBRATED
 	$(MG) evaluate-selection --checkpoint $(AH)/loo_$*/best.safetensors --hands shared:$* --max-objects 40 \
 	  $(AH_SELECT) --out $@ --report $(EVAL)/selection_loo_$*.md --candidates $(EVAL)/selection_loo_$*_candidates.npz
-loo-select: $(foreach h,$(LOO_HANDS),$(EVAL)/selection_loo_$(h).json)
+# ... and by proposal success, as `make loo` (the network alone, + decode, beside the shipped any-hand checkpoint)
+$(EVAL)/loo_anyhand_%.json: $(AH)/loo_%/CALIBRATED
+	$(MG) evaluate --checkpoint $(AH)/loo_$*/best.safetensors --compare $(CKPT)/anyhand_kal_canonical.safetensors \
+	  --hands shared:$* $* $(ZS) --baselines oracle mid $(EV) $(call report,loo_anyhand_$*)
+loo-select: $(foreach h,$(LOO_HANDS),$(EVAL)/selection_loo_$(h).json $(EVAL)/loo_anyhand_$(h).json)
 
 # Parallel jaws in synthesis: the 9 jaws among 80 procedural hands of seed 11 and the Panda gripper, on 24
 # training-family objects (seed 6), at the any-hand settings (8 proposals, best of 2 pre-shapes) and at the
