@@ -24,7 +24,7 @@ CARDS = [ROOT / "static_assets" / "checkpoints" / "MODEL_CARD.md", ROOT / "READM
 
 def test_the_card_and_readme_tables_are_made_from_the_shipped_results() -> None:
     updates = update_cards(CARDS, EVAL, check=True)
-    assert [u.tables for u in updates] == [18, 1]
+    assert [u.tables for u in updates] == [20, 1]
     assert not any(u.changed for u in updates), [str(u.path) for u in updates if u.changed]
     assert main(["card", "--check"]) == 0
 
