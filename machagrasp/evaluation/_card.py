@@ -405,8 +405,7 @@ def loo_selection(everything: dict[str, Any], *left_out: dict[str, Any]) -> str:
     lines = [
         "| hand | objects | without it: top-1 | trained on everything: top-1 | its hypotheses: top-1 "
         f"| coverage at K: its K hypotheses · K prior draws | {everything['prior']} prior pre-shapes: top-1 "
-        "| constant poses: top-1 "
-        "| closing oracle: top-1 | ceiling |",
+        "| constant poses: top-1 | closing oracle: top-1 | ceiling |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for hand, base in everything["per_hand"].items():
