@@ -111,6 +111,14 @@ def test_the_selection_beside_table_judges_the_same_ranking_on_each_protocols_ve
     )
     assert strict[3:] == paper[3:]  # the other rankers' verdicts were left as strict's
 
+    # a checkpoint without a score: the analytic rankers only
+    for judged in (r, r["beside"]["paper"]):
+        judged["methods"] = {k: v for k, v in judged["methods"].items() if "learned" not in k}
+    (tmp_path / "sel.json").write_text(json.dumps(out))
+    lines = render_table("selection_beside sel", tmp_path).splitlines()
+    assert "learned" not in lines[0] and "Ferrari–Canny ε" in lines[0] and len(lines) == 4
+    assert lines[2].split(" | ")[2:] == strict[3:]
+
 
 def test_the_adapt_table_has_a_row_per_run_with_its_choice_and_figures() -> None:
     runs = ["robotiq3f", "robotiq_3finger", "allegro"]

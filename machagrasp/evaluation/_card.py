@@ -317,7 +317,11 @@ def selection_beside(out: dict[str, Any]) -> str:
     beside = sorted({b for h in hands for b in out["per_hand"][h].get("beside", {})})
     if not beside:
         raise ConfigError("this selection result has no protocol beside strict", fix="run it with --beside")
-    rankers = SELECTION_RANKERS[:3]
+    rankers = [  # the learned score's column only where the checkpoint had one
+        (key, label)
+        for key, label in SELECTION_RANKERS[:3]
+        if any(f"all candidates / {key}" in out["per_hand"][h]["methods"] for h in hands)
+    ]
     lines = [
         "| hand | protocol | " + " | ".join(label for _, label in rankers) + " | ceiling |",
         "|---|---|" + "---|" * (len(rankers) + 1),
