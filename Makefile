@@ -32,6 +32,7 @@ lint: $(VENV)/.installed
 # --- Reproducing the shipped data sets, checkpoints, reports and model card (hours on 2 CPU cores) ----------
 # `make data`, then `make train`, then `make eval`, then `make card`. Every step resumes: re-run it after an
 # interruption and finished work is kept (synthesis shards, training epochs, finished runs).
+TRAIN_HANDS := shadowhand allegro barrett
 TRAIN_FAMILIES := box cylinder sphere ellipsoid superquadric convex_hull torus mug lshape
 MG := $(VENV)/bin/machagrasp
 DATA := static_assets/data
@@ -154,7 +155,8 @@ anyhand-data: | $(VENV)/.installed
 	  --proposals-per-object 8 --max-stable-per-object 3 --objects-per-shard 2 --preshapes 2 --workers 2
 # ... and the canonical multi-hand recipe on it with the three hands (every any-hand hand with at least 20 stable
 # grasps), calibrated on the three hands: the zero-shot default (predict.ZERO_SHOT).
-AH_HAND_NAMES = shadowhand allegro barrett $$($(MG) stats $(DATA)/anyhand | awk '/stable \// && $$2 >= 20 {print $$1}')
+AH_PROC_NAMES = $$($(MG) stats $(DATA)/anyhand | awk '/stable \// && $$2 >= 20 {print $$1}')
+AH_HAND_NAMES = $(TRAIN_HANDS) $(AH_PROC_NAMES)
 $(RUNS)/anyhand/kal_canonical/CALIBRATED: | anyhand-data
 	$(MG) train --data $(DATA)/train $(DATA)/anyhand --hands $(AH_HAND_NAMES) $(MH_TRAIN) --canonical-signs \
 	  --out $(RUNS)/anyhand/kal_canonical --name "KAL any-hand, canonical signs"
@@ -202,12 +204,11 @@ anyhand-select: $(AH)/score/scored.safetensors $(AH)/FRESH
 # then the selection metric zero-shot on the real hand (40 unseen objects, the same proposals as
 # anyhand-select). On a hand a checkpoint was not trained on the product ranks by ε, so no success score is
 # trained and none of the score's data can hold the hand.
-AH_PROC_NAMES = $$($(MG) stats $(DATA)/anyhand | awk '/stable \// && $$2 >= 20 {print $$1}')
 $(AH)/loo_%/CALIBRATED: | $(VENV)/.installed
-	$(MG) train --data $(DATA)/train $(DATA)/anyhand --hands $(filter-out $*,shadowhand allegro barrett) $(AH_PROC_NAMES) \
+	$(MG) train --data $(DATA)/train $(DATA)/anyhand --hands $(filter-out $*,$(TRAIN_HANDS)) $(AH_PROC_NAMES) \
 	  $(MH_TRAIN) --canonical-signs --out $(AH)/loo_$* --name "KAL any-hand canonical, without $*"
 	$(MG) calibrate --checkpoint $(AH)/loo_$*/best.safetensors --data $(DATA)/train \
-	  --hands $(filter-out $*,shadowhand allegro barrett) --max-grasps-per-hand 150 --margins 0 --threads 2
+	  --hands $(filter-out $*,$(TRAIN_HANDS)) --max-grasps-per-hand 150 --margins 0 --threads 2
 	touch $@
 $(EVAL)/selection_loo_%.json: $(AH)/loo_%/CALIBRATED
 	$(MG) evaluate-selection --checkpoint $(AH)/loo_$*/best.safetensors --hands shared:$* --max-objects 40 \
