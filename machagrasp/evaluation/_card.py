@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -250,6 +250,15 @@ SELECTION_RANKERS = (
 )
 
 
+def _judged(out: dict[str, Any], rankers: Sequence[tuple[str, str]]) -> list[tuple[str, str]]:
+    """The (key, label) of ``rankers`` that some hand of a selection result was judged by (the learned
+    score's only where the checkpoint had one)."""
+    from ..selection._report import judged_rankers
+
+    seen = {k for r in out["per_hand"].values() for k in judged_rankers(r)}
+    return [(key, label) for key, label in rankers if key in seen]
+
+
 def selection(out: dict[str, Any]) -> str:
     hands = list(out["per_hand"])
     tag = protocol_tag(out, "strict")
@@ -257,10 +266,8 @@ def selection(out: dict[str, Any]) -> str:
         f"| all candidates, {tag}: ranker | " + " | ".join(f"{h} top-1 | {h} top-5" for h in hands) + " |",
         "|---|" + "---|---|" * len(hands),
     ]
-    for key, label in SELECTION_RANKERS:
+    for key, label in _judged(out, SELECTION_RANKERS):
         judged = [out["per_hand"][h]["methods"].get(f"all candidates / {key}") for h in hands]
-        if not any(judged):
-            continue  # no success score in the checkpoint: the learned rows are not there
         cells = [
             f"{_top1(m, out['per_hand'][h]['objects'])} | {100 * m['top5_precision']:.1f} %" if m else "– | –"
             for h, m in zip(hands, judged)
@@ -276,8 +283,10 @@ SELECTION_POOLS = ("network hypotheses", "prior pre-shapes", "constant poses", "
 
 def selection_pools(out: dict[str, Any]) -> str:
     """Each pool's top-1 and coverage, ranked by the learned score (by ε where the checkpoint had none)."""
+    from ..selection._report import judged_rankers
+
     hands = list(out["per_hand"])
-    scored = all("all candidates / learned" in out["per_hand"][h]["methods"] for h in hands)
+    scored = all("learned" in judged_rankers(out["per_hand"][h]) for h in hands)
     key, label = ("learned", "learned score") if scored else ("epsilon", "ε")
     lines = [
         f"| candidates ({label}) | " + " | ".join(f"{h} top-1 | {h} coverage" for h in hands) + " |",
@@ -317,11 +326,7 @@ def selection_beside(out: dict[str, Any]) -> str:
     beside = sorted({b for h in hands for b in out["per_hand"][h].get("beside", {})})
     if not beside:
         raise ConfigError("this selection result has no protocol beside strict", fix="run it with --beside")
-    rankers = [  # the learned score's column only where the checkpoint had one
-        (key, label)
-        for key, label in SELECTION_RANKERS[:3]
-        if any(f"all candidates / {key}" in out["per_hand"][h]["methods"] for h in hands)
-    ]
+    rankers = _judged(out, SELECTION_RANKERS[:3])
     lines = [
         "| hand | protocol | " + " | ".join(label for _, label in rankers) + " | ceiling |",
         "|---|---|" + "---|" * (len(rankers) + 1),

@@ -9,7 +9,7 @@ from .._io import atomic_write
 from ._evaluate import METHODS, RANKERS
 
 
-def _rankers(r: dict[str, Any]) -> list[str]:
+def judged_rankers(r: dict[str, Any]) -> list[str]:
     """The rankers one hand's results were judged by (no learned score where the checkpoint had none)."""
     return [k for k in RANKERS if f"all candidates / {k}" in r["methods"]]
 
@@ -35,7 +35,7 @@ def _beside_section(out: dict[str, Any]) -> list[str]:
             "|---|---|" + "---|" * len(tags),
         ]
         for hand, r in out["per_hand"].items():
-            for ranker in _rankers(r):
+            for ranker in judged_rankers(r):
                 key = f"all candidates / {ranker}"
                 cells = [_pct(r["methods"][key]["top1"])]
                 cells += [
@@ -93,7 +93,7 @@ def render_selection(out: dict[str, Any]) -> str:
             "|---|---|---|---|---|",
         ]
         for pool in METHODS:
-            for ranker in _rankers(r):
+            for ranker in judged_rankers(r):
                 m = r["methods"][f"{pool} / {ranker}"]
                 lines.append(
                     f"| {pool} | {ranker} | {_pct(m['top1'])} | {_pct(m['top5_precision'])} | {_pct(m['coverage'])} |"
