@@ -56,7 +56,12 @@ def checkpoints_dir() -> Path:
 
 def trained_on(checkpoint: Path, hand: HandModel) -> bool:
     """Whether ``checkpoint`` was trained on this exact URDF (its metadata lists every URDF hash it used)."""
-    return checkpoint.is_file() and hand.urdf_hash in read_meta(checkpoint).get("hand_hashes", [])
+    return checkpoint.is_file() and meta_lists(read_meta(checkpoint), hand)
+
+
+def meta_lists(meta: dict[str, Any], hand: HandModel) -> bool:
+    """Whether a checkpoint's metadata lists this exact URDF among the hands it was trained on."""
+    return hand.urdf_hash in meta.get("hand_hashes", [])
 
 
 ZERO_SHOT = "anyhand_kal_canonical"
@@ -319,8 +324,7 @@ class MachaGrasp:
         """``score`` where this checkpoint has a success score and was trained on this exact URDF (its
         metadata lists the hash), else ``epsilon``: a score does not carry over to a hand it has not seen
         (the model card's zero-shot selection)."""
-        trained = hand.urdf_hash in self.meta.get("hand_hashes", [])
-        return "score" if self.net.score is not None and trained else "epsilon"
+        return "score" if self.net.score is not None and meta_lists(self.meta, hand) else "epsilon"
 
     @torch.no_grad()
     def predict(
