@@ -253,7 +253,7 @@ SELECTION_RANKERS = (
 def _judged(out: dict[str, Any], rankers: Sequence[tuple[str, str]]) -> list[tuple[str, str]]:
     """The (key, label) of ``rankers`` that some hand of a selection result was judged by (the learned
     score's only where the checkpoint had one)."""
-    from ..selection._report import judged_rankers
+    from ..selection import judged_rankers
 
     seen = {k for r in out["per_hand"].values() for k in judged_rankers(r)}
     return [(key, label) for key, label in rankers if key in seen]
@@ -283,7 +283,7 @@ SELECTION_POOLS = ("network hypotheses", "prior pre-shapes", "constant poses", "
 
 def selection_pools(out: dict[str, Any]) -> str:
     """Each pool's top-1 and coverage, ranked by the learned score (by ε where the checkpoint had none)."""
-    from ..selection._report import judged_rankers
+    from ..selection import judged_rankers
 
     hands = list(out["per_hand"])
     scored = all("learned" in judged_rankers(out["per_hand"][h]) for h in hands)

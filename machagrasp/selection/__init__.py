@@ -40,6 +40,7 @@ from ._rank import check_score as check_score
 from ._rank import rank as rank
 from ._rank import score_candidates as score_candidates
 from ._rank import score_hypotheses as score_hypotheses
+from ._report import judged_rankers as judged_rankers
 from ._report import render_reliability as render_reliability
 from ._report import render_selection as render_selection
 from ._report import selection_rows as selection_rows
